@@ -1,0 +1,263 @@
+/*
+# vehl_operator.c: Fourier compliances (MODEL.md s. 3), alias sums and FFT application (s. 4)
+
+Plan once, apply many: `vehl_operator_build` computes the N/2+1 eigenvalues; `apply` is one
+real-to-complex FFT, a diagonal product and one inverse FFT (FFTW_ESTIMATE plans, so reruns
+are bit-identical).
+*/
+#include "vehl_operator.h"
+#include "vehl_error.h"
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct vehl_operator {
+  size_t N;
+  int zero;
+  double complex *lambda;      /* N/2+1 eigenvalues [m/Pa] */
+  double complex *lambda_edge; /* eigenvalues of the edge difference [m/Pa] */
+  double *col;                 /* first column l_j [m/Pa] */
+  int edge_ready;              /* edge eigenvalues computed (lazily: only post-processing needs them) */
+  int combined;                /* built by combine(): no kernel of its own */
+  vehl_material mat;           /* the body's kernel, kept for the lazy edge eigenvalues */
+  vehl_kernel kernel;
+  double R, omega, Lref;
+  double *rbuf;
+  fftw_complex *cbuf;
+  fftw_plan fwd, bwd;
+};
+
+double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length)
+{
+  const double kappa = 3 - 4 * nu;
+  const long an = labs(n);
+  switch (kernel) {
+  case VEHL_KERNEL_HALFPLANE:
+    return an == 0 ? 0.0 : 2 * (1 - nu * nu) / (double)an;
+  case VEHL_KERNEL_BEARING:
+    if (an == 0) return 1 + nu; /* Lame: hole under internal pressure */
+    if (an == 1)                /* paper Eq. 8, n = 1 (Kelvin log term, rigid translation) */
+      return (1 + nu) * (0.25 - kappa * (2 * log(radius / ref_length) + 1) / (2 * (kappa + 1)));
+    return 0.5 * (1 + nu) * (kappa / (an - 1.0) + 1.0 / (an + 1.0));
+  case VEHL_KERNEL_JOURNAL:
+    if (an == 0) return -(1 + nu) * (1 - 2 * nu); /* Lame: disk under external pressure */
+    if (an == 1) /* minus the n = 1 term of paper Eq. 10 with A' = -A */
+      return -(1 + nu) * ((1 - (kappa * kappa + 1) * log(radius / ref_length)) / (2 * (kappa + 1))
+                          - 0.5 + 0.25 * kappa);
+    return -0.5 * (1 + nu) * (kappa / (an + 1.0) + 1.0 / (an - 1.0));
+  }
+  return 0.0;
+}
+
+vehl_operator *vehl_operator_alloc(size_t N)
+{
+  if (N < 8) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "N = %zu: at least 8 elements are needed", N);
+    return NULL;
+  }
+  vehl_operator *op = calloc(1, sizeof *op);
+  if (!op) return NULL;
+  op->N = N;
+  op->zero = 1;
+  op->lambda = calloc(N / 2 + 1, sizeof *op->lambda);
+  op->lambda_edge = calloc(N / 2 + 1, sizeof *op->lambda_edge);
+  op->col = calloc(N, sizeof *op->col);
+  op->rbuf = fftw_alloc_real(N);
+  op->cbuf = fftw_alloc_complex(N / 2 + 1);
+  if (!op->lambda || !op->lambda_edge || !op->col || !op->rbuf || !op->cbuf) {
+    vehl_operator_free(op);
+    return NULL;
+  }
+  op->fwd = fftw_plan_dft_r2c_1d((int)N, op->rbuf, op->cbuf, FFTW_ESTIMATE);
+  op->bwd = fftw_plan_dft_c2r_1d((int)N, op->cbuf, op->rbuf, FFTW_ESTIMATE);
+  return op;
+}
+
+void vehl_operator_free(vehl_operator *op)
+{
+  if (!op) return;
+  if (op->fwd) fftw_destroy_plan(op->fwd);
+  if (op->bwd) fftw_destroy_plan(op->bwd);
+  fftw_free(op->rbuf);
+  fftw_free(op->cbuf);
+  free(op->lambda);
+  free(op->lambda_edge);
+  free(op->col);
+  free(op);
+}
+
+typedef struct {
+  vehl_kernel kernel;
+  const vehl_material *m;
+  double R, omega, Lref, nu;
+  size_t N;
+} kernel_ctx;
+
+/* gt_n = g_n Jhat_n [1/Pa] */
+static double complex gt(const kernel_ctx *k, long n)
+{
+  return vehl_kernel_g(k->kernel, n, k->nu, k->R, k->Lref) *
+         vehl_material_compliance(k->m, n, k->omega);
+}
+
+static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
+
+/* Alternating alias tail sum_{q >= 1} t(m + s q N), t(n) = gt_n sinc(n pi/N): Euler transform
+   by repeated averaging of the last partial sums (the terms are smooth rational functions of q
+   times (-1)^q, for which this converges geometrically). */
+#define ALIAS_Q 40
+#define ALIAS_K 20
+static double complex alias_tail(const kernel_ctx *k, long m, int s)
+{
+  double complex S[ALIAS_Q + 1];
+  double complex acc = 0;
+  const long N = (long)k->N;
+  for (int q = 1; q <= ALIAS_Q; q++) {
+    long n = m + s * q * N;
+    acc += gt(k, n) * sinc(M_PI * (double)n / (double)N);
+    S[q] = acc;
+  }
+  /* average the last K+1 partial sums K times */
+  double complex *v = S + ALIAS_Q - ALIAS_K;
+  for (int lev = 0; lev < ALIAS_K; lev++)
+    for (int j = 0; j < ALIAS_K - lev; j++) v[j] = 0.5 * (v[j] + v[j + 1]);
+  return v[0];
+}
+
+/* Non-alternating edge-difference alias sum, gt_n 2 i sin^2(n pi/N)/(n pi/N). After pairing
+   +q with -q the terms F(q) decay like q^-3; they are summed directly to q = ALIAS_E and the
+   rest is estimated as F(Q) Q^3 / (2 (Q + 1/2)^2) (midpoint Euler-Maclaurin of the q^-3 tail);
+   the remaining error is O(Q^-3) relative to the tail, far below the mode's own size. */
+#define ALIAS_E 64
+static double complex edge_term(const kernel_ctx *k, long n)
+{
+  if (n == 0) return 0.0;
+  double x = M_PI * (double)n / (double)k->N;
+  return gt(k, n) * 2.0 * I * sin(x) * sin(x) / x;
+}
+
+static double complex edge_eig(const kernel_ctx *k, long m)
+{
+  const long N = (long)k->N;
+  double complex acc = edge_term(k, m), F = 0;
+  for (long q = 1; q <= ALIAS_E; q++) {
+    F = edge_term(k, m + q * N) + edge_term(k, m - q * N);
+    acc += F;
+  }
+  const double Q = ALIAS_E;
+  return acc + F * Q * Q * Q / (2 * (Q + 0.5) * (Q + 0.5));
+}
+
+int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m,
+                        double radius, double omega, double ref_length)
+{
+  if (!op || !m) VEHL_ERROR("operator or material is NULL", VEHL_EINVAL);
+  if (kernel != VEHL_KERNEL_BEARING && kernel != VEHL_KERNEL_JOURNAL &&
+      kernel != VEHL_KERNEL_HALFPLANE)
+    VEHL_ERRORF(VEHL_EINVAL, "kernel = %d: must be bearing (0), journal (1) or half-plane (2)",
+                (int)kernel);
+  if (!isfinite(radius) || radius <= 0)
+    VEHL_ERRORF(VEHL_EINVAL, "radius = %g m: must be finite and > 0", radius);
+  if (!isfinite(omega)) VEHL_ERRORF(VEHL_EINVAL, "omega = %g rad/s: must be finite", omega);
+  if (!isfinite(ref_length) || ref_length <= 0)
+    VEHL_ERRORF(VEHL_EINVAL, "ref_length = %g m: must be finite and > 0", ref_length);
+  int st = vehl_material_check(m, "material");
+  if (st) return st;
+  const size_t N = op->N, M = N / 2 + 1;
+  if (m->kind == VEHL_RIGID) {
+    op->zero = 1;
+    op->edge_ready = 1;
+    op->combined = 0;
+    memset(op->lambda, 0, M * sizeof *op->lambda);
+    memset(op->lambda_edge, 0, M * sizeof *op->lambda_edge);
+    memset(op->col, 0, N * sizeof *op->col);
+    return VEHL_SUCCESS;
+  }
+  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N};
+  for (size_t j = 0; j < M; j++) {
+    long mm = (long)j;
+    double complex lam = gt(&k, mm) * sinc(M_PI * (double)mm / (double)N);
+    if (mm != 0) lam += alias_tail(&k, mm, +1) + alias_tail(&k, mm, -1);
+    op->lambda[j] = radius * lam;
+  }
+  op->mat = *m;
+  op->kernel = kernel;
+  op->R = radius;
+  op->omega = omega;
+  op->Lref = ref_length;
+  op->edge_ready = 0;
+  op->combined = 0;
+  /* the Nyquist eigenvalue of a real circulant is real: its imaginary part is the
+     (antisymmetric) sine part, which vanishes on the grid */
+  if (N % 2 == 0) {
+    op->lambda[N / 2] = creal(op->lambda[N / 2]);
+  }
+  op->lambda[0] = creal(op->lambda[0]);
+  op->zero = 0;
+  /* first column by inverse FFT of the eigenvalues */
+  memcpy(op->cbuf, op->lambda, M * sizeof(fftw_complex));
+  fftw_execute(op->bwd);
+  for (size_t j = 0; j < N; j++) op->col[j] = op->rbuf[j] / (double)N;
+  return VEHL_SUCCESS;
+}
+
+int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, double b,
+                          const vehl_operator *B)
+{
+  if (!op || !A || !B || A->N != op->N || B->N != op->N)
+    VEHL_ERROR("combine: operators must exist and have the same N", VEHL_EINVAL);
+  const size_t M = op->N / 2 + 1;
+  for (size_t j = 0; j < M; j++) op->lambda[j] = a * A->lambda[j] + b * B->lambda[j];
+  op->combined = 1;
+  op->edge_ready = 0;
+  for (size_t j = 0; j < op->N; j++) op->col[j] = a * A->col[j] + b * B->col[j];
+  op->zero = (A->zero || a == 0) && (B->zero || b == 0);
+  return VEHL_SUCCESS;
+}
+
+static void apply_eig(vehl_operator *op, const double complex *eig, const double *p, double *u)
+{
+  const size_t N = op->N, M = N / 2 + 1;
+  if (op->zero) {
+    memset(u, 0, N * sizeof *u);
+    return;
+  }
+  memcpy(op->rbuf, p, N * sizeof *p);
+  fftw_execute(op->fwd);
+  double complex *c = (double complex *)op->cbuf;
+  for (size_t j = 0; j < M; j++) c[j] *= eig[j] / (double)N;
+  fftw_execute(op->bwd);
+  memcpy(u, op->rbuf, N * sizeof *u);
+}
+
+void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
+{
+  apply_eig(op, op->lambda, p, u);
+}
+
+static void build_edge(vehl_operator *op)
+{
+  const size_t N = op->N, M = N / 2 + 1;
+  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N};
+  for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
+  op->lambda_edge[0] = 0;
+  if (N % 2 == 0) op->lambda_edge[N / 2] = creal(op->lambda_edge[N / 2]);
+  op->edge_ready = 1;
+}
+
+int vehl_operator_apply_edge(vehl_operator *op, const double *p, double *du)
+{
+  if (op->combined) VEHL_ERROR("apply_edge: not available on a combined operator", VEHL_EINVAL);
+  if (!op->edge_ready) build_edge(op);
+  apply_eig(op, op->lambda_edge, p, du);
+  return VEHL_SUCCESS;
+}
+
+const double *vehl_operator_column(const vehl_operator *op) { return op->col; }
+double complex vehl_operator_eigenvalue(const vehl_operator *op, size_t m)
+{
+  return m <= op->N / 2 ? op->lambda[m] : 0.0;
+}
+int vehl_operator_is_zero(const vehl_operator *op) { return op->zero; }
+size_t vehl_operator_size(const vehl_operator *op) { return op->N; }

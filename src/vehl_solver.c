@@ -1,0 +1,955 @@
+/*
+# vehl_solver.c: semismooth Newton for Reynolds + cavitation + compliance + load balance
+
+Scaled unknowns `x = (pt_0 .. pt_{N-1}, et_x, et_y)` with `pt = p / p_s`, `p_s = W/(2 R_B)` and
+`et = e / c`; film `ht = h / c`. Finite-volume flux at the arc end i+1/2 (paper Eq. 14):
+
+    qt_{i+1/2} = -K ht_f^3 (pt_{i+1} - pt_i)/dth + ht_f,   ht_f = (ht_i + ht_{i+1})/2,
+    K = c^2 p_s / (12 eta u_bar R_B),
+
+and the arc residual `r_i = sgn(u_bar) (qt_{i+1/2} - qt_{i-1/2})`, which is `dq/ds` up to a
+positive factor. Reynolds cavitation at arc i (MODEL.md s. 2) is `min(pt_i, r_i / d_i) = 0`
+with `d_i = |K| (ht_{i+1/2}^3 + ht_{i-1/2}^3)/dth` (the diagonal of the stencil, so that both
+arguments are pressures); the supply arc carries `pt = 0`. Load balance (scaled):
+`(dth/2) sum pt_i (cos th_i, sin th_i) = (cos a, sin a)`, a = load direction.
+
+A Newton step fixes the active set A (`pt_i <= r_i/d_i`: cavitated, pt = 0) and solves the
+reduced dense system on the pressurised arcs I plus the two eccentricities. The film's
+dependence on pressure is the dense circulant `Mt = (p_s/c)(L_B - L_J)`; its Jacobian block is
+the 3-point stencil of dr/dh times Mt, assembled row by row (no N x N product).
+*/
+#include "vehl_solver.h"
+#include "vehl_error.h"
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct vehl_workspace {
+  size_t N;
+  vehl_params par;
+  vehl_solver_opts opt;
+  vehl_operator *opB, *opJ, *opM;
+  double *th, *cs, *sn;
+  double *x, *xt, *dx;     /* state, trial state, step (N+2) */
+  double *h, *ht;          /* film of x, of xt */
+  double *r, *d, *phi;     /* arc residual, scaling, min-residual of x */
+  double *phit;            /* min-residual of the trial */
+  double *Mext;            /* Mt column, doubled: Mext[N + j] = Mt_j, j in (-N, N) */
+  double *tmp, *tmp2;
+  int *act;                /* 1: active (pt = 0 imposed) */
+  size_t *idx;             /* inactive arcs */
+  double *A, *b;           /* dense reduced system */
+  lapack_int *ipiv;
+  size_t Acap;
+  size_t supply;           /* supply arc index */
+  double ps, K, sg, ubar, dth, wx, wy;
+  double merit;            /* 0.5 |phi|^2 of x */
+  double resid;            /* |phi|_inf of x */
+  int planned;
+  int lcp_predict;         /* predict the active set from the fixed-film LCP */
+  vehl_stats stats;
+};
+
+vehl_params vehl_params_default(void)
+{
+  vehl_params p;
+  memset(&p, 0, sizeof p);
+  p.R_B = 0.1;
+  p.c = 5e-4;
+  p.eta = 1e-3;
+  const double tau = 1.0;
+  p.omega_B = 0.2 / tau;
+  p.omega_J = -0.4 / tau;
+  p.W = 2.2e-3 * 1e6 * p.R_B;          /* F = W/(E0 R_B) = 2.2e-3 */
+  p.load_angle = -M_PI / 2;
+  p.theta_supply = NAN;
+  p.bearing = vehl_material_sls(1e6, 1e8, tau, 0.5);
+  p.journal = vehl_material_rigid();
+  p.bearing_kernel = VEHL_KERNEL_BEARING;
+  p.n1 = VEHL_N1_PAPER;
+  p.housing_radius = 2 * p.R_B;
+  p.couette_full = 1;
+  p.mode = VEHL_MODE_EHL;
+  p.N = 1024;
+  return p;
+}
+
+vehl_solver_opts vehl_solver_opts_default(void)
+{
+  vehl_solver_opts o;
+  o.tol = 1e-10;
+  o.max_iter = 60;
+  o.max_steps = 200;
+  o.h_min_valid = 1e-3;
+  o.e_max_valid = 0.05;
+  o.verbose = 0;
+  return o;
+}
+
+#define CHECK_POS(field, unit)                                                              \
+  if (!isfinite(par->field) || par->field <= 0)                                             \
+  VEHL_ERRORF(VEHL_EINVAL, #field " = %g " unit ": must be finite and > 0", par->field)
+
+int vehl_params_check(const vehl_params *par)
+{
+  if (!par) VEHL_ERROR("parameters are NULL", VEHL_EINVAL);
+  CHECK_POS(R_B, "m");
+  CHECK_POS(c, "m");
+  if (par->c > 0.05 * par->R_B)
+    VEHL_ERRORF(VEHL_EINVAL,
+                "c = %g m: the clearance must be small against the radius (0 < c/R_B <= 0.05; "
+                "here c/R_B = %g)", par->c, par->c / par->R_B);
+  if (par->mode != VEHL_MODE_EHL && par->mode != VEHL_MODE_DRY)
+    VEHL_ERRORF(VEHL_EINVAL, "mode = %d: must be ehl (0) or dry (1)", (int)par->mode);
+  if (par->mode == VEHL_MODE_EHL) CHECK_POS(eta, "Pa s");
+  if (!isfinite(par->omega_B))
+    VEHL_ERRORF(VEHL_EINVAL, "omega_B = %g rad/s: must be finite", par->omega_B);
+  if (!isfinite(par->omega_J))
+    VEHL_ERRORF(VEHL_EINVAL, "omega_J = %g rad/s: must be finite", par->omega_J);
+  CHECK_POS(W, "N/m");
+  if (!isfinite(par->load_angle))
+    VEHL_ERRORF(VEHL_EINVAL, "load_angle = %g rad: must be finite", par->load_angle);
+  if (isinf(par->theta_supply))
+    VEHL_ERRORF(VEHL_EINVAL, "theta_supply = %g rad: must be finite (or NaN for the default)",
+                par->theta_supply);
+  if (par->N < 32 || par->N > (1u << 20))
+    VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the number of elements must lie in [32, 1048576]", par->N);
+  if (par->bearing_kernel != VEHL_KERNEL_BEARING && par->bearing_kernel != VEHL_KERNEL_HALFPLANE)
+    VEHL_ERRORF(VEHL_EINVAL, "bearing_kernel = %d: must be ring (0) or half-plane (2)",
+                (int)par->bearing_kernel);
+  if (par->n1 != VEHL_N1_PAPER && par->n1 != VEHL_N1_PHYSICAL)
+    VEHL_ERRORF(VEHL_EINVAL, "n1 = %d: must be paper (0) or physical (1)", (int)par->n1);
+  if (par->n1 == VEHL_N1_PHYSICAL &&
+      (!isfinite(par->housing_radius) || par->housing_radius <= par->R_B))
+    VEHL_ERRORF(VEHL_EINVAL, "housing_radius = %g m: must be finite and > R_B = %g m",
+                par->housing_radius, par->R_B);
+  if (par->cavitation != VEHL_CAV_REYNOLDS && par->cavitation != VEHL_CAV_NONE &&
+      par->cavitation != VEHL_CAV_GUMBEL)
+    VEHL_ERRORF(VEHL_EINVAL, "cavitation = %d: must be reynolds (0), none (1) or gumbel (2)",
+                (int)par->cavitation);
+  if (par->prescribe_e) {
+    if (!isfinite(par->ex) || !isfinite(par->ey))
+      VEHL_ERRORF(VEHL_EINVAL, "ex, ey = %g, %g m: the prescribed journal centre must be finite",
+                  par->ex, par->ey);
+    if (par->mode == VEHL_MODE_EHL && par->bearing.kind == VEHL_RIGID &&
+        par->journal.kind == VEHL_RIGID && hypot(par->ex, par->ey) >= par->c)
+      VEHL_ERRORF(VEHL_EINVAL, "ex, ey: eccentricity ratio %g must be < 1 for rigid bodies",
+                  hypot(par->ex, par->ey) / par->c);
+  }
+  if (par->cavitation == VEHL_CAV_GUMBEL &&
+      (!par->prescribe_e || par->bearing.kind != VEHL_RIGID || par->journal.kind != VEHL_RIGID))
+    VEHL_ERROR("cavitation = gumbel: only for rigid bodies with a prescribed eccentricity",
+               VEHL_EINVAL);
+  int st = vehl_material_check(&par->bearing, "bearing");
+  if (st) return st;
+  st = vehl_material_check(&par->journal, "journal");
+  if (st) return st;
+  const double RJ = par->R_B - par->c;
+  const double ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
+  const double umax = fmax(fabs(par->omega_B * par->R_B), fabs(par->omega_J * RJ));
+  if (par->mode == VEHL_MODE_EHL && (umax == 0 || fabs(ubar) <= 1e-12 * umax))
+    VEHL_ERRORF(VEHL_EINVAL,
+                "omega_B = %g, omega_J = %g rad/s: zero entrainment (u_bar = %g m/s) cannot carry "
+                "the load W = %g N/m; need omega_B R_B + omega_J R_J != 0",
+                par->omega_B, par->omega_J, ubar, par->W);
+  if (par->mode == VEHL_MODE_DRY && par->bearing.kind == VEHL_RIGID &&
+      par->journal.kind == VEHL_RIGID)
+    VEHL_ERROR("bearing and journal are both rigid: dry contact needs a deformable body",
+               VEHL_EINVAL);
+  return VEHL_SUCCESS;
+}
+
+vehl_workspace *vehl_workspace_alloc(size_t N)
+{
+  if (N < 32) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "N = %zu: at least 32 elements", N);
+    return NULL;
+  }
+  vehl_workspace *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->N = N;
+  w->opB = vehl_operator_alloc(N);
+  w->opJ = vehl_operator_alloc(N);
+  w->opM = vehl_operator_alloc(N);
+  w->th = malloc(N * sizeof(double));
+  w->cs = malloc(N * sizeof(double));
+  w->sn = malloc(N * sizeof(double));
+  w->x = calloc(N + 2, sizeof(double));
+  w->xt = calloc(N + 2, sizeof(double));
+  w->dx = calloc(N + 2, sizeof(double));
+  w->h = malloc(N * sizeof(double));
+  w->ht = malloc(N * sizeof(double));
+  w->r = malloc(N * sizeof(double));
+  w->d = malloc(N * sizeof(double));
+  w->phi = malloc((N + 2) * sizeof(double));
+  w->phit = malloc((N + 2) * sizeof(double));
+  w->Mext = malloc(2 * N * sizeof(double));
+  w->tmp = malloc(N * sizeof(double));
+  w->tmp2 = malloc(N * sizeof(double));
+  w->act = malloc(N * sizeof(int));
+  w->idx = malloc(N * sizeof(size_t));
+  if (!w->opB || !w->opJ || !w->opM || !w->th || !w->cs || !w->sn || !w->x || !w->xt ||
+      !w->dx || !w->h || !w->ht || !w->r || !w->d || !w->phi || !w->phit || !w->Mext ||
+      !w->tmp || !w->tmp2 || !w->act || !w->idx) {
+    vehl_workspace_free(w);
+    return NULL;
+  }
+  w->dth = 2 * M_PI / (double)N;
+  for (size_t i = 0; i < N; i++) {
+    w->th[i] = (i + 0.5) * w->dth;
+    w->cs[i] = cos(w->th[i]);
+    w->sn[i] = sin(w->th[i]);
+  }
+  return w;
+}
+
+void vehl_workspace_free(vehl_workspace *w)
+{
+  if (!w) return;
+  vehl_operator_free(w->opB);
+  vehl_operator_free(w->opJ);
+  vehl_operator_free(w->opM);
+  free(w->th); free(w->cs); free(w->sn);
+  free(w->x); free(w->xt); free(w->dx);
+  free(w->h); free(w->ht); free(w->r); free(w->d);
+  free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
+  free(w->act); free(w->idx); free(w->A); free(w->b); free(w->ipiv);
+  free(w);
+}
+
+static double wrap(double a)
+{
+  a = fmod(a, 2 * M_PI);
+  return a < 0 ? a + 2 * M_PI : a;
+}
+
+/* film ht of the state x (into hout); uses tmp */
+static void film(vehl_workspace *w, const double *x, double *hout)
+{
+  const size_t N = w->N;
+  vehl_operator_apply(w->opM, x, hout); /* Mt without the p_s/c factor */
+  const double f = w->ps / w->par.c;
+  for (size_t i = 0; i < N; i++)
+    hout[i] = 1.0 - x[N] * w->cs[i] - x[N + 1] * w->sn[i] + f * hout[i];
+}
+
+static double hmin_of(const double *h, size_t N)
+{
+  double m = h[0];
+  for (size_t i = 1; i < N; i++) m = h[i] < m ? h[i] : m;
+  return m;
+}
+
+/* residuals of state x with film hf: r, d (into w->r, w->d when store), phi, merit */
+static double residual(vehl_workspace *w, const double *x, const double *hf, double *phi,
+                       int store, double *resid_inf)
+{
+  const size_t N = w->N;
+  double merit = 0, rinf = 0;
+  if (w->par.mode == VEHL_MODE_EHL) {
+    const double aK = fabs(w->K), K = w->K, sg = w->sg, dth = w->dth;
+    for (size_t i = 0; i < N; i++) {
+      size_t ip = (i + 1) % N, im = (i + N - 1) % N;
+      double hp = 0.5 * (hf[i] + hf[ip]), hm = 0.5 * (hf[i] + hf[im]);
+      double qp = -K * hp * hp * hp * (x[ip] - x[i]) / dth + hp;
+      double qm = -K * hm * hm * hm * (x[i] - x[im]) / dth + hm;
+      double ri = sg * (qp - qm);
+      double di = aK * (hp * hp * hp + hm * hm * hm) / dth;
+      if (store) { w->r[i] = ri; w->d[i] = di; }
+      double v = (i == w->supply) ? x[i]
+                 : (w->par.cavitation == VEHL_CAV_REYNOLDS ? fmin(x[i], ri / di) : ri / di);
+      phi[i] = v;
+    }
+  } else {
+    const double d0 = w->ps / w->par.c * vehl_operator_column(w->opM)[0];
+    for (size_t i = 0; i < N; i++) {
+      if (store) { w->r[i] = hf[i]; w->d[i] = d0; }
+      phi[i] = fmin(x[i], hf[i] / d0);
+    }
+  }
+  double Lx = 0, Ly = 0;
+  for (size_t i = 0; i < N; i++) { Lx += x[i] * w->cs[i]; Ly += x[i] * w->sn[i]; }
+  phi[N] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Lx - w->wx;
+  phi[N + 1] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Ly - w->wy;
+  for (size_t i = 0; i < N + 2; i++) {
+    merit += phi[i] * phi[i];
+    double a = fabs(phi[i]);
+    rinf = a > rinf ? a : rinf;
+  }
+  if (resid_inf) *resid_inf = rinf;
+  return 0.5 * merit;
+}
+
+static void refresh(vehl_workspace *w)
+{
+  film(w, w->x, w->h);
+  w->merit = residual(w, w->x, w->h, w->phi, 1, &w->resid);
+}
+
+static int ensure_dense(vehl_workspace *w, size_t n)
+{
+  if (n <= w->Acap) return VEHL_SUCCESS;
+  free(w->A); free(w->b); free(w->ipiv);
+  w->A = malloc(n * n * sizeof(double));
+  w->b = malloc(n * sizeof(double));
+  w->ipiv = malloc(n * sizeof(lapack_int));
+  if (!w->A || !w->b || !w->ipiv) {
+    w->Acap = 0;
+    VEHL_ERROR("dense Newton system: out of memory", VEHL_ENOMEM);
+  }
+  w->Acap = n;
+  return VEHL_SUCCESS;
+}
+
+static void set_load(vehl_workspace *w, double W, double angle)
+{
+  w->par.W = W;
+  w->par.load_angle = angle;
+  w->ps = W / (2 * w->par.R_B);
+  w->wx = cos(angle);
+  w->wy = sin(angle);
+  if (w->par.mode == VEHL_MODE_EHL)
+    w->K = w->par.c * w->par.c * w->ps / (12 * w->par.eta * w->ubar * w->par.R_B);
+}
+
+/* half-Sommerfeld (Gumbel) guess at eccentricity ratio eps (rigid, EHL) */
+static void guess_rigid(vehl_workspace *w, double eps)
+{
+  const size_t N = w->N;
+  const double a = w->par.load_angle;
+  const double tanphi = M_PI * sqrt(1 - eps * eps) / (2 * eps);
+  const double phi = atan(tanphi);
+  const double be = a + w->sg * phi; /* direction of e: minimum film */
+  w->x[N] = eps * cos(be);
+  w->x[N + 1] = eps * sin(be);
+  double Lx = 0, Ly = 0;
+  for (size_t i = 0; i < N; i++) {
+    /* psi from the maximum film, in the flow direction */
+    double psi = w->sg * (w->th[i] - (be + M_PI));
+    double pv = eps * sin(psi) * (2 + eps * cos(psi)) / pow(1 + eps * cos(psi), 2);
+    w->x[i] = pv > 0 ? pv : 0;
+    Lx += w->x[i] * w->cs[i];
+    Ly += w->x[i] * w->sn[i];
+  }
+  double proj = 0.5 * w->dth * (Lx * w->wx + Ly * w->wy);
+  if (proj > 0)
+    for (size_t i = 0; i < N; i++) w->x[i] /= proj;
+  w->x[w->supply] = 0;
+}
+
+static void guess_dry(vehl_workspace *w)
+{
+  const size_t N = w->N;
+  memset(w->x, 0, N * sizeof(double));
+  w->x[N] = 1.02 * w->wx;
+  w->x[N + 1] = 1.02 * w->wy;
+}
+
+/* Gumbel half-Sommerfeld load capacity of the rigid bearing at eps [N/m] */
+static double rigid_capacity(const vehl_workspace *w, double eps)
+{
+  const double Wbar = 6 * eps * sqrt(M_PI * M_PI - eps * eps * (M_PI * M_PI - 4)) /
+                      ((2 + eps * eps) * (1 - eps * eps));
+  return Wbar * 2 * w->par.eta * fabs(w->ubar) * w->par.R_B * w->par.R_B /
+         (w->par.c * w->par.c);
+}
+
+static int plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+{
+  int st = vehl_params_check(par);
+  if (st) return st;
+  if (par->N != w->N)
+    VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the workspace was allocated for N = %zu", par->N, w->N);
+  if (opt) {
+    if (!(opt->tol > 0) || !isfinite(opt->tol))
+      VEHL_ERRORF(VEHL_EINVAL, "tol = %g: must be finite and > 0", opt->tol);
+    if (opt->max_iter < 1) VEHL_ERROR("max_iter = 0: must be >= 1", VEHL_EINVAL);
+    if (!(opt->h_min_valid >= 0) || !(opt->h_min_valid < 1))
+      VEHL_ERRORF(VEHL_EINVAL, "h_min_valid = %g: must lie in [0, 1)", opt->h_min_valid);
+  }
+  const double RJ = par->R_B - par->c;
+  const double LrefB = par->n1 == VEHL_N1_PAPER ? 1.0 : par->housing_radius;
+  const double LrefJ = par->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+  st = vehl_operator_build(w->opB, par->bearing_kernel, &par->bearing, par->R_B, par->omega_B,
+                           LrefB);
+  if (st) return st;
+  st = vehl_operator_build(w->opJ, VEHL_KERNEL_JOURNAL, &par->journal, RJ, par->omega_J, LrefJ);
+  if (st) return st;
+  vehl_operator_combine(w->opM, 1.0, w->opB, -1.0, w->opJ);
+  w->par = *par;
+  w->opt = opt ? *opt : vehl_solver_opts_default();
+  w->ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
+  w->sg = w->ubar >= 0 ? 1.0 : -1.0;
+  double ths = par->theta_supply;
+  if (isnan(ths))
+    ths = par->prescribe_e ? atan2(par->ey, par->ex) + M_PI : par->load_angle + M_PI;
+  w->supply = (size_t)floor(wrap(ths) / w->dth) % w->N;
+  set_load(w, par->W, par->load_angle);
+  /* doubled Mt column for the Jacobian (without p_s/c; applied in assembly) */
+  const double *col = vehl_operator_column(w->opM);
+  const size_t N = w->N;
+  for (size_t j = 0; j < N; j++) { w->Mext[N + j] = col[j]; w->Mext[j] = col[j]; }
+  w->planned = 1;
+  w->lcp_predict = 1;
+  memset(&w->stats, 0, sizeof w->stats);
+  return VEHL_SUCCESS;
+}
+
+int vehl_solver_set(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+{
+  if (!w) VEHL_ERROR("workspace is NULL", VEHL_EINVAL);
+  int st = plan(w, par, opt);
+  if (st) return st;
+  if (par->mode == VEHL_MODE_EHL) guess_rigid(w, 0.5);
+  else guess_dry(w);
+  refresh(w);
+  return VEHL_SUCCESS;
+}
+
+int vehl_solver_set_load(vehl_workspace *w, double W, double angle)
+{
+  if (!w || !w->planned) VEHL_ERROR("set_load: workspace not planned", VEHL_EINVAL);
+  if (!isfinite(W) || W <= 0) VEHL_ERRORF(VEHL_EINVAL, "W = %g N/m: must be finite and > 0", W);
+  set_load(w, W, angle);
+  refresh(w);
+  return VEHL_SUCCESS;
+}
+
+
+/* Active set of the Reynolds complementarity at a FIXED film h (the linear, tridiagonal
+   M-matrix problem), by primal-dual active-set iterations, each one Thomas solve on the ring
+   opened at the supply arc. The coupled Newton uses this set: the plain semismooth step moves a
+   cavitation front by one arc per iteration (the arc beyond the front only sees the pressure
+   once its neighbour has it), which costs O(front travel) dense solves; here the front travel
+   is done at O(N) per sweep. Returns the number of sweeps. */
+static size_t lcp_active(vehl_workspace *w, const double *h, int *act)
+{
+  const size_t N = w->N, s = w->supply;
+  const double aK = fabs(w->K), dth = w->dth, sg = w->sg;
+  double *lo = w->tmp, *di = w->tmp2, *up = w->Mext; /* scratch: Mext rebuilt below */
+  double *rhs = w->phit, *p = w->xt;
+  double *cpr = w->ht; /* Thomas scratch */
+  size_t sweeps = 0;
+  for (; sweeps < 4 * N; sweeps++) {
+    /* system in the opened order j = 0..N-1, i = (s + j) % N; j = 0 is the supply (p = 0) */
+    for (size_t j = 0; j < N; j++) {
+      size_t i = (s + j) % N, ip = (i + 1) % N, im = (i + N - 1) % N;
+      if (j == 0 || act[i]) { lo[j] = 0; di[j] = 1; up[j] = 0; rhs[j] = 0; continue; }
+      double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
+      double cp = aK * hp * hp * hp / dth, cm = aK * hm * hm * hm / dth;
+      lo[j] = -cm; di[j] = cp + cm; up[j] = -cp;
+      rhs[j] = -sg * (hp - hm);
+      if (j == N - 1) up[j] = 0; /* neighbour j+1 is the supply, p = 0 */
+      if (j == 1) lo[j] = 0;
+    }
+    /* Thomas */
+    cpr[0] = up[0] / di[0];
+    rhs[0] = rhs[0] / di[0];
+    for (size_t j = 1; j < N; j++) {
+      double m = di[j] - lo[j] * cpr[j - 1];
+      cpr[j] = up[j] / m;
+      rhs[j] = (rhs[j] - lo[j] * rhs[j - 1]) / m;
+    }
+    p[N - 1] = rhs[N - 1];
+    for (size_t j = N - 1; j-- > 0;) p[j] = rhs[j] - cpr[j] * p[j + 1];
+    /* update the set: inactive arcs with p < 0 become active, active arcs with r < 0 inactive */
+    int changed = 0;
+    for (size_t j = 1; j < N; j++) {
+      size_t i = (s + j) % N, ip = (i + 1) % N, im = (i + N - 1) % N;
+      double pi = p[j], pp = j + 1 < N ? p[j + 1] : 0.0, pm = p[j - 1];
+      if (!act[i]) {
+        if (pi < 0) { act[i] = 1; changed = 1; }
+      } else {
+        double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
+        double r = aK / dth * (-hp * hp * hp * pp - hm * hm * hm * pm) + sg * (hp - hm);
+        if (r < 0) { act[i] = 0; changed = 1; }
+      }
+      (void)ip; (void)im;
+    }
+    if (!changed) break;
+  }
+  /* restore the doubled compliance column used as scratch */
+  const double *col = vehl_operator_column(w->opM);
+  for (size_t j = 0; j < N; j++) { w->Mext[N + j] = col[j]; w->Mext[j] = col[j]; }
+  return sweeps + 1;
+}
+
+/* Assemble and solve the reduced Newton system at w->x; the full step goes to w->dx. */
+static int newton_direction(vehl_workspace *w)
+{
+  const size_t N = w->N;
+  const int ehl = w->par.mode == VEHL_MODE_EHL;
+  const double f = w->ps / w->par.c; /* Mt = f * Mext */
+  const int soft = !vehl_operator_is_zero(w->opM);
+  size_t n = 0;
+  for (size_t i = 0; i < N; i++) {
+    if (ehl && i == w->supply) w->act[i] = 1;
+    else if (ehl && w->par.cavitation != VEHL_CAV_REYNOLDS) w->act[i] = 0;
+    else w->act[i] = w->x[i] <= w->r[i] / w->d[i];
+  }
+  if (ehl && w->lcp_predict && w->par.cavitation == VEHL_CAV_REYNOLDS) {
+    lcp_active(w, w->h, w->act);
+    w->act[w->supply] = 1;
+  }
+  for (size_t i = 0; i < N; i++)
+    if (!w->act[i]) w->idx[n++] = i;
+  w->stats.active = N - n;
+  const int pe = w->par.prescribe_e;
+  const size_t m = pe ? n : n + 2;
+  int st = ensure_dense(w, m);
+  if (st) return st;
+  double *A = w->A, *b = w->b;
+  memset(A, 0, m * m * sizeof(double));
+  /* delta_A = -x on active arcs: its effect goes to the right-hand side */
+  double *dA = w->tmp, *MdA = w->tmp2;
+  int any = 0;
+  for (size_t i = 0; i < N; i++) {
+    dA[i] = w->act[i] ? -w->x[i] : 0.0;
+    any |= dA[i] != 0.0;
+  }
+  if (any && soft) vehl_operator_apply(w->opM, dA, MdA);
+  else memset(MdA, 0, N * sizeof(double));
+  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+
+  if (ehl) {
+    const double K = w->K, sg = w->sg, dth = w->dth;
+    const double *h = w->h, *x = w->x;
+    for (size_t ii = 0; ii < n; ii++) {
+      size_t i = w->idx[ii];
+      size_t ip = (i + 1) % N, im = (i + N - 1) % N;
+      double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
+      double cp = sg * K * hp * hp * hp / dth, cm = sg * K * hm * hm * hm / dth; /* > 0 */
+      double ap = 0.5 * (-3 * K * hp * hp * (x[ip] - x[i]) / dth + 1);
+      double am = 0.5 * (-3 * K * hm * hm * (x[i] - x[im]) / dth + 1);
+      double Dp = sg * ap, D0 = sg * (ap - am), Dm = -sg * am; /* dr_i/dh_{ip,i,im} */
+      /* stencil part (dr/dp at fixed h) */
+      double tp = -cp, t0 = cp + cm, tm = -cm;
+      /* rhs: -r_i - J_i . delta_A */
+      double Jd = tp * dA[ip] + t0 * dA[i] + tm * dA[im] + Dp * MdA[ip] + D0 * MdA[i] +
+                  Dm * MdA[im];
+      b[ii] = -w->r[i] - Jd;
+      for (size_t kk = 0; kk < n; kk++) {
+        size_t k = w->idx[kk];
+        double v = 0;
+        if (soft) {
+          v = f * (Dp * w->Mext[N + ip - k] + D0 * w->Mext[N + i - k] + Dm * w->Mext[N + im - k]);
+        }
+        if (k == ip) v += tp;
+        if (k == i) v += t0;
+        if (k == im) v += tm;
+        A[kk * m + ii] = v;
+      }
+      if (pe) continue;
+      A[n * m + ii] = -(Dp * w->cs[ip] + D0 * w->cs[i] + Dm * w->cs[im]);
+      A[(n + 1) * m + ii] = -(Dp * w->sn[ip] + D0 * w->sn[i] + Dm * w->sn[im]);
+    }
+  } else {
+    for (size_t ii = 0; ii < n; ii++) {
+      size_t i = w->idx[ii];
+      b[ii] = -w->h[i] - MdA[i];
+      for (size_t kk = 0; kk < n; kk++) A[kk * m + ii] = f * w->Mext[N + i - w->idx[kk]];
+      if (pe) continue;
+      A[n * m + ii] = -w->cs[i];
+      A[(n + 1) * m + ii] = -w->sn[i];
+    }
+  }
+  /* load rows */
+  if (pe) goto solve;
+  double bx = -w->phi[N], by = -w->phi[N + 1];
+  for (size_t i = 0; i < N; i++)
+    if (w->act[i]) { bx -= 0.5 * w->dth * w->cs[i] * dA[i]; by -= 0.5 * w->dth * w->sn[i] * dA[i]; }
+  for (size_t kk = 0; kk < n; kk++) {
+    size_t k = w->idx[kk];
+    A[kk * m + n] = 0.5 * w->dth * w->cs[k];
+    A[kk * m + n + 1] = 0.5 * w->dth * w->sn[k];
+  }
+  b[n] = bx;
+  b[n + 1] = by;
+solve:;
+  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)m, 1, A, (lapack_int)m, w->ipiv,
+                                  b, (lapack_int)m);
+  w->stats.linear_solves++;
+  if (info != 0)
+    VEHL_ERRORF(VEHL_ESING, "Newton system singular (LAPACK dgesv info = %d, %zu pressurised arcs)",
+                (int)info, n);
+  for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
+  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
+  w->dx[N] = pe ? 0.0 : b[n];
+  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+  return VEHL_SUCCESS;
+}
+
+int vehl_solver_iterate(vehl_workspace *w)
+{
+  if (!w || !w->planned) VEHL_ERROR("iterate: workspace not planned", VEHL_EINVAL);
+  const size_t N = w->N;
+  int st = newton_direction(w);
+  if (st) return st;
+  const int ehl = w->par.mode == VEHL_MODE_EHL;
+  double alpha = 1.0;
+  for (int ls = 0; ls < 30; ls++, alpha *= 0.5) {
+    for (size_t i = 0; i < N + 2; i++) w->xt[i] = w->x[i] + alpha * w->dx[i];
+    film(w, w->xt, w->ht);
+    if (ehl && !(hmin_of(w->ht, N) > 0)) continue;
+    double rinf;
+    double mt = residual(w, w->xt, w->ht, w->phit, 0, &rinf);
+    if (isfinite(mt) && (mt <= (1 - 1e-4 * alpha) * w->merit || mt < 1e-30)) {
+      double *t = w->x; w->x = w->xt; w->xt = t;
+      refresh(w);
+      w->stats.iterations++;
+      if (w->stats.nhistory < VEHL_HISTORY_MAX) w->stats.history[w->stats.nhistory++] = w->resid;
+      w->stats.residual = w->resid;
+      if (w->opt.verbose)
+        fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu\n",
+                w->stats.iterations, w->resid, alpha, w->stats.active);
+      return VEHL_SUCCESS;
+    }
+  }
+  w->stats.residual = w->resid;
+  return VEHL_ESTALL;
+}
+
+int vehl_solver_test(const vehl_workspace *w, double tol)
+{
+  return w->resid <= tol ? VEHL_SUCCESS : VEHL_CONTINUE;
+}
+double vehl_solver_residual(const vehl_workspace *w) { return w->resid; }
+const vehl_stats *vehl_solver_stats(const vehl_workspace *w) { return &w->stats; }
+double *vehl_solver_state(vehl_workspace *w) { return w->x; }
+
+/* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
+static int newton(vehl_workspace *w)
+{
+  for (size_t it = 0; it < w->opt.max_iter; it++) {
+    if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
+    int st = vehl_solver_iterate(w);
+    if (st) return st;
+  }
+  return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
+}
+
+static int validity(vehl_workspace *w, int report)
+{
+  const size_t N = w->N;
+  if (w->par.mode != VEHL_MODE_EHL) return VEHL_SUCCESS;
+  double hm = hmin_of(w->h, N);
+  double e = hypot(w->x[N], w->x[N + 1]) * w->par.c;
+  if (hm < w->opt.h_min_valid) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_ENOFILM,
+                  "the film cannot carry the load: h_min/c = %.3g < h_min_valid = %.3g at W = %g "
+                  "N/m (Hersey H = %.3g, u_bar = %.3g m/s)", hm, w->opt.h_min_valid, w->par.W,
+                  w->par.eta * w->ubar * w->par.R_B / w->par.W, w->ubar);
+    return VEHL_ENOFILM;
+  }
+  if (e > w->opt.e_max_valid * w->par.R_B) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL,
+                  "eccentricity e/R_B = %.3g exceeds the small-gap model's e_max_valid = %.3g",
+                  e / w->par.R_B, w->opt.e_max_valid);
+    return VEHL_EOUTOFMODEL;
+  }
+  return VEHL_SUCCESS;
+}
+
+static void report_stop(vehl_workspace *w, int st, const char *where)
+{
+  if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL || st < 0) return; /* already reported */
+  vehl_errorf(__FILE__, __LINE__, st,
+              "%s: %s after %zu Newton iterations, %zu continuation steps, residual %.3e "
+              "(tol %.1e) at W = %g N/m", where, vehl_strerror(st), w->stats.iterations,
+              w->stats.steps, w->resid, w->opt.tol, w->par.W);
+}
+
+/* Load continuation from the current state at load W0 up to W1 (geometric, adaptive). */
+static int continuation(vehl_workspace *w, double W0, double W1)
+{
+  const size_t N = w->N;
+  double *save = malloc((N + 2) * sizeof(double));
+  if (!save) VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM);
+  double Wc = W0, rho = 2.0;
+  int st = VEHL_SUCCESS;
+  const double angle = w->par.load_angle;
+  while (Wc < W1 * (1 - 1e-14)) {
+    if (w->stats.steps >= w->opt.max_steps) { st = VEHL_EMAXITER; break; }
+    memcpy(save, w->x, (N + 2) * sizeof(double));
+    double Wn = fmin(Wc * rho, W1);
+    set_load(w, Wn, angle);
+    refresh(w);
+    w->stats.steps++;
+    st = newton(w);
+    if (st == VEHL_SUCCESS) st = validity(w, 0);
+    if (st == VEHL_SUCCESS) {
+      Wc = Wn;
+      rho = fmin(rho * rho, 4.0);
+      continue;
+    }
+    if (st < 0 && st != VEHL_ESING) break;
+    /* failed: back to the last good state with a smaller step */
+    memcpy(w->x, save, (N + 2) * sizeof(double));
+    set_load(w, Wc, angle);
+    refresh(w);
+    rho = sqrt(rho);
+    if (rho < 1.0 + 1e-3) {
+      if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
+        set_load(w, Wn, angle);
+        refresh(w);
+        newton(w);
+        validity(w, 1);
+      }
+      break;
+    }
+    st = VEHL_CONTINUE;
+  }
+  free(save);
+  if (st == VEHL_CONTINUE) st = VEHL_SUCCESS;
+  return st;
+}
+
+static int finish(vehl_workspace *w, int st, vehl_result *res, const char *where)
+{
+  if (st == VEHL_SUCCESS) st = validity(w, 1);
+  if (st != VEHL_SUCCESS) report_stop(w, st, where);
+  w->stats.status = st;
+  w->stats.residual = w->resid;
+  if (res) {
+    res->stats = w->stats;
+    if (st == VEHL_SUCCESS) {
+      int s2 = vehl_solver_result(w, res);
+      if (s2) return s2;
+    }
+  }
+  return st;
+}
+
+int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+               vehl_result *res)
+{
+  if (!w) VEHL_ERROR("workspace is NULL", VEHL_EINVAL);
+  if (res && res->N != w->N) VEHL_ERROR("result allocated for another N", VEHL_EINVAL);
+  int st = plan(w, par, opt);
+  if (st) return st;
+  if (par->prescribe_e) {
+    if (par->mode == VEHL_MODE_DRY) guess_dry(w);
+    else guess_rigid(w, 0.5);
+    w->x[w->N] = par->ex / par->c;
+    w->x[w->N + 1] = par->ey / par->c;
+    refresh(w);
+    st = newton(w);
+    return finish(w, st, res, "prescribed-eccentricity solve");
+  }
+  if (par->mode == VEHL_MODE_DRY) {
+    guess_dry(w);
+    refresh(w);
+    st = newton(w);
+    return finish(w, st, res, "dry contact");
+  }
+  /* start where the rigid bearing would run at eps = 0.5, then continue in load */
+  double W0 = fmin(par->W, rigid_capacity(w, 0.5));
+  set_load(w, W0, par->load_angle);
+  guess_rigid(w, 0.5);
+  refresh(w);
+  w->stats.steps = 1;
+  st = newton(w);
+  if (st == VEHL_SUCCESS && W0 < par->W) st = continuation(w, W0, par->W);
+  return finish(w, st, res, "EHL solve");
+}
+
+int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+                    vehl_result *res)
+{
+  if (!w) VEHL_ERROR("workspace is NULL", VEHL_EINVAL);
+  if (!w->planned) return vehl_solve(w, par, opt, res);
+  const size_t N = w->N;
+  double *save = malloc((N + 2) * sizeof(double));
+  if (!save) VEHL_ERROR("warm start: out of memory", VEHL_ENOMEM);
+  memcpy(save, w->x, (N + 2) * sizeof(double));
+  const double Wprev = w->par.W;
+  int st = plan(w, par, opt);
+  if (st) { free(save); return st; }
+  memcpy(w->x, save, (N + 2) * sizeof(double));
+  free(save);
+  /* keep the old pressure scale: pt scales with 1/p_s */
+  for (size_t i = 0; i < N; i++) w->x[i] *= Wprev / par->W;
+  refresh(w);
+  st = newton(w);
+  if (st == VEHL_SUCCESS && validity(w, 0) == VEHL_SUCCESS) return finish(w, st, res, "warm solve");
+  return vehl_solve(w, par, opt, res);
+}
+
+vehl_result *vehl_result_alloc(size_t N)
+{
+  vehl_result *r = calloc(1, sizeof *r);
+  if (!r) return NULL;
+  r->N = N;
+  double **arr[] = {&r->theta, &r->p, &r->h, &r->uB, &r->uJ, &r->tauB, &r->tauJ};
+  for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) {
+    *arr[k] = calloc(N, sizeof(double));
+    if (!*arr[k]) { vehl_result_free(r); return NULL; }
+  }
+  return r;
+}
+
+void vehl_result_free(vehl_result *r)
+{
+  if (!r) return;
+  free(r->theta); free(r->p); free(r->h); free(r->uB); free(r->uJ); free(r->tauB); free(r->tauJ);
+  free(r);
+}
+
+/* vertex of the parabola through (-1, a), (0, b), (1, c): offset and value */
+static void parabola(double a, double b, double c, double *off, double *val)
+{
+  double den = a - 2 * b + c;
+  if (den == 0) { *off = 0; *val = b; return; }
+  double d = 0.5 * (a - c) / den;
+  if (d > 0.5) d = 0.5;
+  if (d < -0.5) d = -0.5;
+  *off = d;
+  *val = b - 0.25 * (a - c) * d;
+}
+
+/* Post-processing, paper Eqs. 16-19 (MODEL.md s. 5); all surface integrals use the film arc
+   length s = R_B theta of Eq. 14, so that the discrete power balance is exact. */
+int vehl_solver_result(vehl_workspace *w, vehl_result *res)
+{
+  const size_t N = w->N;
+  const vehl_params *P = &w->par;
+  const double RB = P->R_B, RJ = P->R_B - P->c, c = P->c, dth = w->dth, ds = RB * dth;
+  const double vB = P->omega_B * RB, vJ = P->omega_J * RJ;
+  const int ehl = P->mode == VEHL_MODE_EHL;
+  for (size_t i = 0; i < N; i++) {
+    res->theta[i] = w->th[i];
+    res->p[i] = w->ps * w->x[i];
+    if (P->cavitation == VEHL_CAV_GUMBEL && res->p[i] < 0) res->p[i] = 0;
+    res->h[i] = c * w->h[i];
+  }
+  vehl_operator_apply(w->opB, res->p, res->uB);
+  vehl_operator_apply(w->opJ, res->p, res->uJ);
+  res->ex = c * w->x[N];
+  res->ey = c * w->x[N + 1];
+  res->eps = hypot(w->x[N], w->x[N + 1]);
+  res->attitude = remainder(atan2(res->ey, res->ex) - P->load_angle, 2 * M_PI);
+  res->u_bar = w->ubar;
+  res->hersey = ehl ? P->eta * w->ubar * RB / P->W : 0;
+  /* extrema */
+  size_t imin = 0, imax = 0;
+  for (size_t i = 1; i < N; i++) {
+    if (res->h[i] < res->h[imin]) imin = i;
+    if (res->p[i] > res->p[imax]) imax = i;
+  }
+  double off, val;
+  parabola(res->h[(imin + N - 1) % N], res->h[imin], res->h[(imin + 1) % N], &off, &val);
+  res->h_min = val;
+  res->theta_h_min = wrap(w->th[imin] + off * dth);
+  parabola(res->p[(imax + N - 1) % N], res->p[imax], res->p[(imax + 1) % N], &off, &val);
+  res->p_max = val;
+  res->theta_p_max = wrap(w->th[imax] + off * dth);
+  /* pressure force on the journal, and on the bearing (opposite) */
+  double Fx = 0, Fy = 0;
+  for (size_t i = 0; i < N; i++) { Fx -= res->p[i] * w->cs[i] * ds; Fy -= res->p[i] * w->sn[i] * ds; }
+  res->Fp[0] = Fx;
+  res->Fp[1] = Fy;
+  /* shear (Eq. 18), Poiseuille part at the arc ends with the flux's film, Couette at centres */
+  double TB = 0, TJ = 0, Dfilm = 0, Ftx = 0, Fty = 0;
+  for (size_t i = 0; i < N; i++) {
+    size_t ip = (i + 1) % N, im = (i + N - 1) % N;
+    double hi = res->h[i];
+    int film_here = P->couette_full || !ehl || !w->act[i] || i == w->supply || res->p[i] > 0;
+    double couette = (ehl && film_here) ? P->eta * (vB - vJ) / hi : 0.0;
+    double dpp = (res->p[ip] - res->p[i]) / ds, dpm = (res->p[i] - res->p[im]) / ds;
+    double hp = 0.5 * (hi + res->h[ip]), hm = 0.5 * (hi + res->h[im]);
+    double pois = ehl ? -0.25 * (hp * dpp + hm * dpm) : 0.0; /* -(h/2) dp/ds, mean of the ends */
+    res->tauB[i] = pois - couette;
+    res->tauJ[i] = pois + couette;
+    if (ehl) {
+      /* torque: Poiseuille at the end i+1/2 (counted once), Couette at the centre */
+      TB += RB * (-0.5 * hp * dpp - couette) * ds;
+      TJ += RJ * (-0.5 * hp * dpp + couette) * ds;
+      Dfilm += (P->eta * (vB - vJ) * (vB - vJ) / hi * (film_here ? 1 : 0) +
+                hp * hp * hp / (12 * P->eta) * dpp * dpp) * ds;
+      Ftx += -res->tauJ[i] * w->sn[i] * ds;
+      Fty += res->tauJ[i] * w->cs[i] * ds;
+    }
+  }
+  res->Ft[0] = Ftx;
+  res->Ft[1] = Fty;
+  /* pressure torques on the deformed contours = hysteresis (Eq. 19, exact for arc-wise p) */
+  double sB = 0, sJ = 0;
+  if (!vehl_operator_is_zero(w->opB)) {
+    vehl_operator_apply_edge(w->opB, res->p, w->tmp);
+    for (size_t i = 0; i < N; i++) sB += res->p[i] * w->tmp[i];
+  }
+  if (!vehl_operator_is_zero(w->opJ)) {
+    vehl_operator_apply_edge(w->opJ, res->p, w->tmp);
+    for (size_t i = 0; i < N; i++) sJ += res->p[i] * w->tmp[i];
+  }
+  /* bearing: torque of p on the contour (R + u) e_r is -R int p u' dtheta; journal: +R int p u' */
+  TB += -RB * sB;
+  TJ += RJ * sJ;
+  res->T_B = TB;
+  res->T_J = TJ;
+  res->T_J_O = TJ + res->ex * (Fy + Fty) - res->ey * (Fx + Ftx);
+  res->P_vd_B = P->omega_B * RB * sB;
+  res->P_vd_J = -P->omega_J * RJ * sJ; /* Eq. 19 with the inward displacement of the journal */
+  res->P_in = -P->omega_B * TB - P->omega_J * TJ;
+  res->D_film = Dfilm;
+  /* resisting torque parameters: positive when the torque opposes the body's rotation; a body
+     at rest is rated against the other body's rotation (Raimondi-Boyd) */
+  double sBr = P->omega_B != 0 ? (P->omega_B > 0 ? 1 : -1) : -(P->omega_J >= 0 ? 1 : -1);
+  double sJr = P->omega_J != 0 ? (P->omega_J > 0 ? 1 : -1) : -(P->omega_B >= 0 ? 1 : -1);
+  res->chi_B = -sBr * TB / (P->W * RB);
+  res->chi_J = -sJr * TJ / (P->W * RB);
+  res->chi_vB = P->omega_B != 0 ? res->P_vd_B / (fabs(P->omega_B) * P->W * RB) : 0;
+  res->chi_vJ = P->omega_J != 0 ? res->P_vd_J / (fabs(P->omega_J) * P->W * RB) : 0;
+  /* pressure resultant on the bearing and its moment arm about O */
+  res->theta_app = wrap(atan2(-Fy, -Fx));
+  res->arm = -RB * sB / hypot(Fx, Fy);
+  /* flux in the full film, at arc ends between two pressurised (non-supply) arcs */
+  res->q_film = 0;
+  res->q_dev = 0;
+  res->theta_film_end = NAN;
+  if (ehl) {
+    double qs = 0, qmin = INFINITY, qmax = -INFINITY;
+    size_t nq = 0;
+    for (size_t i = 0; i < N; i++) {
+      size_t ip = (i + 1) % N;
+      if (res->p[i] <= 0 || res->p[ip] <= 0 || i == w->supply || ip == w->supply) continue;
+      double hp = 0.5 * (res->h[i] + res->h[ip]);
+      double q = -hp * hp * hp / (12 * P->eta) * (res->p[ip] - res->p[i]) / ds + w->ubar * hp;
+      qs += q; nq++;
+      qmin = fmin(qmin, q); qmax = fmax(qmax, q);
+    }
+    if (nq) { res->q_film = qs / nq; res->q_dev = fmax(qmax - res->q_film, res->q_film - qmin); }
+    /* film end: walk downstream (flow direction) from the peak to the first zero pressure */
+    long step = w->sg > 0 ? 1 : -1;
+    size_t i = imax;
+    for (size_t k = 0; k < N; k++) {
+      size_t j = (size_t)(((long)i + step + (long)N) % (long)N);
+      if (res->p[j] <= 0) {
+        if (j != w->supply && P->cavitation == VEHL_CAV_REYNOLDS)
+          res->theta_film_end = wrap(0.5 * (w->th[i] + w->th[i] + step * dth));
+        break;
+      }
+      i = j;
+    }
+  }
+  /* dry mode: contact half-angle from a linear fit of p^2 at the two edges of the arc */
+  res->contact_half_angle = 0;
+  if (!ehl) {
+    size_t ic = imax, lo = ic, hi = ic;
+    while (res->p[(lo + N - 1) % N] > 0 && (ic + N - lo) % N < N / 2) lo = (lo + N - 1) % N;
+    while (res->p[(hi + 1) % N] > 0 && (hi + N - ic) % N < N / 2) hi = (hi + 1) % N;
+    /* p^2 linear in theta near an edge: extrapolate the last two arcs to zero */
+    double pl1 = res->p[lo], pl2 = res->p[(lo + 1) % N];
+    double ph1 = res->p[hi], ph2 = res->p[(hi + N - 1) % N];
+    double tl = -0.5 * dth, th_ = 0.5 * dth;
+    if (pl2 * pl2 > pl1 * pl1) tl = -dth * pl1 * pl1 / (pl2 * pl2 - pl1 * pl1);
+    if (ph2 * ph2 > ph1 * ph1) th_ = dth * ph1 * ph1 / (ph2 * ph2 - ph1 * ph1);
+    double width = ((hi + N - lo) % N) * dth + th_ - tl;
+    res->contact_half_angle = 0.5 * width;
+  }
+  return VEHL_SUCCESS;
+}
