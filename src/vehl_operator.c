@@ -129,7 +129,7 @@ static double complex alias_tail(const kernel_ctx *k, long m, int s)
    +q with -q the terms F(q) decay like q^-3; they are summed directly to q = ALIAS_E and the
    rest is estimated as F(Q) Q^3 / (2 (Q + 1/2)^2) (midpoint Euler-Maclaurin of the q^-3 tail);
    the remaining error is O(Q^-3) relative to the tail, far below the mode's own size. */
-#define ALIAS_E 64
+#define ALIAS_E 128
 static double complex edge_term(const kernel_ctx *k, long n)
 {
   if (n == 0) return 0.0;

@@ -49,6 +49,12 @@ struct vehl_workspace {
   double resid;            /* |phi|_inf of x */
   int planned;
   int lcp_predict;         /* predict the active set from the fixed-film LCP */
+#define VEHL_NM_MEMORY 8
+  double mem[VEHL_NM_MEMORY]; /* merits of the last iterations (non-monotone line search) */
+  size_t nmem, imem;
+  double *xbest;           /* watchdog: best state since the last reset, and its merit */
+  double best_merit;
+  size_t watch;
   vehl_stats stats;
 };
 
@@ -179,6 +185,7 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
   w->x = calloc(N + 2, sizeof(double));
   w->xt = calloc(N + 2, sizeof(double));
   w->dx = calloc(N + 2, sizeof(double));
+  w->xbest = calloc(N + 2, sizeof(double));
   w->h = malloc(N * sizeof(double));
   w->ht = malloc(N * sizeof(double));
   w->r = malloc(N * sizeof(double));
@@ -190,7 +197,7 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
   w->tmp2 = malloc(N * sizeof(double));
   w->act = malloc(N * sizeof(int));
   w->idx = malloc(N * sizeof(size_t));
-  if (!w->opB || !w->opJ || !w->opM || !w->th || !w->cs || !w->sn || !w->x || !w->xt ||
+  if (!w->opB || !w->opJ || !w->opM || !w->th || !w->cs || !w->sn || !w->x || !w->xt || !w->xbest ||
       !w->dx || !w->h || !w->ht || !w->r || !w->d || !w->phi || !w->phit || !w->Mext ||
       !w->tmp || !w->tmp2 || !w->act || !w->idx) {
     vehl_workspace_free(w);
@@ -212,7 +219,7 @@ void vehl_workspace_free(vehl_workspace *w)
   vehl_operator_free(w->opJ);
   vehl_operator_free(w->opM);
   free(w->th); free(w->cs); free(w->sn);
-  free(w->x); free(w->xt); free(w->dx);
+  free(w->x); free(w->xt); free(w->dx); free(w->xbest);
   free(w->h); free(w->ht); free(w->r); free(w->d);
   free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
   free(w->act); free(w->idx); free(w->A); free(w->b); free(w->ipiv);
@@ -282,6 +289,15 @@ static double residual(vehl_workspace *w, const double *x, const double *hf, dou
   return 0.5 * merit;
 }
 
+static void reset_memory(vehl_workspace *w) { w->nmem = 0; w->imem = 0; }
+/* a new problem (load, parameters, state): the watchdog starts over */
+static void reset_watch(vehl_workspace *w)
+{
+  w->watch = 0;
+  w->best_merit = w->merit;
+  memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
+}
+
 static void refresh(vehl_workspace *w)
 {
   film(w, w->x, w->h);
@@ -303,8 +319,10 @@ static int ensure_dense(vehl_workspace *w, size_t n)
   return VEHL_SUCCESS;
 }
 
+static void reset_memory(vehl_workspace *w);
 static void set_load(vehl_workspace *w, double W, double angle)
 {
+  reset_memory(w);
   w->par.W = W;
   w->par.load_angle = angle;
   w->ps = W / (2 * w->par.R_B);
@@ -405,6 +423,7 @@ int vehl_solver_set(vehl_workspace *w, const vehl_params *par, const vehl_solver
   if (par->mode == VEHL_MODE_EHL) guess_rigid(w, 0.5);
   else guess_dry(w);
   refresh(w);
+  reset_watch(w);
   return VEHL_SUCCESS;
 }
 
@@ -414,6 +433,7 @@ int vehl_solver_set_load(vehl_workspace *w, double W, double angle)
   if (!isfinite(W) || W <= 0) VEHL_ERRORF(VEHL_EINVAL, "W = %g N/m: must be finite and > 0", W);
   set_load(w, W, angle);
   refresh(w);
+  reset_watch(w);
   return VEHL_SUCCESS;
 }
 
@@ -581,34 +601,87 @@ solve:;
   return VEHL_SUCCESS;
 }
 
-int vehl_solver_iterate(vehl_workspace *w)
+static void accept_trial(vehl_workspace *w, double alpha)
 {
-  if (!w || !w->planned) VEHL_ERROR("iterate: workspace not planned", VEHL_EINVAL);
+  double *t = w->x; w->x = w->xt; w->xt = t;
+  w->mem[w->imem] = w->merit;
+  w->imem = (w->imem + 1) % VEHL_NM_MEMORY;
+  if (w->nmem < VEHL_NM_MEMORY) w->nmem++;
+  refresh(w);
+  w->stats.iterations++;
+  if (w->stats.nhistory < VEHL_HISTORY_MAX) w->stats.history[w->stats.nhistory++] = w->resid;
+  w->stats.residual = w->resid;
+  if (w->merit < w->best_merit) {
+    w->best_merit = w->merit;
+    memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
+    w->watch = 0;
+  }
+  if (w->opt.verbose)
+    fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu%s\n", w->stats.iterations,
+            w->resid, alpha, w->stats.active, w->lcp_predict ? "" : " (plain active set)");
+}
+
+/* Globalisation. Semismooth Newton on the min-function converges fast with full steps, but a
+   full step that moves a cavitation front raises the min-residual at the front for one
+   iteration, so a monotone line search cuts such steps to nothing (measured: thousands of
+   iterations instead of tens). A watchdog therefore takes full steps while the best merit keeps
+   improving within VEHL_WATCHDOG iterations; otherwise it returns to the best state and uses a
+   non-monotone backtracking search (reference: the largest of the last merits). */
+#define VEHL_WATCHDOG 8
+static int line_search(vehl_workspace *w)
+{
   const size_t N = w->N;
-  int st = newton_direction(w);
-  if (st) return st;
   const int ehl = w->par.mode == VEHL_MODE_EHL;
+  if (w->watch < VEHL_WATCHDOG) {
+    for (size_t i = 0; i < N + 2; i++) w->xt[i] = w->x[i] + w->dx[i];
+    film(w, w->xt, w->ht);
+    if (!ehl || hmin_of(w->ht, N) > 0) {
+      double mt = residual(w, w->xt, w->ht, w->phit, 0, NULL);
+      if (isfinite(mt)) {
+        w->watch++;
+        accept_trial(w, 1.0);
+        return VEHL_SUCCESS;
+      }
+    }
+  } else if (w->watch == VEHL_WATCHDOG && w->best_merit < w->merit) {
+    /* the full steps went nowhere: back to the best state, then monotone-ish steps */
+    memcpy(w->x, w->xbest, (N + 2) * sizeof(double));
+    refresh(w);
+    reset_memory(w);
+    w->watch++;
+    return newton_direction(w) ? VEHL_ESTALL : line_search(w);
+  }
   double alpha = 1.0;
   for (int ls = 0; ls < 30; ls++, alpha *= 0.5) {
     for (size_t i = 0; i < N + 2; i++) w->xt[i] = w->x[i] + alpha * w->dx[i];
     film(w, w->xt, w->ht);
     if (ehl && !(hmin_of(w->ht, N) > 0)) continue;
-    double rinf;
-    double mt = residual(w, w->xt, w->ht, w->phit, 0, &rinf);
-    if (isfinite(mt) && (mt <= (1 - 1e-4 * alpha) * w->merit || mt < 1e-30)) {
-      double *t = w->x; w->x = w->xt; w->xt = t;
-      refresh(w);
-      w->stats.iterations++;
-      if (w->stats.nhistory < VEHL_HISTORY_MAX) w->stats.history[w->stats.nhistory++] = w->resid;
-      w->stats.residual = w->resid;
-      if (w->opt.verbose)
-        fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu\n",
-                w->stats.iterations, w->resid, alpha, w->stats.active);
+    double mt = residual(w, w->xt, w->ht, w->phit, 0, NULL);
+    double mref = w->merit;
+    for (size_t k = 0; k < w->nmem; k++) mref = fmax(mref, w->mem[k]);
+    if (isfinite(mt) && (mt <= (1 - 1e-4 * alpha) * mref || mt < 1e-30)) {
+      accept_trial(w, alpha);
       return VEHL_SUCCESS;
     }
   }
-  w->stats.residual = w->resid;
   return VEHL_ESTALL;
+}
+
+int vehl_solver_iterate(vehl_workspace *w)
+{
+  if (!w || !w->planned) VEHL_ERROR("iterate: workspace not planned", VEHL_EINVAL);
+  /* first with the active set predicted by the fixed-film LCP, then (if the merit does not
+     decrease along it) with the plain semismooth (min-rule) set */
+  int st = VEHL_ESTALL;
+  for (int pass = 0; pass < 2 && st == VEHL_ESTALL; pass++) {
+    w->lcp_predict = pass == 0;
+    st = newton_direction(w);
+    if (st) break;
+    st = line_search(w);
+  }
+  w->lcp_predict = 1;
+  w->stats.residual = w->resid;
+  return st;
 }
 
 int vehl_solver_test(const vehl_workspace *w, double tol)
@@ -622,6 +695,7 @@ double *vehl_solver_state(vehl_workspace *w) { return w->x; }
 /* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
 static int newton(vehl_workspace *w)
 {
+  reset_watch(w);
   for (size_t it = 0; it < w->opt.max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
     int st = vehl_solver_iterate(w);
@@ -663,25 +737,41 @@ static void report_stop(vehl_workspace *w, int st, const char *where)
               w->stats.steps, w->resid, w->opt.tol, w->par.W);
 }
 
-/* Load continuation from the current state at load W0 up to W1 (geometric, adaptive). */
+/* Load continuation from the current state at load W0 up to W1: geometric steps, adaptive,
+   with a secant predictor in log W (the state is extrapolated from the last two converged
+   loads), halving the log-step on failure. */
 static int continuation(vehl_workspace *w, double W0, double W1)
 {
   const size_t N = w->N;
-  double *save = malloc((N + 2) * sizeof(double));
-  if (!save) VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM);
-  double Wc = W0, rho = 2.0;
+  double *save = malloc((N + 2) * sizeof(double)), *prev = malloc((N + 2) * sizeof(double));
+  if (!save || !prev) { free(save); free(prev); VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM); }
+  double Wc = W0, Wp = 0, rho = 2.0;
   int st = VEHL_SUCCESS;
   const double angle = w->par.load_angle;
   while (Wc < W1 * (1 - 1e-14)) {
     if (w->stats.steps >= w->opt.max_steps) { st = VEHL_EMAXITER; break; }
     memcpy(save, w->x, (N + 2) * sizeof(double));
     double Wn = fmin(Wc * rho, W1);
+    if (Wp > 0) { /* secant predictor */
+      double s = log(Wn / Wc) / log(Wc / Wp);
+      for (size_t i = 0; i < N + 2; i++) w->x[i] += s * (w->x[i] - prev[i]);
+      for (size_t i = 0; i < N; i++) if (w->x[i] < 0) w->x[i] = 0;
+    }
     set_load(w, Wn, angle);
     refresh(w);
+    if (w->par.mode == VEHL_MODE_EHL && !(hmin_of(w->h, N) > 0)) { /* predictor overshot */
+      memcpy(w->x, save, (N + 2) * sizeof(double));
+      refresh(w);
+    }
     w->stats.steps++;
     st = newton(w);
     if (st == VEHL_SUCCESS) st = validity(w, 0);
+    if (w->opt.verbose)
+      fprintf(stderr, " continuation W %.6g -> %.6g: status %d, h_min/c %.3g\n", Wc, Wn, st,
+              hmin_of(w->h, N));
     if (st == VEHL_SUCCESS) {
+      memcpy(prev, save, (N + 2) * sizeof(double));
+      Wp = Wc;
       Wc = Wn;
       rho = fmin(rho * rho, 4.0);
       continue;
@@ -704,6 +794,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     st = VEHL_CONTINUE;
   }
   free(save);
+  free(prev);
   if (st == VEHL_CONTINUE) st = VEHL_SUCCESS;
   return st;
 }
@@ -952,4 +1043,40 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
     res->contact_half_angle = 0.5 * width;
   }
   return VEHL_SUCCESS;
+}
+
+/* Test hook: with the active set of the current state fixed, the Newton step dx solves
+   J dx = -G(x) for the smooth residual G (p on active arcs, r on the others, load rows).
+   Returns max_i |G_i(x + t dx) - (1 - t) G_i(x)| / max_i |G_i(x)|, which is O(t) when the
+   assembled Jacobian is the derivative of G. */
+double vehl_solver_jacobian_defect(vehl_workspace *w, double t)
+{
+  const size_t N = w->N;
+  w->lcp_predict = 0;
+  if (newton_direction(w)) return NAN;
+  w->lcp_predict = 1;
+  double *G0 = malloc((N + 2) * sizeof(double)), *G1 = malloc((N + 2) * sizeof(double));
+  double *x1 = malloc((N + 2) * sizeof(double)), *h1 = malloc(N * sizeof(double));
+  double *phi = malloc((N + 2) * sizeof(double));
+  double *rs = malloc(N * sizeof(double)), *dsave = malloc(N * sizeof(double));
+  memcpy(rs, w->r, N * sizeof(double));
+  memcpy(dsave, w->d, N * sizeof(double));
+  for (size_t i = 0; i < N; i++) G0[i] = w->act[i] ? w->x[i] : w->r[i];
+  G0[N] = w->phi[N];
+  G0[N + 1] = w->phi[N + 1];
+  for (size_t i = 0; i < N + 2; i++) x1[i] = w->x[i] + t * w->dx[i];
+  film(w, x1, h1);
+  residual(w, x1, h1, phi, 1, NULL);
+  for (size_t i = 0; i < N; i++) G1[i] = w->act[i] ? x1[i] : w->r[i];
+  G1[N] = phi[N];
+  G1[N + 1] = phi[N + 1];
+  double num = 0, den = 0;
+  for (size_t i = 0; i < N + 2; i++) {
+    num = fmax(num, fabs(G1[i] - (1 - t) * G0[i]));
+    den = fmax(den, fabs(G0[i]));
+  }
+  memcpy(w->r, rs, N * sizeof(double));
+  memcpy(w->d, dsave, N * sizeof(double));
+  free(G0); free(G1); free(x1); free(h1); free(phi); free(rs); free(dsave);
+  return num / den;
 }

@@ -157,5 +157,7 @@ void vehl_result_free(vehl_result *r);
 double *vehl_solver_state(vehl_workspace *ws);
 /* Fill `res` from the current state (post-processing, Eqs. 16-19). */
 int vehl_solver_result(vehl_workspace *ws, vehl_result *res);
+/* Test hook: Jacobian consistency of one Newton step of length t (see vehl_solver.c). */
+double vehl_solver_jacobian_defect(vehl_workspace *ws, double t);
 
 #endif

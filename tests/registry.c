@@ -1,7 +1,9 @@
 /* registry.c: the test groups of `make check` */
 #include "check.h"
 void test_rigid(void);
+void test_operator(void);
 const test_entry vehl_tests[] = {
+  {"operator", test_operator},
   {"rigid", test_rigid},
   {0, 0}
 };
