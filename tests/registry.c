@@ -1,9 +1,11 @@
 /* registry.c: the test groups of `make check` */
 #include "check.h"
 void test_rigid(void);
+void test_dry(void);
 void test_operator(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
+  {"dry", test_dry},
   {0, 0}
 };
