@@ -17,18 +17,39 @@ LIB = build/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=build/tests/%.o)
 
-all: $(LIB) build/run_tests
+FIGS = fig2
+DRIVERS = $(FIGS:%=build/figures/%)
 
-build/%.o: src/%.c $(wildcard src/*.h) | build
+all: $(LIB) build/run_tests build/h5cols $(DRIVERS)
+
+build/h5cols: src/tools/h5cols.c | build/.dir
+	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+build/figures/%: figures/%.c $(LIB) | build/.dir
+	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
+
+# data: each driver writes its HDF5 file through a temporary name (vehl_io)
+data/%.h5: build/figures/%
+	$< $@
+# figures: gnuplot reads the data; re-plotting never re-solves
+figures/%.pdf figures/%.png: figures/%.gp data/%.h5 build/h5cols
+	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='build/h5cols'" $<
+
+data: $(FIGS:%=data/%.h5)
+figures: $(FIGS:%=figures/%.pdf)
+
+build/%.o: src/%.c $(wildcard src/*.h) | build/.dir
 	$(CC) $(CFLAGS) -c $< -o $@
-build/tests/%.o: tests/%.c $(wildcard src/*.h) tests/check.h | build
+build/tests/%.o: tests/%.c $(wildcard src/*.h) tests/check.h | build/.dir
 	$(CC) $(CFLAGS) -Itests -c $< -o $@
 $(LIB): $(LIBOBJ)
 	rm -f $@ && ar rcs $@ $^
 build/run_tests: $(TESTOBJ) $(LIB)
 	$(CC) $(LDFLAGS) $(TESTOBJ) $(LIB) $(LDLIBS) -o $@
-build:
-	mkdir -p build build/tests build/figures
+build/.dir:
+	mkdir -p build build/tests build/figures && touch $@
+
+deps:
+	bash .ci/deps.sh
 
 check: build/run_tests
 	./build/run_tests
@@ -36,4 +57,4 @@ check: build/run_tests
 clean:
 	rm -rf build
 
-.PHONY: all check clean
+.PHONY: all check clean data figures deps

@@ -13,5 +13,6 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_material.h"
 #include "vehl_operator.h"
 #include "vehl_solver.h"
+#include "vehl_io.h"
 #define VEHL_VERSION "0.1.0"
 #endif

@@ -2,10 +2,12 @@
 #include "check.h"
 void test_rigid(void);
 void test_dry(void);
+void test_ehl(void);
 void test_operator(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
   {"dry", test_dry},
+  {"ehl", test_ehl},
   {0, 0}
 };

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Install the Debian packages vehl needs (build, data, figures, tests). Run as root.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+pkgs="build-essential pkg-config git libgsl-dev liblapacke-dev libopenblas-dev libhdf5-dev
+      hdf5-tools libfftw3-dev libinih-dev gnuplot-nox valgrind"
+missing=""
+for p in $pkgs; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
+if [ -n "$missing" ]; then
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends $missing
+fi
