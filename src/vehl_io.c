@@ -213,6 +213,8 @@ int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
   vehl_io_attr_double(f, g, "chi_J", r->chi_J, "1");
   vehl_io_attr_double(f, g, "chi_vB", r->chi_vB, "1");
   vehl_io_attr_double(f, g, "chi_vJ", r->chi_vJ, "1");
+  vehl_io_attr_double(f, g, "chi_vB_no_n1", r->chi_vB_no_n1, "1");
+  vehl_io_attr_double(f, g, "chi_vJ_no_n1", r->chi_vJ_no_n1, "1");
   vehl_io_attr_double(f, g, "P_vd_B", r->P_vd_B, "W/m");
   vehl_io_attr_double(f, g, "P_vd_J", r->P_vd_J, "W/m");
   vehl_io_attr_double(f, g, "P_in", r->P_in, "W/m");

@@ -20,6 +20,7 @@ the 3-point stencil of dr/dh times Mt, assembled row by row (no N x N product).
 */
 #include "vehl_solver.h"
 #include "vehl_error.h"
+#include <complex.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -79,6 +80,21 @@ vehl_params vehl_params_default(void)
   p.couette_full = 1;
   p.mode = VEHL_MODE_EHL;
   p.N = 1024;
+  return p;
+}
+
+vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double wJ, size_t N)
+{
+  vehl_params p = vehl_params_default();
+  const double E0 = 1e6, Einf = 1e8, tau = 1.0, nu = 0.5;
+  vehl_material soft = vehl_material_sls(E0, Einf, tau, nu);
+  p.bearing = pairing == VEHL_PAIR_SH ? vehl_material_rigid()
+              : pairing == VEHL_PAIR_EHL ? vehl_material_elastic(E0, nu) : soft;
+  p.journal = (pairing == VEHL_PAIR_SH || pairing == VEHL_PAIR_SS) ? soft : vehl_material_rigid();
+  p.omega_B = wB / tau;
+  p.omega_J = wJ / tau;
+  p.W = F * E0 * p.R_B;
+  p.N = N;
   return p;
 }
 
@@ -995,6 +1011,25 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
   res->chi_J = -sJr * TJ / (P->W * RB);
   res->chi_vB = P->omega_B != 0 ? res->P_vd_B / (fabs(P->omega_B) * P->W * RB) : 0;
   res->chi_vJ = P->omega_J != 0 ? res->P_vd_J / (fabs(P->omega_J) * P->W * RB) : 0;
+  /* the n = 1 part of the dissipation: 2 pi R |P_1|^2 (-2 Im gt_1) with P_1 the first Fourier
+     coefficient of the arc-wise pressure (MODEL.md s. 3: the hysteresis of the rotating net
+     force, a rigid translation of the body that lags the force) */
+  {
+    double complex P1 = 0;
+    for (size_t i = 0; i < N; i++) P1 += res->p[i] * cexp(-I * w->th[i]);
+    P1 *= sin(M_PI / N) / M_PI; /* (1/N) sinc(pi/N) */
+    const double a2 = creal(P1) * creal(P1) + cimag(P1) * cimag(P1);
+    const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
+    const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+    double complex gB = vehl_kernel_g(P->bearing_kernel, 1, P->bearing.nu, RB, LrefB) *
+                        vehl_material_compliance(&P->bearing, 1, P->omega_B);
+    double complex gJ = vehl_kernel_g(VEHL_KERNEL_JOURNAL, 1, P->journal.nu, RJ, LrefJ) *
+                        vehl_material_compliance(&P->journal, 1, P->omega_J);
+    res->P_vd_B_n1 = P->omega_B * RB * 2 * M_PI * RB * a2 * (-2 * cimag(gB));
+    res->P_vd_J_n1 = -P->omega_J * RJ * 2 * M_PI * RJ * a2 * (-2 * cimag(gJ));
+    res->chi_vB_no_n1 = P->omega_B != 0 ? (res->P_vd_B - res->P_vd_B_n1) / (fabs(P->omega_B) * P->W * RB) : 0;
+    res->chi_vJ_no_n1 = P->omega_J != 0 ? (res->P_vd_J - res->P_vd_J_n1) / (fabs(P->omega_J) * P->W * RB) : 0;
+  }
   /* pressure resultant on the bearing and its moment arm about O */
   res->theta_app = wrap(atan2(-Fy, -Fx));
   res->arm = -RB * sB / hypot(Fx, Fy);

@@ -107,6 +107,8 @@ typedef struct {
   double chi_B, chi_J; /* resisting torque parameters C/(W R_B) [-], positive when resisting */
   double P_vd_B, P_vd_J; /* viscoelastic dissipation [W/m] (Eq. 19) */
   double chi_vB, chi_vJ; /* hysteretic torque parameters P_vd/(|omega| W R_B) [-] */
+  double P_vd_B_n1, P_vd_J_n1; /* the n = 1 (far-field, rotating net force) part of P_vd [W/m] */
+  double chi_vB_no_n1, chi_vJ_no_n1; /* chi_v without the n = 1 part (MODEL.md s. 3) [-] */
   double P_in;     /* power put in by the two drives [W/m] */
   double D_film;   /* viscous dissipation in the film [W/m] */
   double theta_app;/* angle of the pressure resultant on the bearing [rad] */
@@ -122,6 +124,17 @@ typedef struct {
 typedef struct vehl_workspace vehl_workspace;
 
 vehl_params vehl_params_default(void);      /* the paper's HS case of Fig. 3, N = 1024 */
+
+typedef enum {
+  VEHL_PAIR_HS = 0, /* rigid journal, soft (viscoelastic) bearing */
+  VEHL_PAIR_SH = 1, /* soft journal, rigid bearing */
+  VEHL_PAIR_SS = 2, /* both soft */
+  VEHL_PAIR_EHL = 3 /* rigid journal, elastic bearing E = E_0 (Fig. 2) */
+} vehl_pairing;
+/* The paper's data (Section 3): R_B = 0.1 m, c = 0.5 mm, eta = 1 mPa s, nu = 1/2, one creep
+   term E_inf = 100 MPa, E_0 = 1 MPa, tau = 1 s; load F = W/(E_0 R_B) [-], dimensionless speeds
+   w = omega tau [-]; downward load, supply at the top. */
+vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double wJ, size_t N);
 vehl_solver_opts vehl_solver_opts_default(void);
 /* Validate every parameter; the message names the parameter, its value and valid range. */
 int vehl_params_check(const vehl_params *par);

@@ -1,0 +1,47 @@
+/*
+# Fig. 3: HS, SH and SS at the paper's operating point
+
+F = W/(E_0 R_B) = 2.2e-3, w_B = omega_B tau = 0.2, w_J = -0.4 (Hersey H = -4.5e-9), one-term
+viscoelastic solid E_inf = 100 MPa, E_inf/E_0 = 100, tau = 1 s (paper Section 3). For each
+pairing: the deformed contour with the pressure and the net force (left), h/c and p/E_0 against
+the angle (right). The entrainment u_bar = (U_B + U_J)/2 < 0: the film runs clockwise, its inlet
+is at the high-angle end of the contact, its outlet at the low-angle end.
+
+Usage: fig3 OUT.h5 [N]
+*/
+#include "vehl.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) { fprintf(stderr, "usage: fig3 OUT.h5 [N]\n"); return 2; }
+  const double F = 2.2e-3, wB = 0.2, wJ = -0.4;
+  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const vehl_pairing pair[3] = {VEHL_PAIR_HS, VEHL_PAIR_SH, VEHL_PAIR_SS};
+  const char *group[3] = {"/HS", "/SH", "/SS"};
+
+  vehl_solver_opts opt = vehl_solver_opts_default();
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_file *f = vehl_io_create(argv[1], "fig3");
+  if (!w || !r || !f) { fprintf(stderr, "fig3: %s\n", vehl_last_error()); return 1; }
+  int st = 0;
+  for (int k = 0; k < 3 && !st; k++) {
+    vehl_params par = vehl_params_paper(pair[k], F, wB, wJ, N);
+    st = vehl_solve(w, &par, &opt, r);
+    if (st) break;
+    st = vehl_io_write_solution(f, group[k], &par, r);
+    printf("fig3 %s: eps = %.4f attitude = %6.2f deg h_min/c = %.4f p_max/E0 = %.4e at %.1f deg "
+           "chi_B = %.4e chi_J = %.4e chi_vB = %.4e (%.4e without n=1) chi_vJ = %.4e\n",
+           group[k] + 1, r->eps, r->attitude * 180 / M_PI, r->h_min / par.c, r->p_max / 1e6,
+           r->theta_p_max * 180 / M_PI, r->chi_B, r->chi_J, r->chi_vB, r->chi_vB_no_n1, r->chi_vJ);
+  }
+  vehl_io_attr_double(f, "/", "E0", 1e6, "Pa");
+  if (st) fprintf(stderr, "fig3: %s (status %d)\n", vehl_last_error(), st);
+  int cs = vehl_io_close(f, st == 0);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+  return st || cs ? 1 : 0;
+}
