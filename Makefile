@@ -17,7 +17,7 @@ LIB = build/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=build/tests/%.o)
 
-FIGS = fig2 fig3
+FIGS = fig2 fig3 fig4 fig5 fig6
 DRIVERS = $(FIGS:%=build/figures/%)
 
 all: $(LIB) build/run_tests build/h5cols $(DRIVERS)

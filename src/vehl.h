@@ -14,5 +14,6 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_operator.h"
 #include "vehl_solver.h"
 #include "vehl_io.h"
+#include "vehl_sweep.h"
 #define VEHL_VERSION "0.1.0"
 #endif

@@ -3,6 +3,7 @@
 */
 #include "vehl_io.h"
 #include "vehl_error.h"
+#include "vehl_sweep.h"
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
@@ -229,4 +230,29 @@ int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
   if (P->mode == VEHL_MODE_DRY)
     vehl_io_attr_double(f, g, "contact_half_angle", r->contact_half_angle, "rad");
   return VEHL_SUCCESS;
+}
+
+int vehl_io_write_sweep(vehl_file *f, const char *g, const void *sweep, const char *x_unit)
+{
+  const vehl_sweep *s = sweep;
+  const size_t n = s->n;
+  int st = 0;
+  st |= vehl_io_write_array(f, g, "x", s->x, n, x_unit);
+  st |= vehl_io_write_int_array(f, g, "status", s->status, n);
+  st |= vehl_io_write_array(f, g, "eps", s->eps, n, "1");
+  st |= vehl_io_write_array(f, g, "attitude", s->attitude, n, "rad");
+  st |= vehl_io_write_array(f, g, "h_min", s->h_min, n, "m");
+  st |= vehl_io_write_array(f, g, "p_max", s->p_max, n, "Pa");
+  st |= vehl_io_write_array(f, g, "theta_p_max", s->theta_p_max, n, "rad");
+  st |= vehl_io_write_array(f, g, "theta_h_min", s->theta_h_min, n, "rad");
+  st |= vehl_io_write_array(f, g, "chi_B", s->chi_B, n, "1");
+  st |= vehl_io_write_array(f, g, "chi_J", s->chi_J, n, "1");
+  st |= vehl_io_write_array(f, g, "chi_vB", s->chi_vB, n, "1");
+  st |= vehl_io_write_array(f, g, "chi_vJ", s->chi_vJ, n, "1");
+  st |= vehl_io_write_array(f, g, "chi_vB_no_n1", s->chi_vB_no_n1, n, "1");
+  st |= vehl_io_write_array(f, g, "hersey", s->hersey, n, "1");
+  st |= vehl_io_write_array(f, g, "residual", s->residual, n, "1");
+  st |= vehl_io_write_array(f, g, "iterations", s->iterations, n, "1");
+  st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
+  return st ? VEHL_EIO : VEHL_SUCCESS;
 }

@@ -22,6 +22,7 @@ the 3-point stencil of dr/dh times Mt, assembled row by row (no N x N product).
 #include "vehl_error.h"
 #include <complex.h>
 #include <lapacke.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -40,6 +41,8 @@ struct vehl_workspace {
   double *Mext;            /* Mt column, doubled: Mext[N + j] = Mt_j, j in (-N, N) */
   double *tmp, *tmp2;
   int *act;                /* 1: active (pt = 0 imposed) */
+  int *act_prev;           /* the active set of the previous Newton step */
+  int set_changed;         /* the last Newton step changed the active set */
   size_t *idx;             /* inactive arcs */
   double *A, *b;           /* dense reduced system */
   lapack_int *ipiv;
@@ -212,10 +215,11 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
   w->tmp = malloc(N * sizeof(double));
   w->tmp2 = malloc(N * sizeof(double));
   w->act = malloc(N * sizeof(int));
+  w->act_prev = calloc(N, sizeof(int));
   w->idx = malloc(N * sizeof(size_t));
   if (!w->opB || !w->opJ || !w->opM || !w->th || !w->cs || !w->sn || !w->x || !w->xt || !w->xbest ||
       !w->dx || !w->h || !w->ht || !w->r || !w->d || !w->phi || !w->phit || !w->Mext ||
-      !w->tmp || !w->tmp2 || !w->act || !w->idx) {
+      !w->tmp || !w->tmp2 || !w->act || !w->act_prev || !w->idx) {
     vehl_workspace_free(w);
     return NULL;
   }
@@ -238,7 +242,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->x); free(w->xt); free(w->dx); free(w->xbest);
   free(w->h); free(w->ht); free(w->r); free(w->d);
   free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
-  free(w->act); free(w->idx); free(w->A); free(w->b); free(w->ipiv);
+  free(w->act); free(w->act_prev); free(w->idx); free(w->A); free(w->b); free(w->ipiv);
   free(w);
 }
 
@@ -373,12 +377,48 @@ static void guess_rigid(vehl_workspace *w, double eps)
   w->x[w->supply] = 0;
 }
 
-static void guess_dry(vehl_workspace *w)
+/* dry guess: no pressure, the journal pushed into the bearing by `depth` (fraction of c) */
+static void guess_dry_depth(vehl_workspace *w, double depth)
 {
   const size_t N = w->N;
   memset(w->x, 0, N * sizeof(double));
-  w->x[N] = 1.02 * w->wx;
-  w->x[N + 1] = 1.02 * w->wy;
+  w->x[N] = (1 + depth) * w->wx;
+  w->x[N + 1] = (1 + depth) * w->wy;
+}
+static void guess_dry(vehl_workspace *w) { guess_dry_depth(w, 0.02); }
+
+/* dry guess from the pin-in-hole closed form (MODEL.md; data/reference/pin_in_hole.csv):
+   Pt = W/(E_c c) = pi b^2 (1 + b^2), b = tan(a/2), with 1/E_c the sum of the bodies'
+   (1 - nu^2)/E_0; an elliptic pressure on the arc +-a, and the eccentricity that closes the gap
+   at the arc centre */
+static void guess_dry_hertz(vehl_workspace *w)
+{
+  const size_t N = w->N;
+  const vehl_params *P = &w->par;
+  double iEc = 0;
+  if (P->bearing.kind != VEHL_RIGID)
+    iEc += (1 - P->bearing.nu * P->bearing.nu) / vehl_material_E0(&P->bearing);
+  if (P->journal.kind != VEHL_RIGID)
+    iEc += (1 - P->journal.nu * P->journal.nu) / vehl_material_E0(&P->journal);
+  const double Pt = P->W * iEc / P->c;
+  const double b2 = 0.5 * (-1 + sqrt(1 + 4 * Pt / M_PI));
+  const double a = 2 * atan(sqrt(b2));
+  double Lx = 0, Ly = 0;
+  for (size_t i = 0; i < N; i++) {
+    double psi = remainder(w->th[i] - P->load_angle, 2 * M_PI);
+    w->x[i] = fabs(psi) < a ? sqrt(1 - (psi / a) * (psi / a)) : 0.0;
+    Lx += w->x[i] * w->cs[i];
+    Ly += w->x[i] * w->sn[i];
+  }
+  double proj = 0.5 * w->dth * (Lx * w->wx + Ly * w->wy);
+  if (proj > 0)
+    for (size_t i = 0; i < N; i++) w->x[i] /= proj;
+  w->x[N] = w->x[N + 1] = 0;
+  film(w, w->x, w->h); /* = 1 + Mt p at e = 0 */
+  size_t ic = (size_t)floor(wrap(P->load_angle) / w->dth) % N;
+  double depth = w->h[ic] - 1; /* closes the gap at the centre: 1 - |e| + (Mt p)_c = 0 */
+  w->x[N] = (1 + depth) * w->wx;
+  w->x[N + 1] = (1 + depth) * w->wy;
 }
 
 /* Gumbel half-Sommerfeld load capacity of the rigid bearing at eps [N/m] */
@@ -529,8 +569,12 @@ static int newton_direction(vehl_workspace *w)
     lcp_active(w, w->h, w->act);
     w->act[w->supply] = 1;
   }
-  for (size_t i = 0; i < N; i++)
+  w->set_changed = 0;
+  for (size_t i = 0; i < N; i++) {
     if (!w->act[i]) w->idx[n++] = i;
+    if (w->act[i] != w->act_prev[i]) w->set_changed = 1;
+    w->act_prev[i] = w->act[i];
+  }
   w->stats.active = N - n;
   const int pe = w->par.prescribe_e;
   const size_t m = pe ? n : n + 2;
@@ -617,6 +661,7 @@ solve:;
   return VEHL_SUCCESS;
 }
 
+#define VEHL_WATCHDOG 8
 static void accept_trial(vehl_workspace *w, double alpha)
 {
   double *t = w->x; w->x = w->xt; w->xt = t;
@@ -631,6 +676,10 @@ static void accept_trial(vehl_workspace *w, double alpha)
     w->best_merit = w->merit;
     memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
     w->watch = 0;
+  } else if (w->set_changed && w->watch < VEHL_WATCHDOG) {
+    /* a step that changed the active set is combinatorial progress (the active-set iteration
+       of an M-matrix complementarity problem terminates), even when the merit rose */
+    w->watch = 0;
   }
   if (w->opt.verbose)
     fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu%s\n", w->stats.iterations,
@@ -643,7 +692,6 @@ static void accept_trial(vehl_workspace *w, double alpha)
    iterations instead of tens). A watchdog therefore takes full steps while the best merit keeps
    improving within VEHL_WATCHDOG iterations; otherwise it returns to the best state and uses a
    non-monotone backtracking search (reference: the largest of the last merits). */
-#define VEHL_WATCHDOG 8
 static int line_search(vehl_workspace *w)
 {
   const size_t N = w->N;
@@ -700,9 +748,20 @@ int vehl_solver_iterate(vehl_workspace *w)
   return st;
 }
 
+/* The scaled residual cannot go below round-off: in dry mode the gap (in units of c, terms of
+   size 1 + |e|/c) is divided by the one-arc compliance d0, which is tiny for light loads or
+   fine grids; the test accepts 64 eps (1 + |e|/c) / d0 as the floor (reported in the stats). */
+static double residual_floor(const vehl_workspace *w)
+{
+  if (w->par.mode != VEHL_MODE_DRY) return 0.0;
+  const size_t N = w->N;
+  const double d0 = w->ps / w->par.c * vehl_operator_column(w->opM)[0];
+  return 64 * DBL_EPSILON * (1 + hypot(w->x[N], w->x[N + 1])) / d0;
+}
+
 int vehl_solver_test(const vehl_workspace *w, double tol)
 {
-  return w->resid <= tol ? VEHL_SUCCESS : VEHL_CONTINUE;
+  return w->resid <= fmax(tol, residual_floor(w)) ? VEHL_SUCCESS : VEHL_CONTINUE;
 }
 double vehl_solver_residual(const vehl_workspace *w) { return w->resid; }
 const vehl_stats *vehl_solver_stats(const vehl_workspace *w) { return &w->stats; }
@@ -848,9 +907,16 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     return finish(w, st, res, "prescribed-eccentricity solve");
   }
   if (par->mode == VEHL_MODE_DRY) {
-    guess_dry(w);
+    /* a guess from the closed form, then (if that fails) from deep to shallow rigid
+       interference: the active-set iteration shrinks an oversized contact arc only slowly */
+    guess_dry_hertz(w);
     refresh(w);
     st = newton(w);
+    for (double depth = 0.02; st != VEHL_SUCCESS && depth > 1e-7; depth *= 0.1) {
+      guess_dry_depth(w, depth);
+      refresh(w);
+      st = newton(w);
+    }
     return finish(w, st, res, "dry contact");
   }
   /* start where the rigid bearing would run at eps = 0.5, then continue in load */

@@ -3,11 +3,13 @@
 void test_rigid(void);
 void test_dry(void);
 void test_ehl(void);
+void test_ve(void);
 void test_operator(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
   {"dry", test_dry},
   {"ehl", test_ehl},
+  {"ve", test_ve},
   {0, 0}
 };

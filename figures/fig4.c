@@ -1,0 +1,57 @@
+/*
+# Fig. 4: SS, undeformed and deformed contours of journal and bearing (magnification K = 50)
+
+Soft journal on a soft bearing at the Fig. 3 point (F = 2.2e-3, w_B = 0.2, w_J = -0.4). Each
+body's leading edge (L.E.) is where its material enters the contact, the trailing edge (T.E.)
+where it leaves: the bearing turns counter-clockwise (material moves to larger angles), the
+journal clockwise. The contact arc is taken where p > 10 % of p_max around the peak (the inlet tail of the film
+is long and carries little load). The driver
+stores the four edge angles and the displacement there, so the plot and the checks read them.
+
+Usage: fig4 OUT.h5 [N]
+*/
+#include "vehl.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) { fprintf(stderr, "usage: fig4 OUT.h5 [N]\n"); return 2; }
+  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  vehl_params par = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, N);
+  vehl_solver_opts opt = vehl_solver_opts_default();
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_file *f = vehl_io_create(argv[1], "fig4");
+  if (!w || !r || !f) { fprintf(stderr, "fig4: %s\n", vehl_last_error()); return 1; }
+  int st = vehl_solve(w, &par, &opt, r);
+  if (!st) st = vehl_io_write_solution(f, "/SS", &par, r);
+  if (!st) {
+    /* contact arc: contiguous p > 0.1 p_max around the peak */
+    size_t im = 0;
+    for (size_t i = 1; i < N; i++) if (r->p[i] > r->p[im]) im = i;
+    size_t lo = im, hi = im;
+    while (r->p[(lo + N - 1) % N] > 0.10 * r->p_max) lo = (lo + N - 1) % N;
+    while (r->p[(hi + 1) % N] > 0.10 * r->p_max) hi = (hi + 1) % N;
+    const double tlo = r->theta[lo], thi = r->theta[hi];
+    /* leading edge: upstream end in the body's material motion */
+    double bLE = par.omega_B > 0 ? tlo : thi, bTE = par.omega_B > 0 ? thi : tlo;
+    double jLE = par.omega_J > 0 ? tlo : thi, jTE = par.omega_J > 0 ? thi : tlo;
+    vehl_io_attr_double(f, "/SS", "bearing_LE", bLE, "rad");
+    vehl_io_attr_double(f, "/SS", "bearing_TE", bTE, "rad");
+    vehl_io_attr_double(f, "/SS", "journal_LE", jLE, "rad");
+    vehl_io_attr_double(f, "/SS", "journal_TE", jTE, "rad");
+    vehl_io_attr_double(f, "/SS", "K", 50.0, "1");
+    printf("fig4 SS: contact %.1f..%.1f deg; bearing L.E. %.1f (u = %.3g m) T.E. %.1f (u = %.3g m); "
+           "journal L.E. %.1f (u = %.3g m) T.E. %.1f (u = %.3g m)\n", tlo * 180 / M_PI,
+           thi * 180 / M_PI, bLE * 180 / M_PI, r->uB[par.omega_B > 0 ? lo : hi],
+           bTE * 180 / M_PI, r->uB[par.omega_B > 0 ? hi : lo], jLE * 180 / M_PI,
+           r->uJ[par.omega_J > 0 ? lo : hi], jTE * 180 / M_PI, r->uJ[par.omega_J > 0 ? hi : lo]);
+  }
+  if (st) fprintf(stderr, "fig4: %s (status %d)\n", vehl_last_error(), st);
+  int cs = vehl_io_close(f, st == 0);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+  return st || cs ? 1 : 0;
+}

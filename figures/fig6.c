@@ -1,0 +1,58 @@
+/*
+# Fig. 6: HS, torques, eccentricity and hysteresis against the journal speed, three loads
+
+w_B = 0.2, F = 1e-3, 2.2e-3, 4e-3. Speed range (not printed in the paper): 17 log-spaced
+|w_J| from 0.25 (clear of zero entrainment at 0.201) to 10, where the film has taken over.
+chi_J = C_J/(W R_B) about the journal's centre (its drive), chi_B = C_B/(W R_B) about O,
+chi_vB = P_vd,B/(omega_B W R_B) (paper Eq. 19) with the paper's n = 1 term, and without it
+(MODEL.md s. 3). Each sweep is warm-started point to point; a point that stops is stored with
+its status and NaN values.
+
+Usage: fig6 OUT.h5 [N]
+*/
+#include "vehl.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static void progress(size_t i, size_t n, double x, int st, void *ctx)
+{
+  fprintf(stderr, "fig6 F = %s: point %zu/%zu w_J = %.3f status %d\n", (const char *)ctx, i + 1, n,
+          x, st);
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 2) { fprintf(stderr, "usage: fig6 OUT.h5 [N]\n"); return 2; }
+  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const double F[3] = {1e-3, 2.2e-3, 4e-3};
+  const char *Fs[3] = {"1e-3", "2.2e-3", "4e-3"};
+  enum { NP = 17 };
+  double wJ[NP];
+  for (int k = 0; k < NP; k++) wJ[k] = -0.25 * pow(40.0, k / (NP - 1.0)); /* -0.25 .. -10 */
+  vehl_solver_opts opt = vehl_solver_opts_default();
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_sweep *s = vehl_sweep_alloc(NP);
+  vehl_file *f = vehl_io_create(argv[1], "fig6");
+  if (!w || !s || !f) { fprintf(stderr, "fig6: %s\n", vehl_last_error()); return 1; }
+  int st = 0;
+  char g[32];
+  for (int k = 0; k < 3 && st >= 0; k++) {
+    vehl_params base = vehl_params_paper(VEHL_PAIR_HS, F[k], 0.2, wJ[0], N);
+    int nf = vehl_sweep_run(w, &base, vehl_sweep_set_wJ, wJ, NP, &opt, s, progress, (void *)Fs[k]);
+    if (nf < 0) { st = nf; break; }
+    snprintf(g, sizeof g, "/F%d", k);
+    vehl_io_write_sweep(f, g, s, "1 (w_J = omega_J tau)");
+    vehl_io_attr_double(f, g, "F", F[k], "1");
+    for (int i = 0; i < NP; i++)
+      printf("fig6 F = %-6s |w_J| = %6.3f status %d eps = %.4f chi_J = %.4e chi_B = %.4e chi_vB = %.4e "
+             "(%.4e without n=1) chi_vB/chi_B = %5.1f %%\n", Fs[k], -wJ[i], s->status[i], s->eps[i],
+             s->chi_J[i], s->chi_B[i], s->chi_vB[i], s->chi_vB_no_n1[i], 100 * s->chi_vB[i] / s->chi_B[i]);
+  }
+  vehl_io_attr_double(f, "/", "w_B", 0.2, "1");
+  if (st) fprintf(stderr, "fig6: %s (status %d)\n", vehl_last_error(), st);
+  int cs = vehl_io_close(f, st == 0);
+  vehl_sweep_free(s);
+  vehl_workspace_free(w);
+  return st || cs ? 1 : 0;
+}

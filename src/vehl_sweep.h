@@ -1,0 +1,36 @@
+/*
+# vehl_sweep: parameter sweeps with continuation
+
+Each point is warm-started from its neighbour (vehl_solve_warm). A point whose solve stops
+(film collapse near zero entrainment, no convergence) is recorded with its status and NaN
+results, and the sweep carries on from the last good state.
+*/
+#ifndef VEHL_SWEEP_H
+#define VEHL_SWEEP_H
+#include <stddef.h>
+#include "vehl_solver.h"
+
+typedef struct {
+  size_t n;
+  double *x;              /* swept values (in the setter's units) */
+  int *status;            /* per point; 0 = result */
+  double *eps, *attitude, *h_min, *p_max, *theta_p_max, *theta_h_min;
+  double *chi_B, *chi_J, *chi_vB, *chi_vJ, *chi_vB_no_n1, *hersey, *residual;
+  double *iterations;
+} vehl_sweep;
+
+/* sets the swept parameter of `p` to `x` */
+typedef void vehl_sweep_setter(vehl_params *p, double x);
+void vehl_sweep_set_wJ(vehl_params *p, double wJ);   /* omega_J = wJ / tau, tau = 1 s */
+void vehl_sweep_set_load(vehl_params *p, double W);  /* W [N/m] */
+
+vehl_sweep *vehl_sweep_alloc(size_t n);
+void vehl_sweep_free(vehl_sweep *s);
+/* Run the sweep; `progress` (may be NULL) is called after each point. Returns the number of
+   points that did not give a result (0: all converged), or a negative status on bad input. */
+int vehl_sweep_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_setter *set,
+                   const double *x, size_t n, const vehl_solver_opts *opt, vehl_sweep *out,
+                   void (*progress)(size_t i, size_t n, double x, int status, void *ctx),
+                   void *ctx);
+
+#endif
