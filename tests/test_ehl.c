@@ -11,6 +11,7 @@ solve, the Newton Jacobian, and the error paths.
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 static vehl_params fig2_params(size_t N)
@@ -161,25 +162,29 @@ static void test_no_film(void)
 
 static void test_io_atomic(void)
 {
-  const char *path = "build/tests/io_atomic.h5";
-  remove(path);
+  char dir[] = "/tmp/vehl_io_XXXXXX", path[256], tmp[300], bad[300];
+  if (!mkdtemp(dir)) { check_true("temporary directory", 0, "mkdtemp failed"); return; }
+  snprintf(path, sizeof path, "%s/io_atomic.h5", dir);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  snprintf(bad, sizeof bad, "%s/no/such/dir/x.h5", dir);
   vehl_file *f = vehl_io_create(path, "test");
   double v[3] = {1, 2, 3};
   vehl_io_write_array(f, "/g", "v", v, 3, "m");
   check_true("output written under a temporary name", access(path, F_OK) != 0 &&
-             access("build/tests/io_atomic.h5.tmp", F_OK) == 0, "only %s.tmp exists", path);
+             access(tmp, F_OK) == 0, "only %s.tmp exists", path);
   vehl_io_close(f, 0);
   check_true("failed run leaves no output file", access(path, F_OK) != 0 &&
-             access("build/tests/io_atomic.h5.tmp", F_OK) != 0, "neither %s nor .tmp", path);
+             access(tmp, F_OK) != 0, "neither %s nor .tmp", path);
   f = vehl_io_create(path, "test");
   vehl_io_write_array(f, "/g", "v", v, 3, "m");
   vehl_io_close(f, 1);
   check_true("committed run renames to the target", access(path, F_OK) == 0, "%s exists", path);
   remove(path);
   vehl_clear_error();
-  f = vehl_io_create("build/no/such/dir/x.h5", "test");
+  f = vehl_io_create(bad, "test");
   check_true("unwritable output path: clear error", f == NULL &&
              strstr(vehl_last_error(), "cannot create") != NULL, "%s", vehl_last_error());
+  rmdir(dir);
 }
 
 void test_ehl(void)
