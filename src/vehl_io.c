@@ -1,5 +1,8 @@
 /*
 # vehl_io.c: HDF5 writer (parameters, units, solver statistics, revision as attributes)
+
+Files are reproducible: no object carries a time stamp, so a rerun of the same build on the
+same input writes the same bytes (tested by the `cli` group with cmp).
 */
 #include "vehl_io.h"
 #include "vehl_error.h"
@@ -17,22 +20,50 @@
 
 struct vehl_file {
   hid_t id;
+  hid_t gcpl, dcpl;         /* group / dataset creation lists without time tracking */
   char path[1024], tmp[1040];
 };
 
 const char *vehl_revision(void) { return VEHL_REVISION; }
 
+/* Reruns must give byte-identical files: HDF5 stamps every object header with its creation
+   and modification times unless told not to, so every creation property list we use (file,
+   group, dataset) switches time tracking off. The lists are made once per file. */
 static hid_t group_open(vehl_file *f, const char *group)
 {
   if (!group || !*group || strcmp(group, "/") == 0) return H5Gopen2(f->id, "/", H5P_DEFAULT);
-  /* create intermediate groups */
-  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t g;
-  H5E_BEGIN_TRY { g = H5Gopen2(f->id, group, H5P_DEFAULT); } H5E_END_TRY;
-  if (g < 0) g = H5Gcreate2(f->id, group, lcpl, H5P_DEFAULT, H5P_DEFAULT);
-  H5Pclose(lcpl);
+  /* walk the path and create each missing level ourselves: intermediate groups made by the
+     link-creation property would get the default (time-stamped) creation list */
+  char path[1024];
+  size_t len = strlen(group);
+  if (len >= sizeof path) return -1;
+  memcpy(path, group, len + 1);
+  hid_t g = -1;
+  for (size_t i = 1; i <= len; i++) {
+    if (path[i] != '/' && path[i] != '\0') continue;
+    char save = path[i];
+    path[i] = '\0';
+    if (g >= 0) H5Gclose(g);
+    H5E_BEGIN_TRY { g = H5Gopen2(f->id, path, H5P_DEFAULT); } H5E_END_TRY;
+    if (g < 0) g = H5Gcreate2(f->id, path, H5P_DEFAULT, f->gcpl, H5P_DEFAULT);
+    path[i] = save;
+    if (g < 0) return -1;
+  }
   return g;
+}
+
+/* a 1-D dataset without time stamps (H5LTmake_dataset uses the default creation list) */
+static herr_t make_dataset(vehl_file *f, hid_t g, const char *name, hid_t type, size_t n,
+                           const void *v)
+{
+  hsize_t dims[1] = {n};
+  hid_t sp = H5Screate_simple(1, dims, NULL);
+  if (sp < 0) return -1;
+  hid_t d = H5Dcreate2(g, name, type, sp, H5P_DEFAULT, f->dcpl, H5P_DEFAULT);
+  herr_t e = d < 0 ? -1 : (n ? H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : 0);
+  if (d >= 0) H5Dclose(d);
+  H5Sclose(sp);
+  return e;
 }
 
 vehl_file *vehl_io_create(const char *path, const char *driver)
@@ -46,8 +77,17 @@ vehl_file *vehl_io_create(const char *path, const char *driver)
   snprintf(f->path, sizeof f->path, "%s", path);
   snprintf(f->tmp, sizeof f->tmp, "%s.tmp", path);
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  f->id = H5Fcreate(f->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  H5Pset_obj_track_times(fcpl, 0); /* the root group */
+  f->gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(f->gcpl, 0);
+  f->dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(f->dcpl, 0);
+  f->id = H5Fcreate(f->tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose(fcpl);
   if (f->id < 0) {
+    H5Pclose(f->gcpl);
+    H5Pclose(f->dcpl);
     vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: cannot create the file (directory "
                 "missing or not writable)", path);
     free(f);
@@ -63,6 +103,8 @@ int vehl_io_close(vehl_file *f, int commit)
 {
   if (!f) return VEHL_SUCCESS;
   int st = VEHL_SUCCESS;
+  H5Pclose(f->gcpl);
+  H5Pclose(f->dcpl);
   if (H5Fclose(f->id) < 0) st = VEHL_EIO;
   if (commit && st == VEHL_SUCCESS) {
     if (rename(f->tmp, f->path) != 0) {
@@ -105,8 +147,7 @@ int vehl_io_write_array(vehl_file *f, const char *group, const char *name, const
 {
   hid_t g = group_open(f, group);
   if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  hsize_t dims[1] = {n};
-  herr_t e = H5LTmake_dataset_double(g, name, 1, dims, v);
+  herr_t e = make_dataset(f, g, name, H5T_NATIVE_DOUBLE, n, v);
   if (e >= 0 && unit) e = H5LTset_attribute_string(g, name, "unit", unit);
   H5Gclose(g);
   if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write %s/%s", group, name);
@@ -118,8 +159,7 @@ int vehl_io_write_int_array(vehl_file *f, const char *group, const char *name, c
 {
   hid_t g = group_open(f, group);
   if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  hsize_t dims[1] = {n};
-  herr_t e = H5LTmake_dataset_int(g, name, 1, dims, v);
+  herr_t e = make_dataset(f, g, name, H5T_NATIVE_INT, n, v);
   H5Gclose(g);
   if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write %s/%s", group, name);
   return VEHL_SUCCESS;
