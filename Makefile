@@ -10,6 +10,8 @@ CFLAGS = -std=c11 -D_GNU_SOURCE $(OPT) -g -Wall -Wextra -Werror $(SAN) \
   $(shell pkg-config --cflags gsl fftw3 hdf5 lapacke 2>/dev/null) -Isrc -DVEHL_REVISION='"$(REV)"'
 LDLIBS = $(shell pkg-config --libs gsl fftw3 hdf5 lapacke 2>/dev/null) -lopenblas -lhdf5_hl -lm
 LDFLAGS = $(SAN)
+# one BLAS thread: LU pivoting sums in a fixed order, so reruns are bit-identical
+export OPENBLAS_NUM_THREADS = 1
 # build directory: `make check B=build-asan SAN="-fsanitize=address,undefined"` builds apart
 B ?= build
 

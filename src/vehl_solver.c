@@ -768,16 +768,19 @@ const vehl_stats *vehl_solver_stats(const vehl_workspace *w) { return &w->stats;
 double *vehl_solver_state(vehl_workspace *w) { return w->x; }
 
 /* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
-static int newton(vehl_workspace *w)
+static int newton_n(vehl_workspace *w, size_t max_iter)
 {
   reset_watch(w);
-  for (size_t it = 0; it < w->opt.max_iter; it++) {
+  for (size_t it = 0; it < max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
     int st = vehl_solver_iterate(w);
     if (st) return st;
   }
   return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
 }
+
+static int newton(vehl_workspace *w) { return newton_n(w, w->opt.max_iter); }
+#define VEHL_STEP_ITER 12
 
 static int validity(vehl_workspace *w, int report)
 {
@@ -839,7 +842,10 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       refresh(w);
     }
     w->stats.steps++;
-    st = newton(w);
+    /* an intermediate load only has to be good enough to start the next one: a short Newton
+       budget, and a failed step is halved rather than fought for (a step that converges takes
+       5-10 iterations; one that does not can burn the whole budget) */
+    st = newton_n(w, VEHL_STEP_ITER);
     if (st == VEHL_SUCCESS) st = validity(w, 0);
     if (w->opt.verbose)
       fprintf(stderr, " continuation W %.6g -> %.6g: status %d, h_min/c %.3g\n", Wc, Wn, st,
@@ -848,7 +854,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       memcpy(prev, save, (N + 2) * sizeof(double));
       Wp = Wc;
       Wc = Wn;
-      rho = fmin(rho * rho, 4.0);
+      rho = fmin(rho * rho, 2.0);
       continue;
     }
     if (st < 0 && st != VEHL_ESING) break;
@@ -919,10 +925,13 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     }
     return finish(w, st, res, "dry contact");
   }
-  /* start where the rigid bearing would run at eps = 0.5, then continue in load */
-  double W0 = fmin(par->W, rigid_capacity(w, 0.5));
+  /* start where the rigid bearing would run at eps = EPS0 (half-Sommerfeld estimate; the rigid
+     Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
+     A larger EPS0 skips light-load steps whose pressurised arc (dense system) is largest. */
+  const double EPS0 = 0.8;
+  double W0 = fmin(par->W, rigid_capacity(w, EPS0));
   set_load(w, W0, par->load_angle);
-  guess_rigid(w, 0.5);
+  guess_rigid(w, EPS0);
   refresh(w);
   w->stats.steps = 1;
   st = newton(w);
