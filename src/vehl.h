@@ -15,5 +15,6 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_solver.h"
 #include "vehl_io.h"
 #include "vehl_sweep.h"
+#include "vehl_dense.h"
 #define VEHL_VERSION "0.1.0"
 #endif

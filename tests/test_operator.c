@@ -6,10 +6,7 @@ assembled by quadrature of paper Eqs. 8, 10, 12, 13, shift-equivariance, symmetr
 viscoelastic limits, the exact hereditary integral and the truncation factor.
 */
 #include "check.h"
-#include "greens.h"
 #include "vehl.h"
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,7 +67,7 @@ static void test_halfplane_limit(void)
   }
 }
 
-static void dense_vs_fft(gf_kind k, vehl_kernel vk, double nu, double R, const char *label)
+static void dense_vs_fft(vehl_kernel vk, double nu, double R, const char *label)
 {
   const size_t N = 64;
   const double h = 2 * M_PI / N;
@@ -80,16 +77,14 @@ static void dense_vs_fft(gf_kind k, vehl_kernel vk, double nu, double R, const c
   const double *col = vehl_operator_column(op);
   double lq[64], lx[64], p[64], u1[64], u2[64];
   for (size_t j = 0; j < N; j++) {
-    lq[j] = gf_element_quad(k, j * h, h, nu, R);
-    lx[j] = k == GF_HALFPLANE ? lq[j] : gf_element_exact(k, j * h, h, nu, R);
+    lq[j] = vehl_dense_element_quad(vk, j * h, h, nu, R, 1.0, 0);
+    lx[j] = vehl_dense_element(vk, j * h, h, nu, R, 1.0);
   }
   char name[160];
   snprintf(name, sizeof name, "%s: FFT column vs quadrature of Eqs. 12-13 (rel. max)", label);
   check_close(name, maxdiff(col, lq, N) / maxabs(lq, N), 0, 0, 1e-10, "GSL QAGS, 1e-13");
-  if (k != GF_HALFPLANE) {
-    snprintf(name, sizeof name, "%s: closed-form element integral vs quadrature", label);
-    check_close(name, maxdiff(lx, lq, N) / maxabs(lq, N), 0, 0, 1e-12, "closed form");
-  }
+  snprintf(name, sizeof name, "%s: closed-form element integral vs quadrature", label);
+  check_close(name, maxdiff(lx, lq, N) / maxabs(lq, N), 0, 0, 1e-12, "closed form");
   fill_random(p, N, 7);
   vehl_operator_apply(op, p, u1);
   for (size_t i = 0; i < N; i++) {
@@ -103,19 +98,19 @@ static void dense_vs_fft(gf_kind k, vehl_kernel vk, double nu, double R, const c
 
 static void test_dense(void)
 {
-  dense_vs_fft(GF_BEARING, VEHL_KERNEL_BEARING, 0.3, 0.1, "bearing nu=0.3");
-  dense_vs_fft(GF_BEARING, VEHL_KERNEL_BEARING, 0.5, 0.1, "bearing nu=0.5");
-  dense_vs_fft(GF_JOURNAL, VEHL_KERNEL_JOURNAL, 0.3, 0.0995, "journal nu=0.3 (A'=-A)");
-  dense_vs_fft(GF_JOURNAL, VEHL_KERNEL_JOURNAL, 0.5, 0.0995, "journal nu=0.5");
-  dense_vs_fft(GF_HALFPLANE, VEHL_KERNEL_HALFPLANE, 0.5, 0.1, "half-plane nu=0.5");
+  dense_vs_fft(VEHL_KERNEL_BEARING, 0.3, 0.1, "bearing nu=0.3");
+  dense_vs_fft(VEHL_KERNEL_BEARING, 0.5, 0.1, "bearing nu=0.5");
+  dense_vs_fft(VEHL_KERNEL_JOURNAL, 0.3, 0.0995, "journal nu=0.3 (A'=-A)");
+  dense_vs_fft(VEHL_KERNEL_JOURNAL, 0.5, 0.0995, "journal nu=0.5");
+  dense_vs_fft(VEHL_KERNEL_HALFPLANE, 0.5, 0.1, "half-plane nu=0.5");
   /* MODEL.md s. 3: the printed principal branch of A' in Eq. 10 is wrong for nu != 1/2; its
      uniform-pressure (n = 0) response is not Lame's */
   const size_t N = 64;
   const double h = 2 * M_PI / N;
   double s_pr = 0, s_ok = 0;
   for (size_t j = 0; j < N; j++) {
-    s_pr += gf_element_quad(GF_JOURNAL_PRINTED_ARG, j * h, h, 0.3, 0.0995);
-    s_ok += gf_element_quad(GF_JOURNAL, j * h, h, 0.3, 0.0995);
+    s_pr += vehl_dense_element_quad(VEHL_KERNEL_JOURNAL, j * h, h, 0.3, 0.0995, 1.0, 1);
+    s_ok += vehl_dense_element_quad(VEHL_KERNEL_JOURNAL, j * h, h, 0.3, 0.0995, 1.0, 0);
   }
   double lame = -(1 + 0.3) * (1 - 0.6) * 0.0995;
   check_close("journal Eq. 10 with A' = -A: uniform pressure gives Lame", s_ok, lame, 1e-10, 0,
@@ -123,7 +118,7 @@ static void test_dense(void)
   check_true("journal Eq. 10 with the printed principal A': uniform pressure is NOT Lame (nu=0.3)",
              fabs(s_pr - lame) > 1e-2 * fabs(lame), "printed %.6g vs Lame %.6g", s_pr, lame);
   s_pr = 0;
-  for (size_t j = 0; j < N; j++) s_pr += gf_element_quad(GF_JOURNAL_PRINTED_ARG, j * h, h, 0.5, 0.0995);
+  for (size_t j = 0; j < N; j++) s_pr += vehl_dense_element_quad(VEHL_KERNEL_JOURNAL, j * h, h, 0.5, 0.0995, 1.0, 1);
   check_close("journal Eq. 10 printed branch is harmless at nu = 1/2 (A terms vanish)", s_pr,
               -(1.5) * 0 * 0.0995, 0, 1e-12, "closed form (Lame, nu = 1/2: 0)");
 }
@@ -210,60 +205,33 @@ static void test_ve_limits(void)
   vehl_operator_free(b);
 }
 
-/* exact hereditary integral, direct: l_ve(theta) = J(0) l(theta) + C/(1-e^{-Z}) int_0^Z e^{-z}
-   l(theta - omega tau z) dz, l the elastic (E = 1) element integral in closed form */
-typedef struct { double theta, wt, h, nu, R; gf_kind k; } hctx;
-static double hintegrand(double z, void *p)
-{
-  const hctx *c = p;
-  return exp(-z) * gf_element_exact(c->k, c->theta - c->wt * z, c->h, c->nu, c->R);
-}
-
+/* the viscoelastic operator in real space: paper Eq. 12 element by element (vehl_dense, GSL
+   QAGS on the history variable), exact periodic history and the printed one-revolution
+   truncation, against the FFT operator of the same material */
 static void test_hereditary(void)
 {
   const size_t N = 48;
-  const double h = 2 * M_PI / N, E0 = 1.1e6, Einf = 97e6, tau = 0.83, nu = 0.37, R = 0.1;
+  const double E0 = 1.1e6, Einf = 97e6, tau = 0.83, nu = 0.37, R = 0.1;
   const double omegas[] = {0.4 / 0.83, -2.9};
-  gsl_integration_workspace *ws = gsl_integration_workspace_alloc(4000);
-  gsl_set_error_handler_off();
-  vehl_material ve = vehl_material_sls(E0, Einf, tau, nu);
   vehl_operator *op = vehl_operator_alloc(N);
-  for (int kind = 0; kind < 2; kind++)
-    for (int io = 0; io < 2; io++) {
-      const double om = omegas[io];
-      gf_kind gk = kind ? GF_JOURNAL : GF_BEARING;
-      vehl_operator_build(op, kind ? VEHL_KERNEL_JOURNAL : VEHL_KERNEL_BEARING, &ve, R, om, 1.0);
-      const double *col = vehl_operator_column(op);
-      const double C = 1 / E0 - 1 / Einf, Z = 2 * M_PI / (fabs(om) * tau);
-      double ref[48];
-      for (size_t j = 0; j < N; j++) {
-        hctx c = {j * h, om * tau, h, nu, R, gk};
-        gsl_function F = {hintegrand, &c};
-        /* break points where theta - w z crosses an element edge (log-derivative kinks) */
-        double pts[512];
-        size_t np = 0;
-        pts[np++] = 0;
-        double dz = h / fabs(om * tau);
-        double z0 = fmod(fmod(j * h - 0.5 * h, h) + h, h); /* first edge crossing */
-        (void)z0;
-        for (double z = dz * 0.5; z < Z && np < 500; z += dz) pts[np++] = z;
-        pts[np++] = Z;
-        double acc = 0;
-        for (size_t s = 0; s + 1 < np; s++) {
-          double r, err;
-          gsl_integration_qags(&F, pts[s], pts[s + 1], 1e-15, 1e-12, 4000, ws, &r, &err);
-          acc += r;
-        }
-        ref[j] = gf_element_exact(gk, j * h, h, nu, R) / Einf + C / (-expm1(-Z)) * acc;
+  double ref[48];
+  for (int hist = 0; hist < 2; hist++)
+    for (int kind = 0; kind < 2; kind++)
+      for (int io = 0; io < 2; io++) {
+        const double om = omegas[io];
+        vehl_material ve = vehl_material_sls(E0, Einf, tau, nu);
+        ve.history = hist ? VEHL_HISTORY_TRUNCATED : VEHL_HISTORY_EXACT;
+        vehl_kernel k = kind ? VEHL_KERNEL_JOURNAL : VEHL_KERNEL_BEARING;
+        vehl_operator_build(op, k, &ve, R, om, 1.0);
+        vehl_dense_column(k, &ve, R, om, 1.0, N, ref);
+        const double *col = vehl_operator_column(op);
+        char name[200];
+        snprintf(name, sizeof name, "%s, w tau = %.2f, %s history: FFT operator vs direct hereditary integral (Eq. 12)",
+                 kind ? "journal" : "bearing", om * tau, hist ? "truncated (as printed)" : "exact periodic");
+        check_close(name, maxdiff(col, ref, N) / maxabs(ref, N), 0, 0, 1e-10,
+                    "GSL QAGS on the history variable");
       }
-      char name[160];
-      snprintf(name, sizeof name, "%s, w tau = %.2f: FFT operator vs direct exact hereditary integral",
-               kind ? "journal" : "bearing", om * tau);
-      check_close(name, maxdiff(col, ref, N) / maxabs(ref, N), 0, 0, 1e-10,
-                  "GSL QAGS on the periodic history");
-    }
   vehl_operator_free(op);
-  gsl_integration_workspace_free(ws);
 }
 
 static void test_truncation(void)
@@ -307,8 +275,8 @@ static void test_edge(void)
     ref[i] = 0;
     for (size_t k = 0; k < N; k++) {
       double t = (double)i * h - (double)k * h;
-      ref[i] += p[k] * (gf_element_exact(GF_BEARING, t + 0.5 * h, h, nu, R) -
-                        gf_element_exact(GF_BEARING, t - 0.5 * h, h, nu, R));
+      ref[i] += p[k] * (vehl_dense_element(VEHL_KERNEL_BEARING, t + 0.5 * h, h, nu, R, 1.0) -
+                        vehl_dense_element(VEHL_KERNEL_BEARING, t - 0.5 * h, h, nu, R, 1.0));
     }
   }
   check_close("edge-difference operator u(th+h/2) - u(th-h/2) vs closed form (rel.)",
