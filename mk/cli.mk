@@ -1,0 +1,68 @@
+# mk/cli.mk: the `vehl` command line, its configuration fuzzer, valgrind run and `make install`
+# (issue 5). The configuration parser (src/tools/vehl_config.c) is its own unit: the fuzzer
+# links it without main. libinih is needed by the command line only, not by libvehl.a.
+
+INIH_CFLAGS := $(shell pkg-config --cflags inih 2>/dev/null)
+INIH_LIBS := $(shell pkg-config --libs inih 2>/dev/null || echo -linih)
+CLI_SRC = src/tools/vehl_cli.c src/tools/vehl_config.c
+CLI_HDR = src/tools/vehl_config.h $(wildcard src/*.h)
+
+$(B)/vehl: $(CLI_SRC) $(CLI_HDR) $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) -Isrc/tools $(INIH_CFLAGS) $(CLI_SRC) $(LIB) $(LDFLAGS) $(LDLIBS) $(INIH_LIBS) -o $@
+
+all: $(B)/vehl
+# the CLI tests run the binary of this build directory (tests/test_cli.c); the install test
+# re-runs `make install` with the same build settings
+check: $(B)/vehl
+check: export VEHL_BIN = $(B)/vehl
+check: export VEHL_B = $(B)
+check: export VEHL_SAN = $(SAN)
+check: export VEHL_OPT = $(OPT)
+check: export VEHL_CC = $(CC)
+
+# ---- fuzzing the configuration parser (libFuzzer; clang)
+FUZZ_CC ?= clang
+FUZZ_TIME ?= 60
+$(B)/fuzz_config: src/tools/fuzz_config.c src/tools/vehl_config.c $(CLI_HDR) $(LIB) | $(B)/.dir
+	$(FUZZ_CC) -std=c11 -D_GNU_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=undefined -Isrc -Isrc/tools $(INIH_CFLAGS) \
+	  src/tools/fuzz_config.c src/tools/vehl_config.c $(LIB) $(LDLIBS) $(INIH_LIBS) -o $@
+# the dictionary: section and key names, from the key table through --help
+$(B)/fuzz_config.dict: $(B)/vehl
+	{ for s in case bearing journal solver sweep; do echo "\"[$$s]\""; done; \
+	  $(B)/vehl --help | awk '/^  [A-Za-z]/ { print "\"" $$1 "\"" }' | sort -u; \
+	  for w in rigid elastic viscoelastic C_1 tau_1 C_2 tau_2 lin log opposite half-plane; do \
+	    echo "\"$$w\""; done; } > $@
+fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
+	mkdir -p $(B)/fuzz-corpus $(B)/fuzz-artifacts
+	cp examples/*.ini $(B)/fuzz-corpus/
+	$(B)/fuzz_config -max_total_time=$(FUZZ_TIME) -max_len=4096 -timeout=10 \
+	  -dict=$(B)/fuzz_config.dict -artifact_prefix=$(B)/fuzz-artifacts/ -print_final_stats=1 \
+	  $(B)/fuzz-corpus 2>&1 | tee $(B)/fuzz.log | grep -E '^(#[0-9]+ +DONE|INFO: seed|stat::|==[0-9]+==ERROR|SUMMARY)' ; \
+	  test $${PIPESTATUS[0]} -eq 0
+
+# ---- valgrind: a representative subset of the tests and the command line on a small case
+VALGRIND = OPENBLAS_NUM_THREADS=1 valgrind -q --error-exitcode=9 --leak-check=full \
+  --errors-for-leak-kinds=definite
+valgrind: $(B)/run_tests $(B)/vehl
+	$(VALGRIND) ./$(B)/run_tests operator dry | tail -1
+	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 -o $(B)/valgrind.h5 > /dev/null
+	$(VALGRIND) ./$(B)/vehl examples/hs-sweep.ini --N=128 --points=3 -q > /dev/null
+	$(VALGRIND) ./$(B)/vehl examples/hs.ini --bearing.nu=0.7 2> /dev/null; test $$? -eq 2
+
+# ---- install: library, headers, program, pkg-config file
+PREFIX ?= /usr/local
+VEHL_VERSION := $(shell sed -n 's/^\#define VEHL_VERSION "\(.*\)"/\1/p' src/vehl.h)
+install: $(LIB) $(B)/vehl
+	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/vehl \
+	  $(DESTDIR)$(PREFIX)/bin
+	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libvehl.a
+	install -m 644 $(wildcard src/*.h) $(DESTDIR)$(PREFIX)/include/vehl/
+	install -m 755 $(B)/vehl $(DESTDIR)$(PREFIX)/bin/vehl
+	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' 'includedir=$${prefix}/include' '' \
+	  'Name: vehl' 'Description: viscoelastohydrodynamic lubrication of polymer journal bearings' \
+	  'Version: $(VEHL_VERSION)' 'Requires: gsl fftw3 hdf5 lapacke' \
+	  'Cflags: -I$${includedir}' 'Libs: -L$${libdir} -lvehl -lhdf5_hl -lopenblas -lm' \
+	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vehl.pc
+
+.PHONY: fuzz valgrind install

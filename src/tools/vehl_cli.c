@@ -1,0 +1,294 @@
+/*
+# vehl: the command line
+
+    vehl [OPTIONS] [CONFIG.ini] [--key=value ...]
+
+Solves one operating point, or a sweep when the configuration has a `[sweep]` section, from an
+INI file and/or flags (a flag overrides the file). Everything is validated before any work
+(vehl_config.c); the summary goes to stdout, progress of a sweep to stderr, the full result to
+HDF5 with `-o` (written under a temporary name and renamed, so a failed or interrupted run
+leaves no file).
+
+Exit codes: 0 success; 1 the solve stopped (not converged, film collapse, out of the model; for
+a sweep: at least one point stopped, the file is still written with every point's status);
+2 bad input or usage (nothing is solved, no file is written); 3 input/output failure while
+writing the result.
+*/
+#include "vehl_config.h"
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+enum { EXIT_OK = 0, EXIT_STOPPED = 1, EXIT_USAGE = 2, EXIT_IO = 3 };
+
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: vehl [OPTIONS] [CONFIG.ini] [--key=value | --key value ...]\n"
+          "Solve a journal bearing operating point, or a sweep ([sweep] section), of the vehl\n"
+          "model (viscoelastohydrodynamic lubrication, paper Eqs. 14-19).\n\n"
+          "Options:\n"
+          "  -o, --output FILE   write the full result to FILE (HDF5; via FILE.tmp)\n"
+          "  -q, --quiet         no progress lines on stderr\n"
+          "      --check         validate the configuration, print it and exit\n"
+          "  -h, --help          this help (every key with its unit, default and range)\n"
+          "  -V, --version       version and source revision\n\n"
+          "Exit codes: 0 ok; 1 solve stopped (not converged / film collapse / out of model;\n"
+          "a sweep with stopped points still writes its file); 2 bad input or usage;\n"
+          "3 I/O error while writing the output.\n\n");
+}
+
+/* an interrupted run removes its temporary file (unlink is async-signal-safe) */
+static char tmp_path[1100];
+static void on_signal(int sig)
+{
+  if (tmp_path[0]) unlink(tmp_path);
+  _exit(128 + sig);
+}
+
+static int bad(const char *fmt, const char *a, const char *b)
+{
+  fprintf(stderr, "vehl: ");
+  fprintf(stderr, fmt, a, b);
+  fprintf(stderr, "\n(try vehl --help)\n");
+  return EXIT_USAGE;
+}
+
+/* the output's directory must exist and be writable: checked before any work */
+static int check_output(const char *path)
+{
+  char dir[1024];
+  if (!*path) return bad("output = '%s': empty file name%s", path, "");
+  if (strlen(path) >= sizeof dir - 8) return bad("output = %s: path too long%s", path, "");
+  struct stat sb;
+  if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
+    return bad("output = %s: is a directory%s", path, "");
+  snprintf(dir, sizeof dir, "%s", path);
+  char *sl = strrchr(dir, '/');
+  if (!sl) strcpy(dir, ".");
+  else if (sl == dir) dir[1] = '\0';
+  else *sl = '\0';
+  if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
+    return bad("output = %s: directory %s does not exist", path, dir);
+  if (access(dir, W_OK) != 0) return bad("output = %s: directory %s is not writable", path, dir);
+  return 0;
+}
+
+static void summary(const vehl_params *p, const vehl_result *r)
+{
+  const double d = 180 / M_PI;
+  printf("status = 0 (%s)\n", vehl_strerror(0));
+  printf("eps = %.10g\n", r->eps);
+  printf("attitude = %.10g deg\n", r->attitude * d);
+  printf("h_min = %.10g m\n", r->h_min);
+  printf("h_min/c = %.10g\n", r->h_min / p->c);
+  printf("theta_h_min = %.10g deg\n", r->theta_h_min * d);
+  printf("p_max = %.10g Pa\n", r->p_max);
+  printf("theta_p_max = %.10g deg\n", r->theta_p_max * d);
+  printf("chi_B = %.10g\n", r->chi_B);
+  printf("chi_J = %.10g\n", r->chi_J);
+  printf("chi_vB = %.10g\n", r->chi_vB);
+  printf("chi_vB_no_n1 = %.10g\n", r->chi_vB_no_n1);
+  printf("chi_vJ = %.10g\n", r->chi_vJ);
+  printf("chi_vJ_no_n1 = %.10g\n", r->chi_vJ_no_n1);
+  printf("iterations = %zu\n", r->stats.iterations);
+  printf("residual = %.3g\n", r->stats.residual);
+}
+
+static void sweep_row(const vehl_sweep *s, size_t i)
+{
+  printf("%-14.8g %6d %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n", s->x[i],
+         s->status[i], s->eps[i], s->attitude[i] * 180 / M_PI, s->h_min[i], s->p_max[i],
+         s->chi_B[i], s->chi_J[i], s->chi_vB[i], s->chi_vB_no_n1[i]);
+}
+
+static void sweep_store(vehl_sweep *s, size_t i, double x, int st, const vehl_result *r)
+{
+  s->x[i] = x;
+  s->status[i] = st;
+  s->iterations[i] = (double)r->stats.iterations;
+  s->residual[i] = r->stats.residual;
+  const double nan = NAN;
+  int ok = st == 0;
+  s->eps[i] = ok ? r->eps : nan;
+  s->attitude[i] = ok ? r->attitude : nan;
+  s->h_min[i] = ok ? r->h_min : nan;
+  s->p_max[i] = ok ? r->p_max : nan;
+  s->theta_p_max[i] = ok ? r->theta_p_max : nan;
+  s->theta_h_min[i] = ok ? r->theta_h_min : nan;
+  s->chi_B[i] = ok ? r->chi_B : nan;
+  s->chi_J[i] = ok ? r->chi_J : nan;
+  s->chi_vB[i] = ok ? r->chi_vB : nan;
+  s->chi_vJ[i] = ok ? r->chi_vJ : nan;
+  s->chi_vB_no_n1[i] = ok ? r->chi_vB_no_n1 : nan;
+  s->hersey[i] = ok ? r->hersey : nan;
+}
+
+int main(int argc, char **argv)
+{
+  const char *config = NULL, *output = NULL;
+  int quiet = 0, check_only = 0;
+  /* flags are applied after the file, whatever their order on the command line */
+  const char **fkey = calloc((size_t)argc, sizeof *fkey), **fval = calloc((size_t)argc, sizeof *fval);
+  char **owned = calloc((size_t)argc, sizeof *owned);
+  size_t nflags = 0;
+  vehl_config *cfg = vehl_config_alloc();
+  if (!fkey || !fval || !owned || !cfg) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
+  int rc = EXIT_OK;
+  for (int i = 1; i < argc && rc == EXIT_OK; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+      usage(stdout);
+      vehl_config_help(stdout);
+      rc = -1;
+    } else if (!strcmp(a, "-V") || !strcmp(a, "--version")) {
+      printf("vehl %s (revision %s)\n", VEHL_VERSION, vehl_revision());
+      rc = -1;
+    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
+    else if (!strcmp(a, "--check")) check_only = 1;
+    else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+      if (i + 1 >= argc) rc = bad("%s needs a file name%s", a, "");
+      else if (output) rc = bad("%s given twice%s", a, "");
+      else output = argv[++i];
+    } else if (!strncmp(a, "--output=", 9)) {
+      if (output) rc = bad("%s: the output is given twice%s", a, "");
+      else output = a + 9;
+    } else if (!strncmp(a, "--", 2) && a[2]) {
+      const char *eq = strchr(a + 2, '=');
+      if (eq) {
+        owned[nflags] = strndup(a + 2, (size_t)(eq - a - 2));
+        fkey[nflags] = owned[nflags];
+        fval[nflags++] = eq + 1;
+      } else if (!vehl_config_is_key(a + 2)) {
+        rc = bad("unknown option %s%s", a, "");
+      } else if (i + 1 >= argc) {
+        rc = bad("%s needs a value%s", a, "");
+      } else {
+        fkey[nflags] = a + 2;
+        fval[nflags++] = argv[++i];
+      }
+    } else if (a[0] == '-' && a[1]) {
+      rc = bad("unknown option %s%s", a, "");
+    } else if (config) {
+      rc = bad("more than one configuration file (%s and %s)", config, a);
+    } else config = a;
+  }
+  vehl_run run;
+  memset(&run, 0, sizeof run);
+  if (rc == EXIT_OK && config && vehl_config_read_file(cfg, config)) rc = EXIT_USAGE;
+  for (size_t k = 0; k < nflags && rc == EXIT_OK; k++)
+    if (vehl_config_set_flag(cfg, fkey[k], fval[k])) rc = EXIT_USAGE;
+  if (rc == EXIT_OK && vehl_config_resolve(cfg, &run)) rc = EXIT_USAGE;
+  if (rc == EXIT_USAGE && vehl_config_error(cfg)[0])
+    fprintf(stderr, "vehl: %s\n", vehl_config_error(cfg));
+  if (rc == EXIT_OK && output) rc = check_output(output);
+  char dump[16384];
+  vehl_config_dump(cfg, dump, sizeof dump);
+  if (rc == EXIT_OK && check_only) {
+    fputs(dump, stdout);
+    printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
+           run.n ? run.sweep_key : "", run.n ? run.n : 1);
+    rc = -1;
+  }
+  for (size_t k = 0; k < nflags; k++) free(owned[k]);
+  free(owned);
+  free(fkey);
+  free(fval);
+  vehl_config_free(cfg);
+  if (rc != EXIT_OK) { vehl_run_free(&run); return rc < 0 ? EXIT_OK : rc; }
+
+  /* ------------------------------------------------------------------ the work */
+  const size_t N = run.par.N;
+  vehl_workspace *ws = vehl_workspace_alloc(N);
+  vehl_result *res = vehl_result_alloc(N);
+  vehl_sweep *sw = run.n ? vehl_sweep_alloc(run.n) : NULL;
+  if (!ws || !res || (run.n && !sw)) {
+    fprintf(stderr, "vehl: out of memory (N = %zu)\n", N);
+    vehl_run_free(&run);
+    return EXIT_STOPPED;
+  }
+  vehl_file *f = NULL;
+  if (output) {
+    snprintf(tmp_path, sizeof tmp_path, "%s.tmp", output);
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    signal(SIGHUP, on_signal);
+    f = vehl_io_create(output, "vehl");
+    if (!f) {
+      tmp_path[0] = '\0';
+      fprintf(stderr, "vehl: %s\n", vehl_last_error());
+      vehl_run_free(&run);
+      vehl_result_free(res);
+      vehl_workspace_free(ws);
+      vehl_sweep_free(sw);
+      return EXIT_IO;
+    }
+  }
+  int stopped = 0, io = 0;
+  if (!run.n) {
+    vehl_clear_error();
+    int st = vehl_solve(ws, &run.par, &run.opt, res);
+    if (st) {
+      fprintf(stderr, "vehl: solve stopped: %s (status %d) after %zu iterations, residual %.3g%s%s\n",
+              vehl_strerror(st), st, res->stats.iterations, res->stats.residual,
+              vehl_last_error()[0] ? ": " : "", vehl_last_error());
+      printf("status = %d (%s)\n", st, vehl_strerror(st));
+      stopped = 1;
+    } else {
+      summary(&run.par, res);
+      if (f) io |= vehl_io_write_solution(f, "/solution", &run.par, res);
+    }
+  } else {
+    int tty = isatty(2);
+    printf("# sweep of %s [%s], %zu points\n# %-12s %6s %12s %12s %12s %12s %12s %12s %12s %12s\n",
+           run.sweep_key, run.sweep_unit, run.n, "x", "status", "eps", "attitude", "h_min",
+           "p_max", "chi_B", "chi_J", "chi_vB", "chi_vB_no_n1");
+    int warm = 0;
+    for (size_t i = 0; i < run.n; i++) {
+      vehl_clear_error();
+      /* warm start from the previous converged point; after a stop start afresh */
+      int st = warm ? vehl_solve_warm(ws, &run.points[i], &run.opt, res)
+                    : vehl_solve(ws, &run.points[i], &run.opt, res);
+      warm = st == 0;
+      stopped += st != 0;
+      sweep_store(sw, i, run.x[i], st, res);
+      sweep_row(sw, i);
+      if (!quiet) {
+        fprintf(stderr, "%svehl: point %zu/%zu %s = %g: %s (%zu iterations)%s", tty ? "\r" : "",
+                i + 1, run.n, run.sweep_key, run.x[i], vehl_strerror(st), res->stats.iterations,
+                tty ? "\033[K" : "\n");
+        if (st && tty) fputc('\n', stderr); /* keep the stopped points on the terminal */
+      }
+    }
+    if (!quiet && tty) fputc('\n', stderr);
+    if (stopped) fprintf(stderr, "vehl: %d of %zu points stopped (status recorded)\n", stopped, run.n);
+    if (f) {
+      io |= vehl_io_write_sweep(f, "/sweep", sw, run.sweep_unit);
+      io |= vehl_io_attr_string(f, "/sweep", "parameter", run.sweep_key);
+    }
+  }
+  int code = stopped ? EXIT_STOPPED : EXIT_OK;
+  if (f) {
+    io |= vehl_io_attr_string(f, "/", "config", dump);
+    if (run.E_ref == run.E_ref) io |= vehl_io_attr_double(f, "/", "E_ref", run.E_ref, "Pa");
+    io |= vehl_io_attr_double(f, "/", "tau", run.tau, "s");
+    /* a stopped single solve leaves no result file; a sweep keeps its statuses */
+    int commit = !io && (run.n || !stopped);
+    int cs = vehl_io_close(f, commit);
+    tmp_path[0] = '\0';
+    if (io || cs) {
+      fprintf(stderr, "vehl: %s\n", vehl_last_error()[0] ? vehl_last_error() : "HDF5 write failed");
+      code = EXIT_IO;
+    }
+  }
+  vehl_sweep_free(sw);
+  vehl_result_free(res);
+  vehl_workspace_free(ws);
+  vehl_run_free(&run);
+  return code;
+}

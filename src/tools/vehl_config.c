@@ -1,0 +1,762 @@
+/*
+# vehl_config.c: INI file and flags -> checked vehl_params (one per sweep point)
+
+The key table below is the single description of the configuration: the parser rejects keys
+that are not in it, `--help` prints it (unit, default, valid range), and the resolver reads it.
+Values stay text until resolution so that a flag can replace a file entry and a sweep can
+replace one key per point and re-resolve the whole configuration: a swept `F` or `w_J` then
+means exactly what it means in the file (W = F E_ref R_B, omega = w / tau), point by point.
+*/
+#include "vehl_config.h"
+#include <ini.h>
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { T_NUM, T_INT, T_ENUM, T_LIST, T_KEY };
+
+typedef struct {
+  const char *name;
+  int type;
+  const char *unit;   /* "-" dimensionless */
+  const char *def;    /* default, as text */
+  const char *range;  /* valid range (or choices), as text */
+  const char *help;
+} keydef;
+
+static const keydef case_keys[] = {
+  {"R_B", T_NUM, "m", "0.1", "> 0", "bearing radius"},
+  {"c", T_NUM, "m", "5e-4", "0 < c <= 0.05 R_B", "radial clearance R_B - R_J"},
+  {"eta", T_NUM, "Pa s", "1e-3", "> 0", "lubricant viscosity (isoviscous)"},
+  {"tau", T_NUM, "s", "1", "> 0", "time scale of the dimensionless speeds w = omega tau"},
+  {"omega_B", T_NUM, "rad/s", "w_B / tau", "finite", "bearing speed, counter-clockwise > 0"},
+  {"omega_J", T_NUM, "rad/s", "w_J / tau", "finite", "journal speed, counter-clockwise > 0"},
+  {"w_B", T_NUM, "-", "0.2", "finite", "dimensionless bearing speed omega_B tau"},
+  {"w_J", T_NUM, "-", "-0.4", "finite", "dimensionless journal speed omega_J tau"},
+  {"W", T_NUM, "N/m", "F E_ref R_B", "> 0", "load per unit length"},
+  {"F", T_NUM, "-", "2.2e-3", "> 0", "dimensionless load W / (E_ref R_B)"},
+  {"E_ref", T_NUM, "Pa", "E0 of the softer body", "> 0", "reference modulus of F"},
+  {"load_angle", T_NUM, "deg", "-90", "finite", "direction of the load on the journal"},
+  {"theta_supply", T_NUM, "deg", "opposite", "finite or 'opposite'",
+   "supply groove (p = 0); default opposite the load"},
+  {"N", T_INT, "-", "1024", "[32, 1048576]", "number of equal arcs (elements)"},
+  {"kernel", T_ENUM, "-", "ring", "ring | half-plane", "bearing compliance kernel"},
+  {"n1", T_ENUM, "-", "paper", "paper | physical", "convention of the n = 1 term"},
+  {"housing_radius", T_NUM, "m", "2 R_B", "> R_B", "bearing outer radius (n1 = physical)"},
+  {"couette", T_ENUM, "-", "360", "360 | film", "Couette shear over 360 deg or the film only"},
+  {"cavitation", T_ENUM, "-", "reynolds", "reynolds | none", "cavitation model"},
+  {"mode", T_ENUM, "-", "ehl", "ehl | dry", "lubricated or dry contact"},
+  {0, 0, 0, 0, 0, 0}};
+
+static const keydef solver_keys[] = {
+  {"tol", T_NUM, "-", "1e-10", "> 0", "tolerance on the scaled residual"},
+  {"max_iter", T_INT, "-", "60", "[1, 100000]", "Newton iterations per continuation step"},
+  {"max_steps", T_INT, "-", "200", "[1, 100000]", "continuation steps"},
+  {"h_min_valid", T_NUM, "-", "1e-3", "[0, 1)", "minimum film / c of the lubrication model"},
+  {"e_max_valid", T_NUM, "-", "0.05", "(0, 1)", "maximum eccentricity / R_B of the model"},
+  {0, 0, 0, 0, 0, 0}};
+
+static const keydef sweep_keys[] = {
+  {"parameter", T_KEY, "-", "", "a number key of [case], [bearing], [journal] (not N)",
+   "the swept key, e.g. w_J, F, bearing.E_inf"},
+  {"values", T_LIST, "unit of the key", "", "finite numbers", "the points, or from/to/points"},
+  {"from", T_NUM, "unit of the key", "", "finite", "first point of a range"},
+  {"to", T_NUM, "unit of the key", "", "finite", "last point of a range"},
+  {"points", T_INT, "-", "", "[2, 1000]", "number of points of a range"},
+  {"spacing", T_ENUM, "-", "lin", "lin | log", "spacing of a range (log: same sign, != 0)"},
+  {0, 0, 0, 0, 0, 0}};
+
+static const keydef mat_keys[] = {
+  {"material", T_ENUM, "-", "bearing: viscoelastic, journal: rigid",
+   "rigid | elastic | viscoelastic", "constitutive model"},
+  {"E", T_NUM, "Pa", "1e6", "> 0", "Young's modulus (elastic)"},
+  {"E_inf", T_NUM, "Pa", "1e8", "> 0, >= E0", "glassy modulus (viscoelastic)"},
+  {"E0", T_NUM, "Pa", "1e6", "> 0, <= E_inf", "rubbery modulus of a one-term solid"},
+  {"tau", T_NUM, "s", "1", "> 0", "retardation time of a one-term solid"},
+  {"C_k", T_NUM, "1/Pa", "", ">= 0, k = 1..32", "creep coefficient of term k (Eq. 3)"},
+  {"tau_k", T_NUM, "s", "", "> 0, k = 1..32", "retardation time of term k (Eq. 3)"},
+  {"nu", T_NUM, "-", "0.5", "[0, 0.5]", "Poisson's ratio (plane strain)"},
+  {"history", T_ENUM, "-", "exact", "exact | truncated", "periodic history or one revolution"},
+  {0, 0, 0, 0, 0, 0}};
+
+enum { SRC_FILE = 1, SRC_FLAG = 2, SRC_SWEEP = 3 };
+#define VAL_MAX 200
+#define MAX_ENTRIES 256
+
+typedef struct {
+  char key[48];        /* section.name */
+  char val[VAL_MAX];
+  char where[96];      /* "file:line" or "command line" */
+  int src;
+} entry;
+
+struct vehl_config {
+  entry e[MAX_ENTRIES];
+  size_t n;
+  char err[1024];
+  /* while reading a file */
+  const char *fname;
+  int line;
+  int failed;
+};
+
+/* ---------------------------------------------------------------- messages */
+
+static int fail(const vehl_config *cc, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static int fail(const vehl_config *cc, const char *fmt, ...)
+{
+  vehl_config *c = (vehl_config *)cc; /* the message buffer is the only mutable state */
+  if (c->err[0]) return VEHL_EINVAL;  /* keep the first error */
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->err, sizeof c->err, fmt, ap);
+  va_end(ap);
+  return VEHL_EINVAL;
+}
+
+const char *vehl_config_error(const vehl_config *c) { return c ? c->err : ""; }
+
+vehl_config *vehl_config_alloc(void) { return calloc(1, sizeof(vehl_config)); }
+void vehl_config_free(vehl_config *c) { free(c); }
+
+/* ---------------------------------------------------------------- key table */
+
+static const keydef *section_keys(const char *sec)
+{
+  if (!strcmp(sec, "case")) return case_keys;
+  if (!strcmp(sec, "solver")) return solver_keys;
+  if (!strcmp(sec, "sweep")) return sweep_keys;
+  if (!strcmp(sec, "bearing") || !strcmp(sec, "journal")) return mat_keys;
+  return NULL;
+}
+
+/* Prony keys C_k, tau_k with k = 1..VEHL_MAX_PRONY written without leading zeros */
+static int prony_index(const char *name, const char *stem)
+{
+  size_t l = strlen(stem);
+  if (strncmp(name, stem, l) || name[l] != '_') return 0;
+  const char *d = name + l + 1;
+  if (!*d || *d == '0' || strlen(d) > 2) return 0;
+  for (const char *q = d; *q; q++) if (!isdigit((unsigned char)*q)) return 0;
+  int k = atoi(d);
+  return k >= 1 && k <= VEHL_MAX_PRONY ? k : 0;
+}
+
+static const keydef *find_def(const char *sec, const char *name)
+{
+  const keydef *t = section_keys(sec);
+  if (!t) return NULL;
+  for (; t->name; t++)
+    if (!strcmp(t->name, name) && strcmp(t->name, "C_k") && strcmp(t->name, "tau_k")) return t;
+  if (section_keys(sec) == mat_keys) {
+    if (prony_index(name, "C")) return &mat_keys[5];
+    if (prony_index(name, "tau")) return &mat_keys[6];
+  }
+  return NULL;
+}
+
+/* split "section.name" (or a bare name of [case], [solver], [sweep]) */
+static int split_key(const char *key, char *sec, size_t ns, char *name, size_t nn)
+{
+  const char *dot = strchr(key, '.');
+  if (dot) {
+    if ((size_t)(dot - key) >= ns || strlen(dot + 1) >= nn) return 0;
+    memcpy(sec, key, (size_t)(dot - key));
+    sec[dot - key] = '\0';
+    strcpy(name, dot + 1);
+    return find_def(sec, name) != NULL;
+  }
+  if (strlen(key) >= nn) return 0;
+  strcpy(name, key);
+  static const char *bare[] = {"case", "solver", "sweep"};
+  for (int i = 0; i < 3; i++)
+    if (find_def(bare[i], name)) { snprintf(sec, ns, "%s", bare[i]); return 1; }
+  return 0;
+}
+
+int vehl_config_is_key(const char *key)
+{
+  char s[32], n[48];
+  return key && split_key(key, s, sizeof s, n, sizeof n);
+}
+
+static entry *lookup(const vehl_config *c, const char *key)
+{
+  for (size_t i = 0; i < c->n; i++)
+    if (!strcmp(c->e[i].key, key)) return (entry *)&c->e[i];
+  return NULL;
+}
+
+static void remove_entry(vehl_config *c, const char *key)
+{
+  entry *e = lookup(c, key);
+  if (!e) return;
+  *e = c->e[--c->n];
+}
+
+/* keys that give the same quantity: a later source replaces all of them */
+static const char *partner(const char *key)
+{
+  static const char *pairs[][2] = {{"case.omega_B", "case.w_B"}, {"case.omega_J", "case.w_J"},
+                                   {"case.W", "case.F"}};
+  for (size_t i = 0; i < sizeof pairs / sizeof *pairs; i++) {
+    if (!strcmp(key, pairs[i][0])) return pairs[i][1];
+    if (!strcmp(key, pairs[i][1])) return pairs[i][0];
+  }
+  return NULL;
+}
+
+static int put(vehl_config *c, const char *sec, const char *name, const char *val, int src,
+               const char *where)
+{
+  char key[48];
+  if (!*sec) sec = "case"; /* keys before any section belong to [case] */
+  if (!section_keys(sec))
+    return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep)",
+                where, sec);
+  if (!find_def(sec, name))
+    return fail(c, "%s: unknown key '%s' in [%s] (see vehl --help)", where, name, sec);
+  snprintf(key, sizeof key, "%s.%s", sec, name);
+  if (!*val) return fail(c, "%s: %s has no value", where, key);
+  if (strlen(val) >= VAL_MAX)
+    return fail(c, "%s: %s: value longer than %d characters", where, key, VAL_MAX - 1);
+  entry *e = lookup(c, key);
+  if (e && e->src == src)
+    return fail(c, "%s: duplicate key %s (first given at %s)", where, key, e->where);
+  if (src == SRC_FILE) {
+    const char *p = partner(key);
+    entry *q = p ? lookup(c, p) : NULL;
+    if (q && q->src == SRC_FILE)
+      return fail(c, "%s: %s conflicts with %s (%s): give one of them", where, key, p, q->where);
+  } else {
+    const char *p = partner(key);
+    entry *q = p ? lookup(c, p) : NULL;
+    if (q && q->src == src)
+      return fail(c, "%s: %s conflicts with %s, also given there: give one of them", where, key, p);
+    if (p) remove_entry(c, p);
+    e = lookup(c, key);
+  }
+  if (!e) {
+    if (c->n >= MAX_ENTRIES) return fail(c, "%s: too many keys (at most %d)", where, MAX_ENTRIES);
+    e = &c->e[c->n++];
+  }
+  snprintf(e->key, sizeof e->key, "%s", key);
+  snprintf(e->val, sizeof e->val, "%s", val);
+  snprintf(e->where, sizeof e->where, "%s", where);
+  e->src = src;
+  return VEHL_SUCCESS;
+}
+
+/* ---------------------------------------------------------------- reading */
+
+typedef struct { const char *p; vehl_config *c; } reader_state;
+
+/* fgets on a string; counts lines so that the handler can name them (inih passes none) */
+static char *reader(char *str, int num, void *stream)
+{
+  reader_state *r = stream;
+  if (!*r->p) return NULL;
+  int i = 0;
+  while (i < num - 1 && r->p[i]) {
+    str[i] = r->p[i];
+    if (r->p[i++] == '\n') break;
+  }
+  str[i] = '\0';
+  r->p += i;
+  r->c->line++;
+  return str;
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+  vehl_config *c = user;
+  char where[96];
+  snprintf(where, sizeof where, "%.80s:%d", c->fname, c->line);
+  if (put(c, section, name, value, SRC_FILE, where)) { c->failed = 1; return 0; }
+  return 1;
+}
+
+#define LINE_MAX_CHARS 190 /* inih's line buffer is 200 bytes with the line end */
+
+int vehl_config_read_string(vehl_config *c, const char *text, const char *name)
+{
+  if (!c || !text) return VEHL_EINVAL;
+  c->fname = name ? name : "config";
+  c->line = 0;
+  c->failed = 0;
+  /* lines inih would cut silently in two */
+  int ln = 1;
+  for (const char *p = text; *p; ln++) {
+    const char *q = strchr(p, '\n');
+    size_t len = q ? (size_t)(q - p) : strlen(p);
+    if (len > LINE_MAX_CHARS)
+      return fail(c, "%s:%d: line longer than %d characters", c->fname, ln, LINE_MAX_CHARS);
+    if (!q) break;
+    p = q + 1;
+  }
+  reader_state r = {text, c};
+  int st = ini_parse_stream(reader, &r, handler, c);
+  if (c->failed) return VEHL_EINVAL;
+  if (st > 0)
+    return fail(c, "%s:%d: syntax error: expected [section], key = value or a comment", c->fname,
+                st);
+  if (st < 0) return fail(c, "%s: cannot parse (status %d)", c->fname, st);
+  return VEHL_SUCCESS;
+}
+
+int vehl_config_read_file(vehl_config *c, const char *path)
+{
+  if (!c || !path) return VEHL_EINVAL;
+  FILE *f = fopen(path, "rb");
+  if (!f) return fail(c, "config = %s: cannot open: %s", path, strerror(errno));
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  int st = VEHL_SUCCESS;
+  while (buf) {
+    size_t k = fread(buf + n, 1, cap - n - 1, f);
+    n += k;
+    if (ferror(f)) { st = fail(c, "config = %s: cannot read: %s", path, strerror(errno)); break; }
+    if (k == 0) break;
+    if (n + 1 >= cap) {
+      if (cap > (1u << 20)) { st = fail(c, "config = %s: larger than 1 MiB", path); break; }
+      char *b = realloc(buf, 2 * cap);
+      if (!b) { free(buf); buf = NULL; break; }
+      buf = b;
+      cap *= 2;
+    }
+  }
+  fclose(f);
+  if (!buf) return fail(c, "config = %s: out of memory", path);
+  buf[n] = '\0';
+  if (!st && memchr(buf, '\0', n))
+    st = fail(c, "config = %s: contains a NUL byte (not a text file)", path);
+  if (!st) st = vehl_config_read_string(c, buf, path);
+  free(buf);
+  return st;
+}
+
+int vehl_config_set_flag(vehl_config *c, const char *key, const char *value)
+{
+  char sec[32], name[48], where[96];
+  snprintf(where, sizeof where, "--%.40s", key ? key : "");
+  if (!key || !split_key(key, sec, sizeof sec, name, sizeof name))
+    return fail(c, "%s: unknown option or key (see vehl --help)", where);
+  return put(c, sec, name, value ? value : "", SRC_FLAG, "command line");
+}
+
+/* ---------------------------------------------------------------- values */
+
+static int get_num(const vehl_config *c, const char *key, double def, double *out, int *given)
+{
+  entry *e = lookup(c, key);
+  if (given) *given = e != NULL;
+  if (!e) { *out = def; return 0; }
+  char *end;
+  errno = 0;
+  double v = strtod(e->val, &end);
+  if (end == e->val || *end)
+    return fail(c, "%s: %s = %s: not a number", e->where, key, e->val);
+  if (!isfinite(v)) return fail(c, "%s: %s = %s: must be finite", e->where, key, e->val);
+  *out = v;
+  return 0;
+}
+
+static int get_int(const vehl_config *c, const char *key, long lo, long hi, long def, long *out)
+{
+  entry *e = lookup(c, key);
+  if (!e) { *out = def; return 0; }
+  const char *s = e->val;
+  if (*s == '+') s++;
+  if (!*s) return fail(c, "%s: %s = %s: not an integer", e->where, key, e->val);
+  for (const char *q = s; *q; q++)
+    if (!isdigit((unsigned char)*q))
+      return fail(c, "%s: %s = %s: not an integer in [%ld, %ld]", e->where, key, e->val, lo, hi);
+  errno = 0;
+  long v = strtol(s, NULL, 10);
+  if (errno || v < lo || v > hi)
+    return fail(c, "%s: %s = %s: must lie in [%ld, %ld]", e->where, key, e->val, lo, hi);
+  *out = v;
+  return 0;
+}
+
+/* index of the value in "a|b|c" choices, or an error naming them */
+static int get_enum(const vehl_config *c, const char *key, const char *const *choices, int def,
+                    int *out)
+{
+  entry *e = lookup(c, key);
+  if (!e) { *out = def; return 0; }
+  char list[128] = "";
+  for (int i = 0; choices[i]; i++) {
+    if (!strcmp(e->val, choices[i])) { *out = i; return 0; }
+    size_t l = strlen(list);
+    snprintf(list + l, sizeof list - l, "%s%s", i ? " | " : "", choices[i]);
+  }
+  return fail(c, "%s: %s = %s: must be one of %s", e->where, key, e->val, list);
+}
+
+static const char *where_of(const vehl_config *c, const char *key)
+{
+  entry *e = lookup(c, key);
+  return e ? e->where : "default";
+}
+
+/* range checks with the key, the value and the range in the message */
+#define NEED(cond, key, v, range)                                                          \
+  do {                                                                                     \
+    if (!(cond)) return fail(c, "%s: %s = %g: must be %s", where_of(c, key), key, (v), range); \
+  } while (0)
+
+static int material(const vehl_config *c, const char *body, vehl_material *m)
+{
+  char k[64];
+  static const char *kinds[] = {"rigid", "elastic", "viscoelastic", 0};
+  int kind;
+  snprintf(k, sizeof k, "%s.material", body);
+  if (get_enum(c, k, kinds, !strcmp(body, "bearing") ? 2 : 0, &kind)) return VEHL_EINVAL;
+  /* keys that do not apply to this material are mistakes, not silently ignored */
+  const char *allowed[3] = {"", " E nu ", " E_inf E0 tau nu history C_ tau_ "};
+  size_t pre = strlen(body) + 1;
+  for (size_t i = 0; i < c->n; i++) {
+    const entry *e = &c->e[i];
+    if (strncmp(e->key, body, pre - 1) || e->key[pre - 1] != '.') continue;
+    const char *name = e->key + pre;
+    if (!strcmp(name, "material")) continue;
+    char pat[64];
+    int ok;
+    if (prony_index(name, "C")) ok = kind == 2;
+    else if (prony_index(name, "tau")) ok = kind == 2;
+    else { snprintf(pat, sizeof pat, " %s ", name); ok = strstr(allowed[kind], pat) != NULL; }
+    if (!ok)
+      return fail(c, "%s: %s = %s: does not apply to a%s %s body (material = %s)", e->where,
+                  e->key, e->val, kind == 2 ? "" : "n", kinds[kind], kinds[kind]);
+  }
+  double nu, E, Einf, E0, tau;
+  snprintf(k, sizeof k, "%s.nu", body);
+  if (get_num(c, k, 0.5, &nu, NULL)) return VEHL_EINVAL;
+  NEED(nu >= 0 && nu <= 0.5, k, nu, "in [0, 0.5]");
+  if (kind == 0) { *m = vehl_material_rigid(); return 0; }
+  if (kind == 1) {
+    snprintf(k, sizeof k, "%s.E", body);
+    if (get_num(c, k, 1e6, &E, NULL)) return VEHL_EINVAL;
+    NEED(E > 0, k, E, "> 0");
+    *m = vehl_material_elastic(E, nu);
+    return vehl_material_check(m, body) ? fail(c, "%s", vehl_last_error()) : 0;
+  }
+  snprintf(k, sizeof k, "%s.E_inf", body);
+  if (get_num(c, k, 1e8, &Einf, NULL)) return VEHL_EINVAL;
+  NEED(Einf > 0, k, Einf, "> 0");
+  /* Prony terms C_k, tau_k: consecutive k from 1, both of each pair */
+  size_t nt = 0;
+  double C[VEHL_MAX_PRONY], T[VEHL_MAX_PRONY];
+  for (int i = 1; i <= VEHL_MAX_PRONY; i++) {
+    char kc[64], kt[64];
+    snprintf(kc, sizeof kc, "%s.C_%d", body, i);
+    snprintf(kt, sizeof kt, "%s.tau_%d", body, i);
+    int gc, gt;
+    if (get_num(c, kc, 0, &C[i - 1], &gc) || get_num(c, kt, 0, &T[i - 1], &gt)) return VEHL_EINVAL;
+    if (gc != gt)
+      return fail(c, "%s: %s is given without %s: each Prony term needs both", where_of(c, gc ? kc : kt),
+                  gc ? kc : kt, gc ? kt : kc);
+    if (!gc) continue;
+    if ((size_t)i != nt + 1)
+      return fail(c, "%s: %s: Prony terms must be numbered 1, 2, ... without gaps (term %zu is "
+                  "missing)", where_of(c, kc), kc, nt + 1);
+    NEED(C[i - 1] >= 0, kc, C[i - 1], ">= 0");
+    NEED(T[i - 1] > 0, kt, T[i - 1], "> 0");
+    nt++;
+  }
+  char k0[64], kt[64];
+  snprintf(k0, sizeof k0, "%s.E0", body);
+  snprintf(kt, sizeof kt, "%s.tau", body);
+  int g0, gt;
+  if (get_num(c, k0, 1e6, &E0, &g0) || get_num(c, kt, 1.0, &tau, &gt)) return VEHL_EINVAL;
+  if (nt && (g0 || gt))
+    return fail(c, "%s: %s conflicts with %s.C_1 ... : give E0 and tau (one term) or C_k and "
+                "tau_k pairs", where_of(c, g0 ? k0 : kt), g0 ? k0 : kt, body);
+  if (nt) {
+    *m = vehl_material_elastic(Einf, nu);
+    m->kind = VEHL_VISCOELASTIC;
+    m->nterms = nt;
+    memcpy(m->C, C, nt * sizeof *C);
+    memcpy(m->tau, T, nt * sizeof *T);
+  } else {
+    NEED(E0 > 0, k0, E0, "> 0");
+    if (Einf < E0)
+      return fail(c, "%s: %s = %g Pa: the glassy modulus must be >= the rubbery modulus %s = %g "
+                  "Pa", where_of(c, k), k, Einf, k0, E0);
+    NEED(tau > 0, kt, tau, "> 0");
+    *m = vehl_material_sls(E0, Einf, tau, nu);
+  }
+  static const char *hist[] = {"exact", "truncated", 0};
+  int h;
+  snprintf(k, sizeof k, "%s.history", body);
+  if (get_enum(c, k, hist, 0, &h)) return VEHL_EINVAL;
+  m->history = h ? VEHL_HISTORY_TRUNCATED : VEHL_HISTORY_EXACT;
+  return vehl_material_check(m, body) ? fail(c, "%s", vehl_last_error()) : 0;
+}
+
+/* one operating point from the entries (a sweep point has its key replaced) */
+static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts *O, double *tau_out,
+                         double *Eref_out)
+{
+  vehl_params p = vehl_params_default();
+  double v;
+  int given;
+  if (get_num(c, "case.R_B", 0.1, &p.R_B, NULL)) return VEHL_EINVAL;
+  NEED(p.R_B > 0, "case.R_B", p.R_B, "> 0");
+  if (get_num(c, "case.c", 5e-4, &p.c, NULL)) return VEHL_EINVAL;
+  NEED(p.c > 0, "case.c", p.c, "> 0");
+  if (!(p.c <= 0.05 * p.R_B))
+    return fail(c, "%s: case.c = %g m: the clearance must be small against the radius, "
+                "0 < c <= 0.05 R_B = %g m", where_of(c, "case.c"), p.c, 0.05 * p.R_B);
+  if (get_num(c, "case.eta", 1e-3, &p.eta, NULL)) return VEHL_EINVAL;
+  NEED(p.eta > 0, "case.eta", p.eta, "> 0");
+  double tau;
+  if (get_num(c, "case.tau", 1.0, &tau, NULL)) return VEHL_EINVAL;
+  NEED(tau > 0, "case.tau", tau, "> 0");
+  if (get_num(c, "case.omega_B", 0, &p.omega_B, &given)) return VEHL_EINVAL;
+  if (!given) {
+    if (get_num(c, "case.w_B", 0.2, &v, NULL)) return VEHL_EINVAL;
+    p.omega_B = v / tau;
+  }
+  if (get_num(c, "case.omega_J", 0, &p.omega_J, &given)) return VEHL_EINVAL;
+  if (!given) {
+    if (get_num(c, "case.w_J", -0.4, &v, NULL)) return VEHL_EINVAL;
+    p.omega_J = v / tau;
+  }
+  if (material(c, "bearing", &p.bearing) || material(c, "journal", &p.journal))
+    return VEHL_EINVAL;
+  /* the load: W, or F = W/(E_ref R_B) with E_ref by default the softer body's E0 */
+  double Eref = fmin(vehl_material_E0(&p.bearing), vehl_material_E0(&p.journal));
+  int gE;
+  if (get_num(c, "case.E_ref", Eref, &Eref, &gE)) return VEHL_EINVAL;
+  if (gE) NEED(Eref > 0, "case.E_ref", Eref, "> 0");
+  if (get_num(c, "case.W", 0, &p.W, &given)) return VEHL_EINVAL;
+  if (given) {
+    NEED(p.W > 0, "case.W", p.W, "> 0");
+    if (gE) return fail(c, "%s: case.E_ref applies only with F (W is given)", where_of(c, "case.E_ref"));
+  } else {
+    double F;
+    if (get_num(c, "case.F", 2.2e-3, &F, NULL)) return VEHL_EINVAL;
+    NEED(F > 0, "case.F", F, "> 0");
+    if (!isfinite(Eref))
+      return fail(c, "%s: case.F = %g: needs the reference modulus E_ref (both bodies are rigid); "
+                  "give E_ref or W", where_of(c, "case.F"), F);
+    p.W = F * Eref * p.R_B;
+  }
+  if (!isfinite(Eref)) Eref = NAN;
+  if (get_num(c, "case.load_angle", -90, &v, NULL)) return VEHL_EINVAL;
+  p.load_angle = v * M_PI / 180;
+  entry *ts = lookup(c, "case.theta_supply");
+  if (ts && !strcmp(ts->val, "opposite")) p.theta_supply = NAN;
+  else {
+    if (get_num(c, "case.theta_supply", NAN, &v, NULL)) return VEHL_EINVAL;
+    p.theta_supply = v * M_PI / 180;
+  }
+  long N;
+  if (get_int(c, "case.N", 32, 1 << 20, 1024, &N)) return VEHL_EINVAL;
+  p.N = (size_t)N;
+  int e;
+  static const char *kern[] = {"ring", "half-plane", 0}, *n1[] = {"paper", "physical", 0},
+                    *cou[] = {"360", "film", 0}, *cav[] = {"reynolds", "none", 0},
+                    *mode[] = {"ehl", "dry", 0};
+  if (get_enum(c, "case.kernel", kern, 0, &e)) return VEHL_EINVAL;
+  p.bearing_kernel = e ? VEHL_KERNEL_HALFPLANE : VEHL_KERNEL_BEARING;
+  if (get_enum(c, "case.n1", n1, 0, &e)) return VEHL_EINVAL;
+  p.n1 = e ? VEHL_N1_PHYSICAL : VEHL_N1_PAPER;
+  if (get_num(c, "case.housing_radius", 2 * p.R_B, &p.housing_radius, &given)) return VEHL_EINVAL;
+  if (given && p.n1 != VEHL_N1_PHYSICAL)
+    return fail(c, "%s: case.housing_radius applies only with n1 = physical",
+                where_of(c, "case.housing_radius"));
+  if (p.n1 == VEHL_N1_PHYSICAL && !(p.housing_radius > p.R_B))
+    return fail(c, "%s: case.housing_radius = %g m: must be > R_B = %g m",
+                where_of(c, "case.housing_radius"), p.housing_radius, p.R_B);
+  if (get_enum(c, "case.couette", cou, 0, &e)) return VEHL_EINVAL;
+  p.couette_full = e == 0;
+  if (get_enum(c, "case.cavitation", cav, 0, &e)) return VEHL_EINVAL;
+  p.cavitation = e ? VEHL_CAV_NONE : VEHL_CAV_REYNOLDS;
+  if (get_enum(c, "case.mode", mode, 0, &e)) return VEHL_EINVAL;
+  p.mode = e ? VEHL_MODE_DRY : VEHL_MODE_EHL;
+
+  vehl_solver_opts o = vehl_solver_opts_default();
+  long li;
+  if (get_num(c, "solver.tol", o.tol, &o.tol, NULL)) return VEHL_EINVAL;
+  NEED(o.tol > 0, "solver.tol", o.tol, "> 0");
+  if (get_int(c, "solver.max_iter", 1, 100000, (long)o.max_iter, &li)) return VEHL_EINVAL;
+  o.max_iter = (size_t)li;
+  if (get_int(c, "solver.max_steps", 1, 100000, (long)o.max_steps, &li)) return VEHL_EINVAL;
+  o.max_steps = (size_t)li;
+  if (get_num(c, "solver.h_min_valid", o.h_min_valid, &o.h_min_valid, NULL)) return VEHL_EINVAL;
+  NEED(o.h_min_valid >= 0 && o.h_min_valid < 1, "solver.h_min_valid", o.h_min_valid, "in [0, 1)");
+  if (get_num(c, "solver.e_max_valid", o.e_max_valid, &o.e_max_valid, NULL)) return VEHL_EINVAL;
+  NEED(o.e_max_valid > 0 && o.e_max_valid < 1, "solver.e_max_valid", o.e_max_valid, "in (0, 1)");
+
+  /* the library's own checks (zero entrainment, dry with two rigid bodies, ...) */
+  vehl_clear_error();
+  if (vehl_params_check(&p)) return fail(c, "invalid parameters: %s", vehl_last_error());
+  *P = p;
+  *O = o;
+  *tau_out = tau;
+  *Eref_out = Eref;
+  return 0;
+}
+
+/* ---------------------------------------------------------------- sweeps */
+
+static int parse_list(const vehl_config *c, const entry *e, double *x, size_t cap, size_t *n)
+{
+  char buf[VAL_MAX];
+  snprintf(buf, sizeof buf, "%s", e->val);
+  *n = 0;
+  for (char *save = NULL, *t = strtok_r(buf, " ,\t", &save); t; t = strtok_r(NULL, " ,\t", &save)) {
+    char *end;
+    double v = strtod(t, &end);
+    if (end == t || *end)
+      return fail(c, "%s: %s = %s: '%s' is not a number", e->where, e->key, e->val, t);
+    if (!isfinite(v)) return fail(c, "%s: %s: '%s' must be finite", e->where, e->key, t);
+    if (*n >= cap) return fail(c, "%s: %s: more than %zu points", e->where, e->key, cap);
+    x[(*n)++] = v;
+  }
+  return 0;
+}
+
+void vehl_run_free(vehl_run *r)
+{
+  if (!r) return;
+  free(r->x);
+  free(r->points);
+  r->x = NULL;
+  r->points = NULL;
+  r->n = 0;
+}
+
+int vehl_config_resolve(const vehl_config *c, vehl_run *run)
+{
+  if (!c || !run) return VEHL_EINVAL;
+  memset(run, 0, sizeof *run);
+  if (c->err[0]) return VEHL_EINVAL; /* an earlier read failed */
+  if (resolve_point(c, &run->par, &run->opt, &run->tau, &run->E_ref)) return VEHL_EINVAL;
+  int any = 0;
+  for (size_t i = 0; i < c->n; i++) any |= !strncmp(c->e[i].key, "sweep.", 6);
+  if (!any) return 0;
+
+  entry *pe = lookup(c, "sweep.parameter");
+  if (!pe) return fail(c, "%s: [sweep] needs parameter = <key>", where_of(c, "sweep.values"));
+  char sec[32], name[48];
+  const keydef *d = NULL;
+  if (split_key(pe->val, sec, sizeof sec, name, sizeof name)) d = find_def(sec, name);
+  if (!d || d->type != T_NUM || !strcmp(sec, "solver") || !strcmp(sec, "sweep"))
+    return fail(c, "%s: sweep.parameter = %s: must be a number key of [case], [bearing] or "
+                "[journal] (e.g. w_J, F, bearing.E_inf)", pe->where, pe->val);
+  snprintf(run->sweep_key, sizeof run->sweep_key, "%s.%s", sec, name);
+  snprintf(run->sweep_unit, sizeof run->sweep_unit, "%s", strcmp(d->unit, "-") ? d->unit : "1");
+  double *x = malloc(VEHL_CONFIG_MAX_POINTS * sizeof *x);
+  if (!x) return fail(c, "sweep: out of memory");
+  size_t n = 0;
+  entry *ve = lookup(c, "sweep.values");
+  int gf = lookup(c, "sweep.from") != NULL, gt = lookup(c, "sweep.to") != NULL,
+      gp = lookup(c, "sweep.points") != NULL, gs = lookup(c, "sweep.spacing") != NULL;
+  int st = 0;
+  if (ve && (gf || gt || gp || gs))
+    st = fail(c, "%s: sweep.values conflicts with from/to/points/spacing: give a list or a range",
+              ve->where);
+  else if (ve) {
+    st = parse_list(c, ve, x, VEHL_CONFIG_MAX_POINTS, &n);
+    if (!st && n == 0) st = fail(c, "%s: sweep.values = %s: empty sweep (no points)", ve->where, ve->val);
+  } else if (!(gf && gt && gp))
+    st = fail(c, "%s: an empty sweep: [sweep] needs values = <list> or from, to and points",
+              pe->where);
+  else {
+    double a, b;
+    long np;
+    int sp;
+    static const char *spacing[] = {"lin", "log", 0};
+    st = get_num(c, "sweep.from", 0, &a, NULL) || get_num(c, "sweep.to", 0, &b, NULL) ||
+         get_int(c, "sweep.points", 2, VEHL_CONFIG_MAX_POINTS, 2, &np) ||
+         get_enum(c, "sweep.spacing", spacing, 0, &sp);
+    if (!st && sp && !(a * b > 0))
+      st = fail(c, "%s: sweep.from = %g, sweep.to = %g: a log range needs both non-zero and of "
+                "the same sign", where_of(c, "sweep.spacing"), a, b);
+    for (long i = 0; !st && i < np; i++) {
+      double t = (double)i / (double)(np - 1);
+      x[i] = sp ? copysign(exp(log(fabs(a)) + t * (log(fabs(b)) - log(fabs(a)))), a)
+                : a + t * (b - a);
+      if (i == np - 1) x[i] = b; /* exact end point */
+    }
+    n = st ? 0 : (size_t)np;
+  }
+  if (st) { free(x); return VEHL_EINVAL; }
+  run->points = malloc(n * sizeof *run->points);
+  vehl_config *tmp = malloc(sizeof *tmp);
+  if (!run->points || !tmp) { free(x); free(tmp); vehl_run_free(run); return fail(c, "sweep: out of memory"); }
+  /* every point is resolved and checked now, before any solve */
+  for (size_t i = 0; i < n && !st; i++) {
+    *tmp = *c;
+    char val[64], where[64];
+    snprintf(val, sizeof val, "%.17g", x[i]);
+    snprintf(where, sizeof where, "sweep point %zu", i + 1);
+    double tau, Er;
+    vehl_solver_opts o;
+    if (put(tmp, sec, name, val, SRC_SWEEP, where) ||
+        resolve_point(tmp, &run->points[i], &o, &tau, &Er)) {
+      fail(c, "sweep point %zu (%s = %g): %s", i + 1, run->sweep_key, x[i], tmp->err);
+      st = VEHL_EINVAL;
+    }
+  }
+  free(tmp);
+  run->x = x;
+  run->n = n;
+  if (st) { vehl_run_free(run); return VEHL_EINVAL; }
+  run->par = run->points[0];
+  return 0;
+}
+
+/* ---------------------------------------------------------------- dump, help */
+
+static int cmp_entry(const void *a, const void *b)
+{
+  return strcmp(((const entry *)a)->key, ((const entry *)b)->key);
+}
+
+size_t vehl_config_dump(const vehl_config *c, char *buf, size_t size)
+{
+  entry *s = malloc((c->n ? c->n : 1) * sizeof *s);
+  if (!s) { if (size) *buf = '\0'; return 0; }
+  memcpy(s, c->e, c->n * sizeof *s);
+  qsort(s, c->n, sizeof *s, cmp_entry);
+  size_t len = 0;
+  if (size) *buf = '\0';
+  for (size_t i = 0; i < c->n; i++) {
+    int k = snprintf(len < size ? buf + len : NULL, len < size ? size - len : 0, "%s = %s\n",
+                     s[i].key, s[i].val);
+    if (k > 0) len += (size_t)k;
+  }
+  free(s);
+  return len;
+}
+
+static void help_table(FILE *out, const char *sec, const keydef *t)
+{
+  fprintf(out, "\n[%s]\n", sec);
+  for (; t->name; t++) {
+    const char *def = t->def;
+    if (t == &mat_keys[0]) def = !strcmp(sec, "bearing") ? "viscoelastic" : "rigid";
+    fprintf(out, "  %-14s %-8s default %-22s range %s\n  %14s %s\n", t->name, t->unit,
+            *def ? def : "-", t->range, "", t->help);
+  }
+}
+
+void vehl_config_help(FILE *out)
+{
+  fprintf(out, "Configuration keys (INI sections; as flags: --key=value for [case], [solver] and "
+               "[sweep],\n--bearing.key=value and --journal.key=value for the bodies). Units: "
+               "'-' dimensionless.\n");
+  help_table(out, "case", case_keys);
+  help_table(out, "bearing", mat_keys);
+  help_table(out, "journal", mat_keys);
+  help_table(out, "solver", solver_keys);
+  help_table(out, "sweep", sweep_keys);
+}
