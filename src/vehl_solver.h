@@ -166,6 +166,21 @@ int vehl_solve_warm(vehl_workspace *ws, const vehl_params *par, const vehl_solve
 vehl_result *vehl_result_alloc(size_t N);
 void vehl_result_free(vehl_result *r);
 
+/* The paper's method as a baseline (vehl_solver.c, last section): dense quadrature matrices
+   (Eq. 12-13), Reynolds at a given film, Aitken-accelerated under-relaxed fixed point, Broyden
+   load balance; the same stopping test as vehl_solve. Stats: iterations = fixed-point
+   iterations, steps = load-balance steps, linear_solves = Reynolds solves. */
+typedef struct {
+  double relax;      /* initial under-relaxation factor of the film update [-] */
+  int aitken;        /* 1: Irons-Tuck dynamic relaxation */
+  size_t max_iter;   /* fixed-point iterations per journal position */
+  size_t max_outer;  /* load-balance iterations */
+  int warm;          /* 1: start from the workspace's current state (same N and load) */
+} vehl_baseline_opts;
+vehl_baseline_opts vehl_baseline_opts_default(void);
+int vehl_baseline_solve(vehl_workspace *ws, const vehl_params *par, const vehl_solver_opts *opt,
+                        const vehl_baseline_opts *bopt, vehl_result *res);
+
 /* Internal access for tests and the baseline: the dimensionless state (p/(W/2R_B), e/c). */
 double *vehl_solver_state(vehl_workspace *ws);
 /* Fill `res` from the current state (post-processing, Eqs. 16-19). */
