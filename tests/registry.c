@@ -5,11 +5,15 @@ void test_dry(void);
 void test_ehl(void);
 void test_ve(void);
 void test_operator(void);
+void test_digitised(void);
+void test_regression(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
   {"dry", test_dry},
   {"ehl", test_ehl},
   {"ve", test_ve},
+  {"digitised", test_digitised},
+  {"regression", test_regression},
   {0, 0}
 };

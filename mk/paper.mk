@@ -1,0 +1,69 @@
+# mk/paper.mk: the paper (paper/vehl.pdf), frozen regression references, digitised-curve checks,
+# the README gallery. Data -> macros/tables -> LaTeX; nothing in the paper is typed by hand.
+#
+#   make paper             paper/vehl.pdf (needs pdflatex: `make paper-deps` installs it)
+#   make bless             re-freeze data/regression/*.csv from the current data/*.h5 (deliberate)
+#   make check-regression  data/*.h5 against data/regression/*.csv, and the digitised curves
+#   make gallery           figures/gallery/*.png (committed copies of the figures for README.md)
+#   make digitised-example re-create the worked example data/digitised/*.csv from OUR data
+#
+# TeX is not part of the set-up command (`make deps figures`), so its packages are not in
+# .ci/deps.sh: the paper is an optional product; `make paper-deps` installs them.
+# Other fragments that make a figure for the paper add it as a prerequisite, order-free:
+#   paper/vehl.pdf: figures/workprecision.pdf
+PAPER_TEX_PKGS = texlive-latex-recommended texlive-fonts-recommended
+PAPER_OPTFIGS = $(wildcard figures/workprecision.pdf figures/stability.pdf figures/convergence.pdf)
+REGRESS = $(FIGS:%=data/regression/%.csv)
+DIGITISED = $(wildcard data/digitised/*.csv)
+
+$(B)/vehl_regress: src/tools/vehl_regress.c | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+$(B)/vehl_macros: src/tools/vehl_macros.c $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
+$(B)/vehl_digitise: src/tools/vehl_digitise.c | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+
+# ---- paper ----
+paper/gen/.dir:
+	mkdir -p paper/gen $(B)/paper && touch $@
+paper/gen/macros.tex: $(B)/vehl_macros $(FIGS:%=data/%.h5) | paper/gen/.dir
+	./$(B)/vehl_macros data $@
+# the verification tables: the test runner's own lines (value, reference, error, tolerance)
+paper/gen/checks.txt: $(B)/run_tests | paper/gen/.dir
+	./$(B)/run_tests > $@.tmp; echo "# exit status $$?" >> $@.tmp; mv $@.tmp $@
+paper/gen/regression.txt: $(B)/vehl_regress $(FIGS:%=data/%.h5) $(REGRESS) | paper/gen/.dir
+	for f in $(FIGS); do ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv; done > $@.tmp || true; mv $@.tmp $@
+paper/gen/digitised.txt: $(B)/run_tests $(FIGS:%=data/%.h5) $(DIGITISED) | paper/gen/.dir
+	./$(B)/run_tests digitised > $@.tmp || true; mv $@.tmp $@
+paper/gen/tables.tex: paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt
+	awk -f paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt > $@.tmp && mv $@.tmp $@
+paper/vehl.pdf: paper/vehl.tex paper/gen/macros.tex paper/gen/tables.tex $(FIGS:%=figures/%.pdf) $(PAPER_OPTFIGS)
+	@command -v pdflatex >/dev/null || { echo "pdflatex missing: make paper-deps"; exit 1; }
+	mkdir -p $(B)/paper
+	for i in 1 2; do pdflatex -interaction=nonstopmode -halt-on-error -output-directory $(B)/paper paper/vehl.tex > $(B)/paper/pdflatex.log || { tail -30 $(B)/paper/pdflatex.log; exit 1; }; done
+	mv $(B)/paper/vehl.pdf $@
+paper: paper/vehl.pdf
+paper-deps:
+	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(PAPER_TEX_PKGS)
+
+# ---- frozen regression references (our own output; data/reference/ holds published/analytic) ----
+bless: $(FIGS:%=data/%.h5) $(B)/vehl_regress
+	mkdir -p data/regression
+	./$(B)/vehl_regress bless data/fig2.h5 data/regression/fig2.csv "Fig. 2: EHL, ring vs half-plane kernel, F = 2.2e-3"
+	./$(B)/vehl_regress bless data/fig3.h5 data/regression/fig3.csv "Fig. 3: HS, SH, SS at F = 2.2e-3, w_B = 0.2, w_J = -0.4"
+	./$(B)/vehl_regress bless data/fig4.h5 data/regression/fig4.csv "Fig. 4: SS contours at the Fig. 3 point"
+	./$(B)/vehl_regress bless data/fig5.h5 data/regression/fig5.csv "Fig. 5: HS, F = 2.2e-3, increasing |w_J|"
+	./$(B)/vehl_regress bless data/fig6.h5 data/regression/fig6.csv "Fig. 6: HS sweeps in |w_J| at F = 1e-3, 2.2e-3, 4e-3"
+check-regression: $(FIGS:%=data/%.h5) $(B)/vehl_regress $(B)/run_tests
+	@fail=0; for f in $(FIGS); do ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv | grep -v '^ok  ' || true; \
+	  ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv > /dev/null || fail=1; done; \
+	./$(B)/run_tests digitised || fail=1; exit $$fail
+
+# ---- gallery and the digitised worked example ----
+figures/gallery/%.png: figures/%.png
+	mkdir -p figures/gallery && cp $< $@
+gallery: $(FIGS:%=figures/gallery/%.png)
+digitised-example: $(B)/vehl_digitise data/fig3.h5 data/fig6.h5
+	./$(B)/vehl_digitise
+
+.PHONY: paper paper-deps bless check-regression gallery digitised-example

@@ -1,0 +1,264 @@
+/*
+# vehl_regress: frozen regression references of the figure data (bless / check)
+
+    vehl_regress bless FILE.h5 OUT.csv "WHAT"   freeze FILE.h5 into OUT.csv (make bless)
+    vehl_regress check FILE.h5 REF.csv          compare FILE.h5 with REF.csv (make check-regression)
+
+A frozen reference is OUR OWN earlier output, kept in `data/regression/`, apart from the
+published and analytic references of `data/reference/`. It detects that a curve or scalar has
+moved; it says nothing about whether either value is right (that is what the other checks do).
+
+What is frozen, from every top-level group of the file:
+
+- a solution group (it has a `theta` dataset): the scalars of `SCALARS` (attributes), and every
+  `STRIDE`-th sample of the curves p, h, uB, uJ;
+- a sweep group (it has an `x` dataset): every point of the sweep arrays of `SWEEP`.
+
+Tolerances (written on every row, so each reference carries its own): `|x - ref| <= rtol |ref| +
+atol` with rtol = REG_RTOL = 1e-6 and atol = REG_RTOL times a scale of the quantity (c for film
+and gap, the curve's max |value| for p, uB, uJ, 1 rad/1 for angles and eps, max(chi_B, chi_J)
+for the torque parameters, P_in for powers); integer sweep statuses exactly. Why 1e-6: at the
+default Newton tolerance 1e-10 the converged residual is ~1e-15; re-solving the Fig. 3 HS case
+at tol 1e-8 moves scalars and p by a few 1e-9 relative (measured by vehl_macros, quoted in the
+paper), and a change of the continuation path (revision 5eff599 -> ed4e132) moved no frozen value
+by more than 2.3e-4 of this tolerance; 1e-6 leaves a factor ~1000 for
+summation-order differences between BLAS/FFTW builds, and still catches any change of the
+discretisation, kernel or post-processing (those move results by 1e-4 and more). NaN (a sweep
+point without a result) matches only NaN.
+*/
+#include <hdf5.h>
+#include <hdf5_hl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define REG_RTOL 1e-6
+#define STRIDE 16
+#ifndef VEHL_REVISION
+#define VEHL_REVISION "unknown"
+#endif
+
+static const char *SCALARS[] = {"eps", "attitude", "h_min", "theta_h_min", "p_max", "theta_p_max",
+                                "chi_B", "chi_J", "chi_vB", "chi_vJ", "chi_vB_no_n1", "P_in",
+                                "D_film", "P_vd_B", "P_vd_J", 0};
+static const char *CURVES[] = {"p", "h", "uB", "uJ", 0};
+static const char *SWEEP[] = {"status", "eps", "attitude", "h_min", "p_max", "chi_B", "chi_J",
+                              "chi_vB", "chi_vB_no_n1", "chi_vJ", 0};
+
+static int has_dset(hid_t f, const char *g, const char *d)
+{
+  char path[512];
+  if (snprintf(path, sizeof path, "%s/%s", g, d) >= (int)sizeof path) return 0;
+  return H5Lexists(f, path, H5P_DEFAULT) > 0;
+}
+
+static double *read_dset(hid_t f, const char *g, const char *d, size_t *n)
+{
+  char path[512];
+  if (snprintf(path, sizeof path, "%s/%s", g, d) >= (int)sizeof path) return NULL;
+  hsize_t dims[2] = {0, 0};
+  H5T_class_t cls;
+  size_t sz;
+  if (H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0) return NULL;
+  double *v = malloc((dims[0] ? dims[0] : 1) * sizeof *v);
+  if (!v || H5LTread_dataset_double(f, path, v) < 0) { free(v); return NULL; }
+  *n = dims[0];
+  return v;
+}
+
+static int get_attr(hid_t f, const char *g, const char *name, double *v)
+{
+  if (H5Aexists_by_name(f, g, name, H5P_DEFAULT) <= 0) return -1;
+  return H5LTget_attribute_double(f, g, name, v) < 0 ? -1 : 0;
+}
+
+/* the absolute-tolerance scale of a quantity (see the header) */
+static double scalar_scale(hid_t f, const char *g, const char *name)
+{
+  double c = 1, a = 0, b = 0;
+  if (!strcmp(name, "h_min")) { get_attr(f, g, "c", &c); return c; }
+  if (!strcmp(name, "p_max")) { get_attr(f, g, "p_max", &a); return fabs(a); }
+  if (!strncmp(name, "chi", 3)) {
+    get_attr(f, g, "chi_B", &a);
+    get_attr(f, g, "chi_J", &b);
+    return fmax(fabs(a), fabs(b));
+  }
+  if (name[0] == 'P' || name[0] == 'D') { get_attr(f, g, "P_in", &a); return fabs(a); }
+  return 1; /* eps [-], angles [rad] */
+}
+
+static double maxabs(const double *v, size_t n)
+{
+  double m = 0;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(v[i])) m = fmax(m, fabs(v[i]));
+  return m;
+}
+
+static int top_groups(hid_t f, char names[][64], int cap)
+{
+  H5G_info_t info;
+  if (H5Gget_info(f, &info) < 0) return -1;
+  int n = 0;
+  for (hsize_t i = 0; i < info.nlinks && n < cap; i++) {
+    char nm[64];
+    if (H5Lget_name_by_idx(f, "/", H5_INDEX_NAME, H5_ITER_INC, i, nm, sizeof nm, H5P_DEFAULT) < 0)
+      continue;
+    char path[70];
+    snprintf(path, sizeof path, "/%s", nm);
+    hid_t g = H5Gopen2(f, path, H5P_DEFAULT); /* portable across HDF5 1.10 / 1.12 */
+    if (g < 0) continue;
+    H5Gclose(g);
+    if (snprintf(names[n], 64, "%s", path) < 64) n++;
+  }
+  return n;
+}
+
+static int bless(const char *h5, const char *out, const char *what)
+{
+  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) { fprintf(stderr, "vehl_regress: cannot open %s\n", h5); return 2; }
+  char tmp[1024];
+  snprintf(tmp, sizeof tmp, "%s.tmp", out);
+  FILE *o = fopen(tmp, "w");
+  if (!o) { fprintf(stderr, "vehl_regress: cannot write %s\n", tmp); return 2; }
+  char rev[256] = "unknown", drv[64] = "unknown";
+  H5LTget_attribute_string(f, "/", "revision", rev);
+  H5LTget_attribute_string(f, "/", "driver", drv);
+  char groups[64][64];
+  int ng = top_groups(f, groups, 64);
+  double N = 0;
+  for (int k = 0; k < ng && !N; k++) get_attr(f, groups[k], "N", &N);
+  time_t now = time(NULL);
+  char date[32];
+  strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&now));
+  fprintf(o, "# vehl frozen regression reference: OUR OWN output, frozen; not a published or analytic value\n");
+  fprintf(o, "# what: %s\n", what);
+  fprintf(o, "# source: %s, written by driver %s at revision %s\n", h5, drv, rev);
+  fprintf(o, "# N: %.0f\n", N);
+  fprintf(o, "# blessed: %s by vehl_regress at revision %s (make bless)\n", date, VEHL_REVISION);
+  fprintf(o, "# tolerance: |x - value| <= rtol |value| + atol per row; rtol = %g, atol = %g x scale "
+             "(c for h, max|curve| for p/uB/uJ, max(chi_B, chi_J) for chi, P_in for powers, 1 for "
+             "eps and angles [rad]); sweep status exact; NaN matches NaN only\n", REG_RTOL, REG_RTOL);
+  fprintf(o, "# samples: every %d-th arc of each curve; index -1 = scalar attribute of the group\n", STRIDE);
+  fprintf(o, "group,name,index,value,rtol,atol\n");
+  size_t rows = 0;
+  for (int k = 0; k < ng; k++) {
+    const char *g = groups[k];
+    if (has_dset(f, g, "theta")) {
+      for (const char **s = SCALARS; *s; s++) {
+        double v;
+        if (get_attr(f, g, *s, &v)) continue;
+        fprintf(o, "%s,%s,-1,%.17g,%g,%.3g\n", g, *s, v, REG_RTOL, REG_RTOL * scalar_scale(f, g, *s));
+        rows++;
+      }
+      double c = 1;
+      get_attr(f, g, "c", &c);
+      for (const char **s = CURVES; *s; s++) {
+        size_t n;
+        double *v = read_dset(f, g, *s, &n);
+        if (!v) continue;
+        double sc = !strcmp(*s, "h") ? c : maxabs(v, n);
+        for (size_t i = 0; i < n; i += STRIDE, rows++)
+          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, *s, i, v[i], 0.0, REG_RTOL * sc);
+        free(v);
+      }
+    } else if (has_dset(f, g, "x")) {
+      for (const char **s = SWEEP; *s; s++) {
+        size_t n;
+        double *v = read_dset(f, g, *s, &n);
+        if (!v) continue;
+        int exact = !strcmp(*s, "status");
+        double sc = maxabs(v, n);
+        for (size_t i = 0; i < n; i++, rows++)
+          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, *s, i, v[i], exact ? 0 : REG_RTOL,
+                  exact ? 0 : REG_RTOL * (!strncmp(*s, "chi", 3) || !strcmp(*s, "p_max") ||
+                                                  !strcmp(*s, "h_min") ? sc : 1));
+        free(v);
+      }
+    }
+  }
+  H5Fclose(f);
+  if (fclose(o) || rows == 0 || rename(tmp, out)) {
+    fprintf(stderr, "vehl_regress: nothing frozen from %s (or cannot rename)\n", h5);
+    remove(tmp);
+    return 2;
+  }
+  printf("vehl_regress: froze %zu values of %s into %s\n", rows, h5, out);
+  return 0;
+}
+
+static int check(const char *h5, const char *ref)
+{
+  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) { printf("FAIL %s: cannot open (run make data)\n", h5); return 1; }
+  FILE *in = fopen(ref, "r");
+  if (!in) { printf("FAIL %s: cannot read\n", ref); H5Fclose(f); return 1; }
+  char line[1024], cur[160] = "", curg[64] = "";
+  double worst = 0, worst_err = 0, worst_ref = 0;
+  size_t nrow = 0, nitem = 0, fails = 0, nsum = 0;
+  double *v = NULL;
+  size_t nv = 0;
+  int bad = 0;
+#define FLUSH()                                                                               \
+  if (cur[0]) {                                                                               \
+    printf("%s %s %s: worst |err|/tol = %.3g over %zu value(s) (err %.3g at ref %.6g)\n",      \
+           bad ? "FAIL" : "ok  ", h5, cur, worst, nitem, worst_err, worst_ref);                \
+    fails += bad;                                                                             \
+    nsum++;                                                                                   \
+  }
+  while (fgets(line, sizeof line, in)) {
+    if (line[0] == '#' || !strncmp(line, "group,", 6)) continue;
+    char g[64], name[64];
+    long idx;
+    double val, rtol, atol;
+    if (sscanf(line, "%63[^,],%63[^,],%ld,%lf,%lf,%lf", g, name, &idx, &val, &rtol, &atol) != 6)
+      continue;
+    nrow++;
+    char key[160];
+    snprintf(key, sizeof key, "%s/%s", g, name);
+    if (strcmp(key, cur)) {
+      FLUSH();
+      snprintf(cur, sizeof cur, "%s", key);
+      worst = worst_err = worst_ref = 0;
+      nitem = 0;
+      bad = 0;
+      free(v);
+      v = NULL;
+      nv = 0;
+      if (idx >= 0) v = read_dset(f, g, name, &nv);
+      snprintf(curg, sizeof curg, "%s", g);
+    }
+    double x = NAN;
+    int found = 1;
+    if (idx < 0) found = get_attr(f, g, name, &x) == 0;
+    else if (v && (size_t)idx < nv) x = v[idx];
+    else found = 0;
+    nitem++;
+    double err, tol = rtol * fabs(val) + atol, r;
+    if (!found) { bad = 1; err = INFINITY; r = INFINITY; }
+    else if (isnan(val) || isnan(x)) { err = isnan(val) && isnan(x) ? 0 : INFINITY; r = err; }
+    else { err = fabs(x - val); r = tol > 0 ? err / tol : (err > 0 ? INFINITY : 0); }
+    if (r > 1) bad = 1;
+    if (r > worst || (nitem == 1)) { worst = r; worst_err = err; worst_ref = val; }
+  }
+  FLUSH();
+  free(v);
+  fclose(in);
+  H5Fclose(f);
+  if (nrow == 0) { printf("FAIL %s: no reference rows\n", ref); return 1; }
+  printf("%s %s vs %s: %zu curve(s)/scalar(s), %zu value(s), %zu failed\n",
+         fails ? "FAIL" : "ok  ", h5, ref, nsum, nrow, fails);
+  return fails ? 1 : 0;
+}
+
+int main(int argc, char **argv)
+{
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  if (argc == 5 && !strcmp(argv[1], "bless")) return bless(argv[2], argv[3], argv[4]);
+  if (argc == 4 && !strcmp(argv[1], "check")) return check(argv[2], argv[3]);
+  fprintf(stderr, "usage: vehl_regress bless FILE.h5 OUT.csv WHAT | vehl_regress check FILE.h5 REF.csv\n");
+  return 2;
+}
