@@ -7,6 +7,7 @@ void test_ve(void);
 void test_operator(void);
 void test_digitised(void);
 void test_regression(void);
+void test_cli(void), test_install(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
@@ -15,5 +16,7 @@ const test_entry vehl_tests[] = {
   {"ve", test_ve},
   {"digitised", test_digitised},
   {"regression", test_regression},
+  {"cli", test_cli},
+  {"install", test_install},
   {0, 0}
 };

@@ -430,8 +430,8 @@ static int material(const vehl_config *c, const char *body, vehl_material *m)
     else if (prony_index(name, "tau")) ok = kind == 2;
     else { snprintf(pat, sizeof pat, " %s ", name); ok = strstr(allowed[kind], pat) != NULL; }
     if (!ok)
-      return fail(c, "%s: %s = %s: does not apply to a%s %s body (material = %s)", e->where,
-                  e->key, e->val, kind == 2 ? "" : "n", kinds[kind], kinds[kind]);
+      return fail(c, "%s: %s = %s: does not apply to %s %s body (material = %s)", e->where,
+                  e->key, e->val, kind == 1 ? "an" : "a", kinds[kind], kinds[kind]);
   }
   double nu, E, Einf, E0, tau;
   snprintf(k, sizeof k, "%s.nu", body);
@@ -702,7 +702,11 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
     vehl_solver_opts o;
     if (put(tmp, sec, name, val, SRC_SWEEP, where) ||
         resolve_point(tmp, &run->points[i], &o, &tau, &Er)) {
-      fail(c, "sweep point %zu (%s = %g): %s", i + 1, run->sweep_key, x[i], tmp->err);
+      /* the point's message names its location as "sweep point i": said once */
+      const char *m = tmp->err;
+      size_t lw = strlen(where);
+      if (!strncmp(m, where, lw) && !strncmp(m + lw, ": ", 2)) m += lw + 2;
+      fail(c, "sweep point %zu (%s = %g): %s", i + 1, run->sweep_key, x[i], m);
       st = VEHL_EINVAL;
     }
   }

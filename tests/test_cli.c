@@ -1,0 +1,504 @@
+/*
+# test_cli.c: the `vehl` command line, end to end
+
+The binary is run as a user would (`$VEHL_BIN`, default build/vehl, from the top of the
+repository), its stdout, stderr, exit code and HDF5 output inspected:
+
+- the paper's cases in examples/ give what the library gives when called directly with the
+  same parameters (an independent path through vehl_params_paper), on stdout and in the file;
+- a flag overrides the file; a sweep is warm-started point to point and agrees with cold solves;
+  a stopped point is recorded and the sweep carries on; a stopped single solve exits 1 and
+  writes nothing; an interrupted run leaves no file;
+- reruns write byte-identical files;
+- a catalogue of bad inputs, each asserting the message, the exit code and that neither the
+  output nor its temporary file exists.
+
+Group `install`: `make install PREFIX=$tmp`, then examples/example.c is built against the
+installed library through pkg-config and run.
+*/
+#include "check.h"
+#include "vehl.h"
+#include <hdf5.h>
+#include <hdf5_hl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static char tmp[256];
+static char out[65536], err[65536];
+
+static const char *bin(void)
+{
+  const char *b = getenv("VEHL_BIN");
+  return b && *b ? b : "build/vehl";
+}
+
+static void slurp(const char *path, char *buf, size_t n)
+{
+  buf[0] = '\0';
+  FILE *f = fopen(path, "rb");
+  if (!f) return;
+  size_t k = fread(buf, 1, n - 1, f);
+  buf[k] = '\0';
+  fclose(f);
+}
+
+/* run a shell command line with stdout/stderr captured; returns the exit code */
+static int sh(const char *cmd)
+{
+  char full[8192], o[300], e[300];
+  snprintf(o, sizeof o, "%s/stdout", tmp);
+  snprintf(e, sizeof e, "%s/stderr", tmp);
+  snprintf(full, sizeof full, "{ %s\n} >%s 2>%s", cmd, o, e);
+  int st = system(full);
+  slurp(o, out, sizeof out);
+  slurp(e, err, sizeof err);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+}
+
+/* run the vehl binary with arguments */
+static int vehl(const char *args)
+{
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
+  return sh(cmd);
+}
+
+static int exists(const char *path)
+{
+  struct stat sb;
+  return stat(path, &sb) == 0;
+}
+
+/* captured text for a one-line check message: line ends shown as " | " */
+static const char *oneline(const char *s, size_t max)
+{
+  static char buf[4][512];
+  static int k;
+  char *b = buf[k++ % 4];
+  size_t i = 0;
+  for (; *s && i + 4 < sizeof buf[0] && i < max; s++) {
+    if (*s == '\n') { if (s[1]) { memcpy(b + i, " | ", 3); i += 3; } }
+    else b[i++] = *s;
+  }
+  b[i] = '\0';
+  return b;
+}
+
+static void write_file(const char *path, const char *text, size_t n)
+{
+  FILE *f = fopen(path, "wb");
+  if (!f) return;
+  fwrite(text, 1, n, f);
+  fclose(f);
+}
+
+/* "key = value" on stdout */
+static double stdout_value(const char *key)
+{
+  char pat[64];
+  snprintf(pat, sizeof pat, "%s = ", key);
+  for (const char *p = out; (p = strstr(p, pat)); p++)
+    if (p == out || p[-1] == '\n') return strtod(p + strlen(pat), NULL);
+  return NAN;
+}
+
+static double h5_attr(const char *file, const char *group, const char *name)
+{
+  double v = NAN;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return NAN;
+  if (H5LTget_attribute_double(f, group, name, &v) < 0) v = NAN;
+  H5Fclose(f);
+  return v;
+}
+
+static int h5_read(const char *file, const char *dset, double *d, int *iv)
+{
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return -1;
+  herr_t e = d ? H5LTread_dataset_double(f, dset, d) : H5LTread_dataset_int(f, dset, iv);
+  H5Fclose(f);
+  return e < 0 ? -1 : 0;
+}
+
+/* the reference: the library called directly */
+static int direct(vehl_params *p, vehl_result *r)
+{
+  vehl_workspace *w = vehl_workspace_alloc(p->N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  int st = w ? vehl_solve(w, p, &o, r) : -1;
+  vehl_workspace_free(w);
+  return st;
+}
+
+static void compare_case(const char *name, const char *ini, vehl_pairing pair, double wJ,
+                         const char *extra)
+{
+  const size_t N = 128;
+  char args[1024], h5[300], lab[128];
+  snprintf(h5, sizeof h5, "%s/%s.h5", tmp, name);
+  snprintf(args, sizeof args, "examples/%s --N=%zu %s -o %s", ini, N, extra, h5);
+  int rc = vehl(args);
+  snprintf(lab, sizeof lab, "cli %s: exit code", name);
+  check_true(lab, rc == 0, "%d (0 expected); stderr: %s", rc, oneline(err, 200));
+  vehl_params p = vehl_params_paper(pair, 2.2e-3, 0.2, wJ, N);
+  vehl_result *r = vehl_result_alloc(N);
+  int st = direct(&p, r);
+  snprintf(lab, sizeof lab, "cli %s: direct solve", name);
+  check_true(lab, st == 0, "status %d", st);
+  struct { const char *key; double ref; double scale; } q[] = {
+    {"eps", r->eps, 1}, {"attitude", r->attitude * 180 / M_PI, 1}, {"h_min", r->h_min, 1},
+    {"p_max", r->p_max, 1}, {"chi_B", r->chi_B, 1}, {"chi_J", r->chi_J, 1},
+    {"chi_vB", r->chi_vB, 1}, {"chi_vB_no_n1", r->chi_vB_no_n1, 1}};
+  for (size_t k = 0; k < sizeof q / sizeof *q; k++) {
+    snprintf(lab, sizeof lab, "cli %s: stdout %s", name, q[k].key);
+    /* stdout has 10 significant digits; chi_v of a purely elastic case is round-off */
+    check_close(lab, stdout_value(q[k].key), q[k].ref, 1e-8, 1e-15,
+                "vehl_params_paper + vehl_solve in-process, same N");
+  }
+  snprintf(lab, sizeof lab, "cli %s: file /solution eps", name);
+  check_close(lab, h5_attr(h5, "/solution", "eps"), r->eps, 1e-13, 0, "in-process solve");
+  snprintf(lab, sizeof lab, "cli %s: file /solution chi_vB_no_n1", name);
+  check_close(lab, h5_attr(h5, "/solution", "chi_vB_no_n1"), r->chi_vB_no_n1, 1e-12, 1e-18,
+              "in-process solve");
+  snprintf(lab, sizeof lab, "cli %s: file status", name);
+  check_true(lab, h5_attr(h5, "/solution", "status") == 0, "%g", h5_attr(h5, "/solution", "status"));
+  vehl_result_free(r);
+}
+
+static void test_good(void)
+{
+  char lab[128], args[4096];
+  /* --help: every key with unit, default and range; --version */
+  int rc = vehl("--help");
+  static const char *keys[] = {"R_B", "c", "eta", "tau", "omega_B", "omega_J", "w_B", "w_J", "W",
+                               "F", "E_ref", "load_angle", "theta_supply", "N", "kernel", "n1",
+                               "housing_radius", "couette", "cavitation", "mode", "material", "E",
+                               "E_inf", "E0", "C_k", "tau_k", "nu", "history", "tol", "max_iter",
+                               "h_min_valid", "parameter", "values", "from", "to", "points",
+                               "spacing"};
+  int missing = 0;
+  for (size_t k = 0; k < sizeof keys / sizeof *keys; k++) {
+    char pat[64];
+    snprintf(pat, sizeof pat, "\n  %s ", keys[k]);
+    const char *p = strstr(out, pat);
+    if (!p || !strstr(p, "default") || !strstr(p, "range")) {
+      missing++;
+      printf("  missing in --help: %s\n", keys[k]);
+    }
+  }
+  check_true("cli --help: exit 0, every key listed with default and range", rc == 0 && !missing,
+             "exit %d, %d keys missing", rc, missing);
+  check_true("cli --help: units and exit codes", strstr(out, "Pa s") && strstr(out, "rad/s") &&
+             strstr(out, "1/Pa") && strstr(out, "Exit codes"), "%s", oneline(out, 60));
+  rc = vehl("--version");
+  char ver[128];
+  snprintf(ver, sizeof ver, "vehl %s (revision %s)", VEHL_VERSION, vehl_revision());
+  check_true("cli --version", rc == 0 && strstr(out, ver), "exit %d: %s", rc, oneline(out, 80));
+
+  /* the paper's cases */
+  compare_case("fig2-ehl", "fig2-ehl.ini", VEHL_PAIR_EHL, -0.4, "");
+  compare_case("hs", "hs.ini", VEHL_PAIR_HS, -0.4, "");
+  compare_case("sh", "sh.ini", VEHL_PAIR_SH, -0.4, "");
+  compare_case("ss", "ss.ini", VEHL_PAIR_SS, -0.4, "");
+  /* a flag overrides the file, and replaces the file's entry of the same quantity */
+  compare_case("hs-flag-wJ", "hs.ini", VEHL_PAIR_HS, -0.6, "--w_J=-0.6");
+  compare_case("hs-flag-omegaJ", "hs.ini", VEHL_PAIR_HS, -0.6, "--omega_J -0.6");
+  rc = vehl("examples/hs.ini --w_J=-0.6 --check");
+  check_true("cli --check: the flag's value replaces the file's", rc == 0 &&
+             strstr(out, "case.w_J = -0.6\n") && !strstr(out, "case.w_J = -0.4"), "%s", oneline(out, 300));
+
+  /* reruns are byte-identical (the second run is a second later: time stamps would differ) */
+  char a[300], b[300];
+  snprintf(a, sizeof a, "%s/rerun-a.h5", tmp);
+  snprintf(b, sizeof b, "%s/rerun-b.h5", tmp);
+  snprintf(args, sizeof args, "examples/ss.ini --N=128 -o %s", a);
+  int r1 = vehl(args);
+  sleep(1);
+  snprintf(args, sizeof args, "examples/ss.ini --N=128 -o %s", b);
+  int r2 = vehl(args);
+  snprintf(args, sizeof args, "cmp %s %s", a, b);
+  int c = sh(args);
+  check_true("cli rerun: byte-identical HDF5 files (cmp)", r1 == 0 && r2 == 0 && c == 0,
+             "exit %d %d, cmp %d %s", r1, r2, c, oneline(out, 100));
+
+  /* sweep: log range of w_J, warm-started, against cold direct solves */
+  const size_t N = 128, np = 4;
+  snprintf(a, sizeof a, "%s/sweep.h5", tmp);
+  snprintf(args, sizeof args, "examples/hs-sweep.ini --N=%zu --points=%zu -o %s", N, np, a);
+  rc = vehl(args);
+  check_true("cli sweep: exit 0", rc == 0, "%d; %s", rc, oneline(err, 200));
+  int lines = 0;
+  for (const char *p = err; (p = strstr(p, "vehl: point ")); p++) lines++;
+  check_true("cli sweep: one progress line per point on stderr (not a terminal)",
+             lines == (int)np, "%d lines", lines);
+  double x[4], eps[4];
+  int sts[4] = {-9, -9, -9, -9};
+  int e = h5_read(a, "/sweep/x", x, NULL) | h5_read(a, "/sweep/eps", eps, NULL) |
+          h5_read(a, "/sweep/status", NULL, sts);
+  check_true("cli sweep: arrays in the file, all points converged", e == 0 && !sts[0] &&
+             !sts[1] && !sts[2] && !sts[3], "read %d, status %d %d %d %d", e, sts[0], sts[1],
+             sts[2], sts[3]);
+  check_close("cli sweep: x[0] = from", x[0], -0.25, 1e-15, 0, "examples/hs-sweep.ini");
+  check_close("cli sweep: x[3] = to", x[3], -10, 1e-15, 0, "examples/hs-sweep.ini");
+  check_close("cli sweep: log spacing x[1]/x[0]", x[1] / x[0], cbrt(40.0), 1e-12, 0,
+              "(to/from)^(1/(points-1))");
+  vehl_result *r = vehl_result_alloc(N);
+  for (size_t k = 0; k < np; k += 3) {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, x[k], N);
+    direct(&p, r);
+    snprintf(lab, sizeof lab, "cli sweep: eps at w_J = %.3g (warm) vs cold solve", x[k]);
+    check_close(lab, eps[k], r->eps, 1e-7, 0, "in-process cold vehl_solve");
+  }
+
+  /* a sweep with a stopped point carries on: F = 0.5 does not converge */
+  snprintf(a, sizeof a, "%s/sweep-fail.h5", tmp);
+  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --sweep.parameter=F "
+           "--values=2.2e-3,0.5,3e-3 -o %s", N, a);
+  rc = vehl(args);
+  e = h5_read(a, "/sweep/status", NULL, sts) | h5_read(a, "/sweep/eps", eps, NULL);
+  check_true("cli sweep with a stopped point: exit 1, file written, statuses recorded",
+             rc == 1 && e == 0 && sts[0] == 0 && sts[1] > 0 && sts[2] == 0 && isnan(eps[1]),
+             "exit %d, read %d, status %d %d %d", rc, e, sts[0], sts[1], sts[2]);
+  check_true("cli sweep with a stopped point: reported on stderr", strstr(err, "1 of 3 points stopped") != NULL,
+             "%s", oneline(err, 200));
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 3e-3, 0.2, -0.4, N);
+  direct(&p, r);
+  check_close("cli sweep with a stopped point: the point after it", eps[2], r->eps, 1e-7, 0,
+              "in-process cold vehl_solve at F = 3e-3");
+  vehl_result_free(r);
+
+  /* a stopped single solve: exit 1, the reason, no file */
+  struct { const char *args, *msg; } stop[] = {
+    {"examples/hs.ini --N=128 --max_iter=1", "iteration limit"},
+    {"examples/fig2-ehl.ini --N=128 --h_min_valid=0.5", "film cannot carry the load"},
+  };
+  for (size_t k = 0; k < 2; k++) {
+    snprintf(a, sizeof a, "%s/stopped.h5", tmp);
+    snprintf(args, sizeof args, "%s -o %s", stop[k].args, a);
+    rc = vehl(args);
+    char t[320];
+    snprintf(t, sizeof t, "%s.tmp", a);
+    snprintf(lab, sizeof lab, "cli stopped solve (%s): exit 1, reason, no file", stop[k].msg);
+    check_true(lab, rc == 1 && strstr(err, "solve stopped") && strstr(err, stop[k].msg) &&
+               !exists(a) && !exists(t), "exit %d, file %d, tmp %d: %s", rc, exists(a),
+               exists(t), oneline(err, 200));
+  }
+
+  /* interrupted: SIGTERM while the temporary file exists removes it */
+  snprintf(a, sizeof a, "%s/killed.h5", tmp);
+  snprintf(args, sizeof args,
+           "%s examples/hs-sweep.ini --N=512 --points=40 -q -o %s & pid=$!; "
+           "for i in 1 2 3 4 5 6 7 8 9 10; do test -e %s.tmp && break; sleep 0.05; done; "
+           "test -e %s.tmp && echo tmp-seen; kill -TERM $pid; wait $pid; echo rc=$?",
+           bin(), a, a, a);
+  sh(args);
+  char t[320];
+  snprintf(t, sizeof t, "%s.tmp", a);
+  check_true("cli interrupted: the temporary file is removed", strstr(out, "tmp-seen") &&
+             strstr(out, "rc=143") && !exists(a) && !exists(t), "%s", oneline(out, 100));
+}
+
+/* ------------------------------------------------------------------ bad inputs */
+
+typedef struct {
+  const char *ini;   /* config text (NULL: none) */
+  const char *args;  /* further arguments; %T is the temporary directory */
+  int code;
+  const char *msg;   /* must appear on stderr */
+} bad_case;
+
+static void test_bad(void)
+{
+  static const bad_case cases[] = {
+    {"[case]\nR_b = 0.1\n", "", 2, "unknown key 'R_b' in [case]"},
+    {"[bering]\nE = 1e6\n", "", 2, "unknown section [bering]"},
+    {"[case]\nN = 256\nN = 512\n", "", 2, "bad.ini:3: duplicate key case.N (first given at"},
+    {"[case]\neta = 1e-3x\n", "", 2, "bad.ini:2: case.eta = 1e-3x: not a number"},
+    {"[case]\nR_B = inf\n", "", 2, "case.R_B = inf: must be finite"},
+    {NULL, "examples/hs.ini --eta=nan", 2, "case.eta = nan: must be finite"},
+    {NULL, "%T/nope.ini", 2, "nope.ini: cannot open: No such file"},
+    {NULL, "%T", 2, "cannot read: Is a directory"},
+    {NULL, "examples/hs.ini -o %T/nodir/x.h5", 2, "nodir does not exist"},
+    {NULL, "examples/hs.ini -o %T", 2, "is a directory"},
+    {"[sweep]\nparameter = w_J\nvalues = ,\n", "", 2, "empty sweep (no points)"},
+    {"[sweep]\nparameter = w_J\n", "", 2, "an empty sweep: [sweep] needs values"},
+    {"[sweep]\nparameter = N\nvalues = 64 128\n", "", 2, "sweep.parameter = N: must be a number key"},
+    {"[bearing]\nE_inf = 1e5\nE0 = 1e6\n", "", 2,
+     "bearing.E_inf = 100000 Pa: the glassy modulus must be >= the rubbery modulus bearing.E0"},
+    {NULL, "examples/hs.ini --bearing.nu=0.7", 2, "bearing.nu = 0.7: must be in [0, 0.5]"},
+    {"[journal]\nmaterial = elastic\nnu = -0.1\n", "", 2, "journal.nu = -0.1: must be in [0, 0.5]"},
+    {NULL, "examples/hs.ini --c=0.01", 2, "case.c = 0.01 m: the clearance must be small against"},
+    {NULL, "examples/hs.ini --N=16", 2, "case.N = 16: must lie in [32, 1048576]"},
+    {NULL, "examples/hs.ini --N=256.5", 2, "case.N = 256.5: not an integer"},
+    {NULL, "examples/hs.ini --w_B=0 --w_J=0", 2, "zero entrainment"},
+    {"[case]\nomega_B = 0.2\nw_B = 0.2\n", "", 2, "case.w_B conflicts with case.omega_B"},
+    {"[journal]\nmaterial = rigid\nE = 1e6\n", "", 2,
+     "journal.E = 1e6: does not apply to a rigid body"},
+    {"[bearing]\nE_inf = 1e8\nC_1 = 9.9e-7\n", "", 2, "bearing.C_1 is given without bearing.tau_1"},
+    {"[bearing]\nC_1 = 9.9e-7\ntau_1 = 1\nC_3 = 1e-8\ntau_3 = 0.1\n", "", 2, "without gaps"},
+    {"[bearing]\nE0 = 1e6\nC_1 = 9.9e-7\ntau_1 = 1\n", "", 2, "bearing.E0 conflicts with"},
+    {"[bearing]\nC_1 = -1e-7\ntau_1 = 1\n", "", 2, "bearing.C_1 = -1e-07: must be >= 0"},
+    {NULL, "examples/hs.ini --kernel=flat", 2, "case.kernel = flat: must be one of ring | half-plane"},
+    {NULL, "examples/hs.ini --W=-5", 2, "case.W = -5: must be > 0"},
+    {NULL, "examples/hs.ini --frobnicate=1", 2, "--frobnicate: unknown option or key"},
+    {NULL, "examples/hs.ini -x", 2, "unknown option -x"},
+    {"[case\nR_B = 0.1\n", "", 2, "bad.ini:1: syntax error"},
+    {"[case]\nN = 256 128\n", "", 2, "case.N = 256 128: not an integer"},
+    {"[bearing]\nmaterial = rigid\n", "", 2, "needs the reference modulus E_ref (both bodies are rigid)"},
+    {"[case]\nmode = dry\nW = 100\n[bearing]\nmaterial = rigid\n", "", 2,
+     "dry contact needs a deformable body"},
+    {NULL, "examples/hs.ini examples/sh.ini", 2, "more than one configuration file"},
+    {NULL, "examples/hs.ini -o", 2, "-o needs a file name"},
+    {"[sweep]\nparameter = w_J\nfrom = -1\nto = 1\npoints = 3\nspacing = log\n", "", 2,
+     "a log range needs both non-zero and of the same sign"},
+    {"[sweep]\nparameter = c\nvalues = 5e-4 0.1\n", "", 2,
+     "sweep point 2 (case.c = 0.1): case.c = 0.1 m: the clearance must be small"},
+    {NULL, "examples/hs.ini --tol=0", 2, "solver.tol = 0: must be > 0"},
+    {NULL, "examples/hs.ini --h_min_valid=1", 2, "solver.h_min_valid = 1: must be in [0, 1)"},
+    {NULL, "examples/hs.ini --max_iter=0", 2, "solver.max_iter = 0: must lie in [1, 100000]"},
+    {NULL, "examples/hs.ini --housing_radius=0.3", 2, "housing_radius applies only with n1 = physical"},
+    {NULL, "examples/hs.ini --n1=physical --housing_radius=0.05", 2,
+     "case.housing_radius = 0.05 m: must be > R_B"},
+    {NULL, "examples/hs.ini --N=128 --N=256", 2, "duplicate key case.N"},
+    {NULL, "examples/hs.ini --N", 2, "--N needs a value"},
+    {"[case]\nN =\n", "", 2, "bad.ini:2: case.N has no value"},
+    {"[case]\nF = 2e-3\nW = 100\n", "", 2, "case.W conflicts with case.F"},
+    {"[case]\nW = 100\nE_ref = 1e6\n", "", 2, "case.E_ref applies only with F"},
+    {"[bearing]\nhistory = partial\n", "", 2, "bearing.history = partial: must be one of exact | truncated"},
+    {"[case]\nload_angle = 1e999\n", "", 2, "case.load_angle = 1e999: must be finite"},
+    {NULL, "examples/hs.ini --theta_supply=north", 2, "case.theta_supply = north: not a number"},
+    {"[sweep]\nparameter = w_J\nvalues = -0.4 x\n", "", 2, "'x' is not a number"},
+    {"[sweep]\nparameter = w_J\nvalues = -0.4\nfrom = 1\n", "", 2, "sweep.values conflicts with"},
+    {"[sweep]\nparameter = w_J\nfrom = -1\nto = -2\npoints = 1\n", "", 2,
+     "sweep.points = 1: must lie in [2, 1000]"},
+    /* exit 3: the output's temporary name cannot be created (it is a directory) */
+    {NULL, "examples/hs.ini --N=128 -o %T/blocked.h5", 3, "cannot create the file"},
+  };
+  const size_t n = sizeof cases / sizeof *cases;
+  char ini[300], o[300], t[300], args[2048], lab[256];
+  snprintf(ini, sizeof ini, "%s/bad.ini", tmp);
+  snprintf(o, sizeof o, "%s/bad-out.h5", tmp);
+  snprintf(t, sizeof t, "%s/blocked.h5.tmp", tmp);
+  mkdir(t, 0755);
+  int n_ok = 0;
+  for (size_t k = 0; k < n; k++) {
+    const bad_case *c = &cases[k];
+    /* expand %T; add "-o out" unless the case names its own output */
+    char a[1024] = "";
+    for (const char *p = c->args; *p; p++) {
+      size_t l = strlen(a);
+      if (p[0] == '%' && p[1] == 'T') { snprintf(a + l, sizeof a - l, "%s", tmp); p++; }
+      else if (l + 1 < sizeof a) { a[l] = *p; a[l + 1] = '\0'; }
+    }
+    const char *outp = o;
+    char named[300] = "";
+    const char *op = strstr(a, " -o");  /* the case names its own output (or omits it) */
+    if (op && op[3] == ' ') { snprintf(named, sizeof named, "%s", op + 4); outp = named; }
+    if (c->ini) write_file(ini, c->ini, strlen(c->ini));
+    snprintf(args, sizeof args, "%s %s %s %s", c->ini ? ini : "", op ? "" : "-o", op ? "" : o, a);
+    int rc = vehl(args);
+    char tmpf[320];
+    snprintf(tmpf, sizeof tmpf, "%s.tmp", outp);
+    int left = (exists(outp) && strcmp(outp, tmp) != 0) ||
+               (exists(tmpf) && strcmp(tmpf, t) != 0);
+    int ok = rc == c->code && strstr(err, c->msg) && !left;
+    n_ok += ok;
+    snprintf(lab, sizeof lab, "cli bad input %zu: exit %d, message, no output", k + 1, c->code);
+    check_true(lab, ok, "exit %d; left %d; stderr: %s", rc, left, oneline(err, 240));
+  }
+  /* a NUL byte in the file */
+  static const char nul[] = "[case]\nN = 1\0" "28\n";
+  write_file(ini, nul, sizeof nul - 1);
+  int rc = vehl(ini);
+  check_true("cli bad input: NUL byte in the file", rc == 2 && strstr(err, "contains a NUL byte"),
+             "exit %d: %s", rc, oneline(err, 200));
+  /* a line longer than the parser's buffer */
+  char longl[400] = "[case]\n# ";
+  memset(longl + 9, 'x', 300);
+  longl[309] = '\n';
+  longl[310] = '\0';
+  write_file(ini, longl, strlen(longl));
+  rc = vehl(ini);
+  check_true("cli bad input: overlong line", rc == 2 && strstr(err, "bad.ini:2: line longer than"),
+             "exit %d: %s", rc, oneline(err, 200));
+  check_true("cli bad inputs: catalogue size", n + 2 >= 25 && n_ok == (int)n, "%zu cases, %d ok",
+             n + 2, n_ok);
+  rmdir(t);
+}
+
+static void mktmp(void)
+{
+  snprintf(tmp, sizeof tmp, "%s/vehl-cli-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+  if (!mkdtemp(tmp)) snprintf(tmp, sizeof tmp, "/tmp");
+}
+
+static void rmtmp(void)
+{
+  char cmd[300];
+  if (strncmp(tmp, "/tmp/vehl-cli-", 14) && !strstr(tmp, "/vehl-cli-")) return;
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
+  if (system(cmd)) printf("  (could not remove %s)\n", tmp);
+}
+
+void test_cli(void)
+{
+  mktmp();
+  check_true("cli: binary present", access(bin(), X_OK) == 0, "%s (set VEHL_BIN)", bin());
+  test_good();
+  test_bad();
+  rmtmp();
+}
+
+/* make install PREFIX=$tmp; build examples/example.c against it with pkg-config; run it */
+void test_install(void)
+{
+  mktmp();
+  const char *B = getenv("VEHL_B"), *san = getenv("VEHL_SAN"), *opt = getenv("VEHL_OPT"),
+             *cc = getenv("VEHL_CC");
+  B = B && *B ? B : "build";
+  san = san ? san : "";
+  opt = opt && *opt ? opt : "-O2";
+  cc = cc && *cc ? cc : "cc";
+  char cmd[4096];
+  snprintf(cmd, sizeof cmd, "make -s --no-print-directory install B='%s' SAN='%s' OPT='%s' "
+           "PREFIX='%s/usr'", B, san, opt, tmp);
+  int rc = sh(cmd);
+  check_true("install: make install PREFIX=...", rc == 0, "exit %d: %s", rc, oneline(err, 300));
+  const char *files[] = {"lib/libvehl.a", "include/vehl/vehl.h", "include/vehl/vehl_solver.h",
+                         "bin/vehl", "lib/pkgconfig/vehl.pc"};
+  for (size_t k = 0; k < 5; k++) {
+    char p[400], lab[128];
+    snprintf(p, sizeof p, "%s/usr/%s", tmp, files[k]);
+    snprintf(lab, sizeof lab, "install: %s", files[k]);
+    check_true(lab, exists(p), "%s", p);
+  }
+  snprintf(cmd, sizeof cmd, "export PKG_CONFIG_PATH='%s/usr/lib/pkgconfig'; cd '%s' && "
+           "%s -std=c11 %s $(pkg-config --cflags vehl) '%s/examples/example.c' "
+           "$(pkg-config --libs vehl) %s -o example", tmp, tmp, cc, san,
+           getcwd((char[1024]){0}, 1024), san);
+  rc = sh(cmd);
+  check_true("install: examples/example.c builds through pkg-config", rc == 0, "exit %d: %s",
+             rc, oneline(err, 400));
+  snprintf(cmd, sizeof cmd, "'%s/example' 128", tmp);
+  rc = sh(cmd);
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 128);
+  vehl_result *r = vehl_result_alloc(128);
+  direct(&p, r);
+  check_true("install: the example runs", rc == 0, "exit %d: %s", rc, oneline(err, 200));
+  check_close("install: the example's eps", stdout_value("eps"), r->eps, 1e-8, 0,
+              "in-process vehl_solve, HS, N = 128");
+  vehl_result_free(r);
+  snprintf(cmd, sizeof cmd, "'%s/usr/bin/vehl' --version", tmp);
+  rc = sh(cmd);
+  check_true("install: the installed vehl runs", rc == 0 && strstr(out, VEHL_VERSION), "exit %d",
+             rc);
+  rmtmp();
+}
