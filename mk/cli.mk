@@ -36,10 +36,12 @@ $(B)/fuzz_config.dict: $(B)/vehl
 fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 	mkdir -p $(B)/fuzz-corpus $(B)/fuzz-artifacts
 	cp examples/*.ini $(B)/fuzz-corpus/
-	$(B)/fuzz_config -max_total_time=$(FUZZ_TIME) -max_len=4096 -timeout=10 \
+	$(B)/fuzz_config -max_total_time=$(FUZZ_TIME) -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
 	  -dict=$(B)/fuzz_config.dict -artifact_prefix=$(B)/fuzz-artifacts/ -print_final_stats=1 \
-	  $(B)/fuzz-corpus 2>&1 | tee $(B)/fuzz.log | grep -E '^(#[0-9]+ +DONE|INFO: seed|stat::|==[0-9]+==ERROR|SUMMARY)' ; \
-	  test $${PIPESTATUS[0]} -eq 0
+	  $(B)/fuzz-corpus > $(B)/fuzz.log 2>&1; st=$$?; \
+	  grep -E '^(#[0-9]+ +DONE|INFO: seed|stat::number|stat::new|==[0-9]+==ERROR|SUMMARY)' $(B)/fuzz.log; \
+	  echo "fuzz: exit $$st, findings in $(B)/fuzz-artifacts: $$(ls $(B)/fuzz-artifacts | wc -l)"; \
+	  exit $$st
 
 # ---- valgrind: a representative subset of the tests and the command line on a small case
 VALGRIND = OPENBLAS_NUM_THREADS=1 valgrind -q --error-exitcode=9 --leak-check=full \
