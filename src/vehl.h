@@ -16,5 +16,6 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_io.h"
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
+#include "vehl_adapt.h"
 #define VEHL_VERSION "0.1.0"
 #endif

@@ -181,6 +181,10 @@ vehl_baseline_opts vehl_baseline_opts_default(void);
 int vehl_baseline_solve(vehl_workspace *ws, const vehl_params *par, const vehl_solver_opts *opt,
                         const vehl_baseline_opts *bopt, vehl_result *res);
 
+/* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on half the
+   arcs. Off: the continuation from the rigid state alone (for comparisons). */
+void vehl_solver_sequencing(vehl_workspace *ws, int on);
+
 /* Internal access for tests and the baseline: the dimensionless state (p/(W/2R_B), e/c). */
 double *vehl_solver_state(vehl_workspace *ws);
 /* Fill `res` from the current state (post-processing, Eqs. 16-19). */

@@ -1,0 +1,132 @@
+/*
+# vehl_adapt.c: grid doubling with warm starts and Richardson error estimates
+*/
+#include "vehl_adapt.h"
+#include "vehl_error.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NQ 6
+
+vehl_adapt_opts vehl_adapt_opts_default(void)
+{
+  vehl_adapt_opts a = {1e-3, 128, 8192};
+  return a;
+}
+
+static void quantities(const vehl_result *r, double c, double q[NQ])
+{
+  q[0] = r->eps; q[1] = r->h_min / c; q[2] = r->p_max; q[3] = r->chi_B; q[4] = r->chi_J;
+  q[5] = r->chi_vB + r->chi_vJ;
+}
+
+/* largest relative change between two grids, over the quantities that are not zero */
+static double rel_change(const double a[NQ], const double b[NQ])
+{
+  double m = 0;
+  for (int j = 0; j < NQ; j++) {
+    double s = fmax(fabs(a[j]), fabs(b[j]));
+    if (s < 1e-12) continue; /* e.g. chi_v of elastic bodies */
+    m = fmax(m, fabs(a[j] - b[j]) / s);
+  }
+  return m;
+}
+
+/* solve on N, warm-started from the coarser solution `prev` (N/2) when given */
+static int solve_on(const vehl_params *par, const vehl_solver_opts *opt, size_t N,
+                    const vehl_result *prev, vehl_result **out)
+{
+  vehl_params p = *par;
+  p.N = N;
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  if (!w || !r) { vehl_workspace_free(w); vehl_result_free(r); VEHL_ERROR("adapt: out of memory", VEHL_ENOMEM); }
+  int st = VEHL_CONTINUE;
+  if (prev) {
+    st = vehl_solver_set(w, &p, opt);
+    if (st == VEHL_SUCCESS) {
+      double *x = vehl_solver_state(w);
+      const double ps = p.W / (2 * p.R_B);
+      for (size_t i = 0; i < N; i++) x[i] = prev->p[i / 2] / ps; /* each arc splits in two */
+      x[N] = prev->ex / p.c;
+      x[N + 1] = prev->ey / p.c;
+      vehl_solver_set_load(w, p.W, p.load_angle); /* refresh the residual of the new state */
+      st = VEHL_CONTINUE;
+      for (size_t it = 0; it < opt->max_iter && st == VEHL_CONTINUE; it++) {
+        if (vehl_solver_test(w, opt->tol) == VEHL_SUCCESS) st = VEHL_SUCCESS;
+        else if (vehl_solver_iterate(w)) break;
+      }
+      if (st == VEHL_SUCCESS) st = vehl_solver_result(w, r);
+      if (st == VEHL_SUCCESS && p.mode == VEHL_MODE_EHL && r->h_min / p.c < opt->h_min_valid)
+        st = VEHL_CONTINUE; /* let the full driver decide and report */
+      if (st == VEHL_SUCCESS) r->stats = *vehl_solver_stats(w);
+    }
+  }
+  if (st != VEHL_SUCCESS) st = vehl_solve(w, &p, opt, r);
+  vehl_workspace_free(w);
+  if (st) { vehl_result_free(r); return st; }
+  *out = r;
+  return VEHL_SUCCESS;
+}
+
+int vehl_solve_adaptive(const vehl_params *par, const vehl_solver_opts *opt0,
+                        const vehl_adapt_opts *a0, vehl_result **res, vehl_adapt_info *info)
+{
+  if (!par || !res) VEHL_ERROR("adapt: NULL argument", VEHL_EINVAL);
+  vehl_adapt_opts a = a0 ? *a0 : vehl_adapt_opts_default();
+  if (!(a.rtol > 0) || !isfinite(a.rtol))
+    VEHL_ERRORF(VEHL_EINVAL, "rtol = %g: the target accuracy must be finite and > 0", a.rtol);
+  if (a.N0 < 32 || a.Nmax < a.N0)
+    VEHL_ERRORF(VEHL_EINVAL, "N0 = %zu, Nmax = %zu: need 32 <= N0 <= Nmax", a.N0, a.Nmax);
+  vehl_solver_opts opt = opt0 ? *opt0 : vehl_solver_opts_default();
+  opt.tol = fmax(fmin(opt.tol, 1e-4 * a.rtol), 1e-12); /* iterate to the accuracy needed */
+  vehl_result *r[3] = {NULL, NULL, NULL};
+  double q[3][NQ];
+  size_t Ns[3] = {0};
+  vehl_adapt_info inf = {0, INFINITY, 1.2, 0, 0};
+  int st = VEHL_SUCCESS, done = 0;
+  for (size_t N = a.N0; N <= a.Nmax && !done; N *= 2) {
+    vehl_result *nr = NULL;
+    st = solve_on(par, &opt, N, r[2], &nr);
+    if (st) break;
+    inf.solves++;
+    inf.iterations += nr->stats.iterations;
+    vehl_result_free(r[0]);
+    r[0] = r[1]; r[1] = r[2]; r[2] = nr;
+    memmove(q[0], q[1], 2 * sizeof q[0]);
+    memmove(Ns, Ns + 1, 2 * sizeof Ns[0]);
+    quantities(nr, par->c, q[2]);
+    Ns[2] = N;
+    if (!r[1]) continue;
+    double d21 = rel_change(q[2], q[1]);
+    double p = 1.2; /* the smallest order measured in the convergence study */
+    if (r[0]) {
+      double d10 = rel_change(q[1], q[0]);
+      if (d10 > 0 && d21 > 0) p = fmin(fmax(log2(d10 / d21), 1.0), 3.0);
+    }
+    const double f = pow(2, p);
+    double e_coarse = d21 * f / (f - 1), e_fine = d21 / (f - 1);
+    inf.order = p;
+    if (e_coarse <= a.rtol) { /* the coarser grid already meets the target */
+      inf.N = Ns[1]; inf.est_error = e_coarse; done = 1;
+      vehl_result_free(r[2]); r[2] = r[1]; r[1] = NULL;
+    } else if (e_fine <= a.rtol) {
+      inf.N = Ns[2]; inf.est_error = e_fine; done = 1;
+    } else {
+      inf.N = Ns[2]; inf.est_error = e_fine;
+    }
+  }
+  vehl_result_free(r[0]);
+  vehl_result_free(r[1]);
+  if (st) { vehl_result_free(r[2]); if (info) *info = inf; return st; }
+  *res = r[2];
+  if (info) *info = inf;
+  if (!done) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EMAXITER,
+                "adapt: estimated error %.2g still above rtol = %.2g at Nmax = %zu", inf.est_error,
+                a.rtol, a.Nmax);
+    return VEHL_EMAXITER;
+  }
+  return VEHL_SUCCESS;
+}
