@@ -67,3 +67,19 @@ digitised-example: $(B)/vehl_digitise data/fig3.h5 data/fig6.h5
 	./$(B)/vehl_digitise
 
 .PHONY: paper paper-deps bless check-regression gallery digitised-example
+
+# the paper's own statements (quoted, with provenance) as macros
+paper/gen/statements.tex: paper/statements.csv | paper/gen/.dir
+	awk -F, '!/^#/ && NR > 1 && $$1 != "key" { printf "\\vehldef{%s}{%s}\n", $$1, $$2 }' $< > $@.tmp && mv $@.tmp $@
+paper/vehl.pdf: paper/gen/statements.tex
+
+# the lead's convergence study (full tier, `make convergence`, mk/study.mk): used when
+# data/convergence.md exists. Never a prerequisite (that would start the study); the table is
+# re-derived on every `make paper` and replaced only when its content changes.
+paper/gen/convergence.tex: paper/convergence.awk FORCE | paper/gen/.dir
+	if [ -s data/convergence.md ]; then awk -f paper/convergence.awk data/convergence.md; \
+	else echo '\newcommand{\tableconvergence}{\par\emph{(No convergence study in data/: run make convergence.)}\par}'; fi > $@.new
+	if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
+paper/vehl.pdf: paper/gen/convergence.tex
+FORCE:
+.PHONY: FORCE

@@ -164,6 +164,39 @@ int main(int argc, char **argv)
     solution(f, "fig3", "/HS"); solution(f, "fig3", "/SH"); solution(f, "fig3", "/SS");
     H5Fclose(f);
   }
+  /* the paper's data, as the drivers used them (Fig. 3 HS group) */
+  f = openfig(argv[1], "fig3");
+  if (f >= 0) {
+    double RB = attr(f, "/HS", "R_B"), E0 = attr(f, "/HS", "bearing_E0"), W = attr(f, "/HS", "W"),
+           tau = attr(f, "/HS", "bearing_tau0");
+    def("par/RB", RB, 2);
+    def("par/c", attr(f, "/HS", "c"), 2);
+    def("par/eta", attr(f, "/HS", "eta"), 2);
+    def("par/Einf", attr(f, "/HS", "bearing_E_inf") / 1e6, 3);
+    def("par/E0", E0 / 1e6, 2);
+    def("par/ratioE", attr(f, "/HS", "bearing_E_inf") / E0, 3);
+    def("par/tau", tau, 2);
+    def("par/nu", attr(f, "/HS", "bearing_nu"), 2);
+    def("par/F", W / (E0 * RB), 2);
+    def("par/wB", attr(f, "/HS", "omega_B") * tau, 2);
+    def("par/wJ", attr(f, "/HS", "omega_J") * tau, 2);
+    /* zero entrainment: w_J = -w_B R_B / R_J */
+    def("par/wJzero", -attr(f, "/HS", "omega_B") * tau * RB / (RB - attr(f, "/HS", "c")), 3);
+    H5Fclose(f);
+  }
+  /* the history truncation of paper Eq. 6/12: factor 1 - exp(-2 pi/|w tau|) (MODEL.md s. 4) */
+  {
+    const double w[] = {0.2, 0.4, 1.0, 5.0};
+    const char *k[] = {"trunc/a", "trunc/b", "trunc/c", "trunc/d"};
+    char key[64];
+    for (int i = 0; i < 4; i++) {
+      def(k[i], w[i], 2);
+      SNPRINTF(key, sizeof key, "%s/err", k[i]);
+      def(key, 100 * (1 / (1 - exp(-2 * M_PI / w[i])) - 1), 2); /* exact / truncated - 1 [%] */
+    }
+    def("trunc/wone", 2 * M_PI / log(1e3), 3);  /* error 1e-3 above this |w tau| */
+    def("trunc/wtwo", 2 * M_PI / log(1e2), 3);  /* error 1e-2 above this */
+  }
   f = openfig(argv[1], "fig4");
   if (f >= 0) { solution(f, "fig4", "/SS"); H5Fclose(f); }
   f = openfig(argv[1], "fig5");
