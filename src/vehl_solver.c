@@ -60,7 +60,7 @@ struct vehl_workspace {
   size_t nmem, imem;
   double *xbest;           /* watchdog: best state since the last reset, and its merit */
   double best_merit;
-  size_t watch;
+  size_t watch, set_resets;
   vehl_stats stats;
 };
 
@@ -316,6 +316,7 @@ static void reset_memory(vehl_workspace *w) { w->nmem = 0; w->imem = 0; }
 static void reset_watch(vehl_workspace *w)
 {
   w->watch = 0;
+  w->set_resets = 0;
   w->best_merit = w->merit;
   memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
 }
@@ -681,10 +682,12 @@ static void accept_trial(vehl_workspace *w, double alpha)
     w->best_merit = w->merit;
     memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
     w->watch = 0;
-  } else if (w->set_changed && w->watch < VEHL_WATCHDOG) {
+  } else if (w->set_changed && w->watch < VEHL_WATCHDOG && w->set_resets < 4 * VEHL_WATCHDOG) {
     /* a step that changed the active set is combinatorial progress (the active-set iteration
-       of an M-matrix complementarity problem terminates), even when the merit rose */
+       of an M-matrix complementarity problem terminates), even when the merit rose; capped,
+       because the coupled problem is not an M-matrix one and its sets can cycle */
     w->watch = 0;
+    w->set_resets++;
   }
   if (w->opt.verbose)
     fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu%s\n", w->stats.iterations,
@@ -831,7 +834,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
   double *save = malloc((N + 2) * sizeof(double)), *prev = malloc((N + 2) * sizeof(double));
   if (!save || !prev) { free(save); free(prev); VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM); }
   double Wc = W0, Wp = 0, rho = 2.0;
-  int st = VEHL_SUCCESS;
+  int st = VEHL_SUCCESS, jumped = 0;
   const double angle = w->par.load_angle;
   while (Wc < W1 * (1 - 1e-14)) {
     if (w->stats.steps >= w->opt.max_steps) { st = VEHL_EMAXITER; break; }
@@ -852,7 +855,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     /* an intermediate load only has to be good enough to start the next one: a short Newton
        budget, and a failed step is halved rather than fought for (a step that converges takes
        5-10 iterations; one that does not can burn the whole budget) */
-    st = newton_n(w, VEHL_STEP_ITER);
+    st = newton_n(w, rho < 1.1 ? 3 * VEHL_STEP_ITER : VEHL_STEP_ITER); /* hard steps: more */
     if (st == VEHL_SUCCESS) st = validity(w, 0);
     if (w->opt.verbose)
       fprintf(stderr, " continuation W %.6g -> %.6g: status %d, h_min/c %.3g\n", Wc, Wn, st,
@@ -870,6 +873,20 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     set_load(w, Wc, angle);
     refresh(w);
     rho = sqrt(rho);
+    if (rho < 1.01 && !jumped) {
+      /* small steps stall where the load-film curve turns (measured: HS, F = 4e-3,
+         |w_J| = 0.315 stalls near 0.73 of the load): a bold jump to the target with the full
+         Newton budget often lands on the branch beyond */
+      jumped = 1;
+      set_load(w, W1, angle);
+      refresh(w);
+      w->stats.steps++;
+      int sj = newton(w);
+      if (sj == VEHL_SUCCESS && validity(w, 0) == VEHL_SUCCESS) { st = VEHL_SUCCESS; break; }
+      memcpy(w->x, save, (N + 2) * sizeof(double));
+      set_load(w, Wc, angle);
+      refresh(w);
+    }
     if (rho < 1.0 + 1e-3) {
       if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
         set_load(w, Wn, angle);
@@ -992,7 +1009,9 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   /* keep the old pressure scale: pt scales with 1/p_s */
   for (size_t i = 0; i < N; i++) w->x[i] *= Wprev / par->W;
   refresh(w);
-  st = newton(w);
+  /* a warm start that converges does so in a handful of iterations: a short budget, then the
+     sequenced cold solve */
+  st = newton_n(w, 2 * VEHL_STEP_ITER);
   if (st == VEHL_SUCCESS && validity(w, 0) == VEHL_SUCCESS) return finish(w, st, res, "warm solve");
   return vehl_solve(w, par, opt, res);
 }
