@@ -3,8 +3,8 @@
 
 F = 2.2e-3, w_B = 0.2, rigid journal on the viscoelastic bearing. The paper does not print the
 speeds of Fig. 5; we start clear of zero entrainment (w_J = -w_B R_B/R_J = -0.201) and go well
-past where the film takes over: |w_J| = 0.25, 0.3, 0.4, 0.6, 1, 2, 4. Each point is warm-started
-from the previous one.
+past where the film takes over: |w_J| = 0.25, 0.3, 0.4, 0.6, 1, 2, 4, solved from the fast end
+down, each point warm-started from the previous one.
 
 Usage: fig5 OUT.h5 [N]
 */
@@ -26,9 +26,10 @@ int main(int argc, char **argv)
   if (!w || !r || !f) { fprintf(stderr, "fig5: %s\n", vehl_last_error()); return 1; }
   int st = 0;
   char g[64];
-  for (size_t k = 0; k < n && !st; k++) {
+  for (size_t kk = 0; kk < n && !st; kk++) {
+    const size_t k = n - 1 - kk; /* from the thick film down: warm starts from easier points */
     vehl_params par = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -wJ[k], N);
-    st = k ? vehl_solve_warm(w, &par, &opt, r) : vehl_solve(w, &par, &opt, r);
+    st = kk ? vehl_solve_warm(w, &par, &opt, r) : vehl_solve(w, &par, &opt, r);
     if (st) break;
     snprintf(g, sizeof g, "/curve%zu", k);
     st = vehl_io_write_solution(f, g, &par, r);

@@ -2,7 +2,8 @@
 # Fig. 6: HS, torques, eccentricity and hysteresis against the journal speed, three loads
 
 w_B = 0.2, F = 1e-3, 2.2e-3, 4e-3. Speed range (not printed in the paper): 17 log-spaced
-|w_J| from 0.25 (clear of zero entrainment at 0.201) to 10, where the film has taken over.
+|w_J| from 0.25 (clear of zero entrainment at 0.201) to 10, where the film has taken over,
+solved from the fast end down.
 chi_J = C_J/(W R_B) about the journal's centre (its drive), chi_B = C_B/(W R_B) about O,
 chi_vB = P_vd,B/(omega_B W R_B) (paper Eq. 19) with the paper's n = 1 term, and without it
 (MODEL.md s. 3). Each sweep is warm-started point to point; a point that stops is stored with
@@ -29,7 +30,9 @@ int main(int argc, char **argv)
   const char *Fs[3] = {"1e-3", "2.2e-3", "4e-3"};
   enum { NP = 17 };
   double wJ[NP];
-  for (int k = 0; k < NP; k++) wJ[k] = -0.25 * pow(40.0, k / (NP - 1.0)); /* -0.25 .. -10 */
+  /* from the thick film (|w_J| = 10) down to the thin one (0.25): each point warm-starts from
+     an easier neighbour */
+  for (int k = 0; k < NP; k++) wJ[k] = -10.0 * pow(40.0, -k / (NP - 1.0)); /* -10 .. -0.25 */
   vehl_solver_opts opt = vehl_solver_opts_default();
   vehl_workspace *w = vehl_workspace_alloc(N);
   vehl_sweep *s = vehl_sweep_alloc(NP);

@@ -55,6 +55,7 @@ struct vehl_workspace {
   int planned;
   int lcp_predict;         /* predict the active set from the fixed-film LCP */
   int no_sequence;         /* 1: no grid sequencing in vehl_solve (tests, benchmarks) */
+  int seq_inner;           /* 1: a coarse level of grid sequencing */
 #define VEHL_NM_MEMORY 8
   double mem[VEHL_NM_MEMORY]; /* merits of the last iterations (non-monotone line search) */
   size_t nmem, imem;
@@ -959,6 +960,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     vehl_params pc = *par;
     pc.N = Nc;
     vehl_workspace *wc = vehl_workspace_alloc(Nc);
+    if (wc) wc->seq_inner = 1; /* a coarse level does not fall back to a continuation itself */
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
     if (sc == VEHL_SUCCESS) {
       for (size_t i = 0; i < N; i++) w->x[i] = wc->x[i / 2];
@@ -975,6 +977,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
       }
     }
     vehl_workspace_free(wc);
+    if (w->seq_inner) return VEHL_ESTALL; /* the finest level runs the one continuation */
     if (w->opt.verbose) fprintf(stderr, " grid sequencing from N = %zu failed: continuation\n", Nc);
     memset(&w->stats, 0, sizeof w->stats);
   }
