@@ -227,6 +227,16 @@ int main(int argc, char **argv)
       if (!x || !st || !cB || !vB || !vB1 || !eps) continue;
 #define KK(q) (snprintf(key, sizeof key, "fig6%s/%s", g, q), key)
       def(KK("F"), attr(f, g, "F"), 2);
+      /* ascending |w_J| whatever order the driver swept in ("first" = lowest converged speed) */
+      if (n > 1 && fabs(x[0]) > fabs(x[n - 1])) {
+        double *arr[] = {x, st, cB, vB, vB1, eps};
+        for (int a = 0; a < 6; a++)
+          for (size_t i = 0, j = n - 1; i < j; i++, j--) {
+            double t = arr[a][i];
+            arr[a][i] = arr[a][j];
+            arr[a][j] = t;
+          }
+      }
       int nfail = 0, first = -1, imin = -1;
       for (size_t i = 0; i < n; i++) {
         if (st[i] != 0) { nfail++; continue; }
@@ -244,6 +254,12 @@ int main(int argc, char **argv)
         def(KK("firsteps"), eps[first], 3);
         def(KK("lastratio"), 100 * vB[n - 1] / cB[n - 1], 3);
         def(KK("lasteps"), eps[n - 1], 3);
+        int imax = first;
+        for (size_t i = 0; i < n; i++)
+          if (st[i] == 0 && vB[i] / cB[i] > vB[imax] / cB[imax]) imax = (int)i;
+        def(KK("maxratio"), 100 * vB[imax] / cB[imax], 3);
+        def(KK("maxratioabswJ"), fabs(x[imax]), 3);
+        def(KK("maxrationoone"), 100 * vB1[imax] / cB[imax], 3);
         def(KK("chiBminabswJ"), fabs(x[imin]), 3);
         def(KK("chiBmin"), cB[imin], 3);
         /* chi_B monotone in |w_J| over the converged points? count the downward steps */

@@ -12,7 +12,9 @@ What is frozen, from every top-level group of the file:
 
 - a solution group (it has a `theta` dataset): the scalars of `SCALARS` (attributes), and every
   `STRIDE`-th sample of the curves p, h, uB, uJ;
-- a sweep group (it has an `x` dataset): every point of the sweep arrays of `SWEEP`.
+- a sweep group (it has an `x` dataset): every point of the sweep arrays of `SWEEP`; at check time
+  a point is matched by its swept value `x` (relative 1e-12), not by its position, so a sweep run
+  in another order compares point by point; a frozen `x` that is no longer swept fails.
 
 Tolerances (written on every row, so each reference carries its own): `|x - ref| <= rtol |ref| +
 atol` with rtol = REG_RTOL = 1e-6 and atol = REG_RTOL times a scale of the quantity (c for film
@@ -44,7 +46,7 @@ static const char *SCALARS[] = {"eps", "attitude", "h_min", "theta_h_min", "p_ma
                                 "chi_B", "chi_J", "chi_vB", "chi_vJ", "chi_vB_no_n1", "P_in",
                                 "D_film", "P_vd_B", "P_vd_J", 0};
 static const char *CURVES[] = {"p", "h", "uB", "uJ", 0};
-static const char *SWEEP[] = {"status", "eps", "attitude", "h_min", "p_max", "chi_B", "chi_J",
+static const char *SWEEP[] = {"x", "status", "eps", "attitude", "h_min", "p_max", "chi_B", "chi_J",
                               "chi_vB", "chi_vB_no_n1", "chi_vJ", 0};
 
 static int has_dset(hid_t f, const char *g, const char *d)
@@ -137,7 +139,8 @@ static int bless(const char *h5, const char *out, const char *what)
   fprintf(o, "# vehl frozen regression reference: OUR OWN output, frozen; not a published or analytic value\n");
   fprintf(o, "# what: %s\n", what);
   fprintf(o, "# source: %s, written by driver %s at revision %s\n", h5, drv, rev);
-  fprintf(o, "# N: %.0f\n", N);
+  if (N > 0) fprintf(o, "# N: %.0f\n", N);
+  else fprintf(o, "# N: not recorded in this file's groups (the driver's default; see its usage line)\n");
   fprintf(o, "# blessed: %s by vehl_regress at revision %s (make bless)\n", date, VEHL_REVISION);
   fprintf(o, "# tolerance: |x - value| <= rtol |value| + atol per row; rtol = %g, atol = %g x scale "
              "(c for h, max|curve| for p/uB/uJ, max(chi_B, chi_J) for chi, P_in for powers, 1 for "
@@ -170,11 +173,11 @@ static int bless(const char *h5, const char *out, const char *what)
         size_t n;
         double *v = read_dset(f, g, *s, &n);
         if (!v) continue;
-        int exact = !strcmp(*s, "status");
+        int exact = !strcmp(*s, "status"), isx = !strcmp(*s, "x");
         double sc = maxabs(v, n);
         for (size_t i = 0; i < n; i++, rows++)
-          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, *s, i, v[i], exact ? 0 : REG_RTOL,
-                  exact ? 0 : REG_RTOL * (!strncmp(*s, "chi", 3) || !strcmp(*s, "p_max") ||
+          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, *s, i, v[i], exact ? 0 : isx ? 1e-12 : REG_RTOL,
+                  exact || isx ? 0 : REG_RTOL * (!strncmp(*s, "chi", 3) || !strcmp(*s, "p_max") ||
                                                   !strcmp(*s, "h_min") ? sc : 1));
         free(v);
       }
@@ -202,6 +205,11 @@ static int check(const char *h5, const char *ref)
   double *v = NULL;
   size_t nv = 0;
   int bad = 0;
+  /* sweeps: a frozen point is found by its swept value x, not its position, so that reordering
+     a sweep is not reported as a change (rows "x" come first in each sweep group) */
+  enum { MAXPTS = 4096 };
+  static long map[MAXPTS];
+  char mapg[64] = "";
 #define FLUSH()                                                                               \
   if (cur[0]) {                                                                               \
     printf("%s %s %s: worst |err|/tol = %.3g over %zu value(s) (err %.3g at ref %.6g)\n",      \
@@ -233,8 +241,18 @@ static int check(const char *h5, const char *ref)
     }
     double x = NAN;
     int found = 1;
+    long at = idx;
+    if (!strcmp(name, "x") && idx >= 0 && idx < MAXPTS) {
+      if (strcmp(mapg, g)) {
+        snprintf(mapg, sizeof mapg, "%s", g);
+        for (long i = 0; i < MAXPTS; i++) map[i] = -1;
+      }
+      for (size_t j = 0; v && j < nv; j++)
+        if (fabs(v[j] - val) <= 1e-12 * fabs(val)) { map[idx] = (long)j; break; }
+      at = map[idx];
+    } else if (idx >= 0 && !strcmp(mapg, g)) at = idx < MAXPTS ? map[idx] : -1;
     if (idx < 0) found = get_attr(f, g, name, &x) == 0;
-    else if (v && (size_t)idx < nv) x = v[idx];
+    else if (v && at >= 0 && (size_t)at < nv) x = v[at];
     else found = 0;
     nitem++;
     double err, tol = rtol * fabs(val) + atol, r;
