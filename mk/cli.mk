@@ -12,21 +12,26 @@ $(B)/vehl: $(CLI_SRC) $(CLI_HDR) $(LIB) | $(B)/.dir
 
 all: $(B)/vehl
 # the CLI tests run the binary of this build directory (tests/test_cli.c); the install test
-# re-runs `make install` with the same build settings
-check: $(B)/vehl
-check: export VEHL_BIN = $(B)/vehl
-check: export VEHL_B = $(B)
-check: export VEHL_SAN = $(SAN)
-check: export VEHL_OPT = $(OPT)
-check: export VEHL_CC = $(CC)
+# re-runs `make install` with the same build settings. Every target that runs the whole test
+# runner needs them (the paper's verification table too).
+CLI_TEST_RUNS = check paper/gen/checks.txt
+$(CLI_TEST_RUNS): $(B)/vehl
+$(CLI_TEST_RUNS): export VEHL_BIN = $(B)/vehl
+$(CLI_TEST_RUNS): export VEHL_B = $(B)
+$(CLI_TEST_RUNS): export VEHL_SAN = $(SAN)
+$(CLI_TEST_RUNS): export VEHL_OPT = $(OPT)
+$(CLI_TEST_RUNS): export VEHL_CC = $(CC)
 
 # ---- fuzzing the configuration parser (libFuzzer; clang)
 FUZZ_CC ?= clang
 FUZZ_TIME ?= 60
-$(B)/fuzz_config: src/tools/fuzz_config.c src/tools/vehl_config.c $(CLI_HDR) $(LIB) | $(B)/.dir
+# the library sources are compiled in with the fuzzer's instrumentation, so that coverage
+# guides it through the library's parameter checks too (libinih is a shared library: not seen)
+$(B)/fuzz_config: src/tools/fuzz_config.c src/tools/vehl_config.c $(CLI_HDR) $(LIBSRC) | $(B)/.dir
 	$(FUZZ_CC) -std=c11 -D_GNU_SOURCE -g -O1 -fsanitize=fuzzer,address,undefined \
 	  -fno-sanitize-recover=undefined -Isrc -Isrc/tools $(INIH_CFLAGS) \
-	  src/tools/fuzz_config.c src/tools/vehl_config.c $(LIB) $(LDLIBS) $(INIH_LIBS) -o $@
+	  $(shell pkg-config --cflags gsl fftw3 hdf5 lapacke 2>/dev/null) \
+	  src/tools/fuzz_config.c src/tools/vehl_config.c $(LIBSRC) $(LDLIBS) $(INIH_LIBS) -o $@
 # the dictionary: section and key names, from the key table through --help
 $(B)/fuzz_config.dict: $(B)/vehl
 	{ for s in case bearing journal solver sweep; do echo "\"[$$s]\""; done; \
@@ -47,7 +52,8 @@ fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 VALGRIND = OPENBLAS_NUM_THREADS=1 valgrind -q --error-exitcode=9 --leak-check=full \
   --errors-for-leak-kinds=definite
 valgrind: $(B)/run_tests $(B)/vehl
-	$(VALGRIND) ./$(B)/run_tests operator dry | tail -1
+	$(VALGRIND) ./$(B)/run_tests operator dry > $(B)/valgrind.log; st=$$?; tail -1 $(B)/valgrind.log; \
+	  exit $$st
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 -o $(B)/valgrind.h5 > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs-sweep.ini --N=128 --points=3 -q > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --bearing.nu=0.7 2> /dev/null; test $$? -eq 2
