@@ -8,7 +8,7 @@ Reads `DATADIR/fig2.h5 .. fig6.h5` (written by the figure drivers) and writes on
 stops LaTeX, so no number can silently go missing). Keys are `fig/group/quantity`, e.g.
 `fig3/HS/eps`. Derived quantities (degrees, h/c, p/E_0, chi_vB/chi_B in %) are computed here,
 never in the text. It also measures, with the library, how far a solution moves when the Newton
-tolerance is loosened from 1e-10 to 1e-8 (the Fig. 3 HS case, N = 1024, about 1 s): the basis of
+tolerance is loosened from 1e-10 to 1e-6 (the Fig. 3 HS case, N = 1024, about 1 s): the basis of
 the regression tolerances (vehl_regress.c).
 */
 #include "vehl.h"
@@ -285,7 +285,7 @@ int main(int argc, char **argv)
     vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
     int s1 = vehl_solve(w, &p, &o, a);
     double tol0 = o.tol;
-    o.tol = 1e-8;
+    o.tol = 1e-6;
     int s2 = vehl_solve(w, &p, &o, b);
     if (s1 || s2) { fprintf(stderr, "vehl_macros: tolerance study did not converge\n"); missing++; }
     double ds = 0, dp = 0, pm = a->p_max;
@@ -298,6 +298,32 @@ int main(int argc, char **argv)
     def("tolstudy/scalar", ds, 2);
     def("tolstudy/pressure", dp, 2);
     def("tolstudy/residual", a->stats.residual, 2);
+    /* the same fixed point by another path: warm start from the neighbouring speed w_J = -0.6
+       (as a sweep does) instead of the cold driver */
+    o.tol = tol0;
+    vehl_params q = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.6, N);
+    int s3 = vehl_solve(w, &q, &o, b);
+    int s4 = s3 ? s3 : vehl_solve_warm(w, &p, &o, b);
+    if (s3 || s4) { fprintf(stderr, "vehl_macros: path study did not converge\n"); missing++; }
+    const double vc[] = {b->eps, b->attitude, b->h_min, b->p_max, b->chi_B, b->chi_J, b->chi_vB};
+    double ps = 0, pp = 0;
+    for (int i = 0; i < 7; i++) ps = fmax(ps, fabs(va[i] - vc[i]) / fabs(va[i]));
+    for (size_t i = 0; i < N; i++) pp = fmax(pp, fabs(a->p[i] - b->p[i]) / pm);
+    def("pathstudy/scalar", ps, 2);
+    def("pathstudy/pressure", pp, 2);
+    /* the regression rtol, as frozen (first scalar row of data/regression/fig3.csv) */
+    FILE *rf = fopen("data/regression/fig3.csv", "r");
+    char line[512];
+    double rt = NAN;
+    while (rf && fgets(line, sizeof line, rf)) {
+      char g[64], nm[64];
+      long ix;
+      double v, r, at;
+      if (line[0] != '#' && sscanf(line, "%63[^,],%63[^,],%ld,%lf,%lf,%lf", g, nm, &ix, &v, &r, &at) == 6) { rt = r; break; }
+    }
+    if (rf) fclose(rf);
+    if (!(rt > 0)) { fprintf(stderr, "vehl_macros: no rtol in data/regression/fig3.csv\n"); missing++; }
+    def("regtol", rt, 1);
     vehl_result_free(a); vehl_result_free(b); vehl_workspace_free(w);
   }
 
