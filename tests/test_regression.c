@@ -53,6 +53,64 @@ static const double *curve(const vehl_result *r, const char *n)
   return NULL;
 }
 
+/* Compare r with the /HS rows of `in`; returns the worst |x - ref|/tol over all of them. With
+   `report`, one check line per scalar and per curve. */
+static double compare(FILE *in, const vehl_result *r, size_t N, const char *prov, int report,
+                      size_t *nrows_out, int *unknown_out)
+{
+  char line[1024];
+  double all = 0;
+  rewind(in);
+  char cur[64] = "";
+  double worst = 0, wval = 0, wref = 0;
+  size_t nrows = 0, ncur = 0;
+  int unknown = 0;
+#define FLUSHC()                                                                               \
+  if (cur[0]) {                                                                                \
+    char nm[160];                                                                              \
+    SNPRINTF(nm, sizeof nm, "regression Fig. 3 HS %s: worst |x - ref|/tol over %zu samples "    \
+             "(x %.6g, ref %.6g)", cur, ncur, wval, wref);                                      \
+    if (report) check_close(nm, worst, 0, 0, 1.0, prov);                                       \
+    all = fmax(all, worst);                                                                    \
+  }
+  while (fgets(line, sizeof line, in)) {
+    char g[64], name[64];
+    long idx;
+    double val, rtol, atol;
+    if (line[0] == '#' || sscanf(line, "%63[^,],%63[^,],%ld,%lf,%lf,%lf", g, name, &idx, &val,
+                                 &rtol, &atol) != 6 || strcmp(g, "/HS"))
+      continue;
+    nrows++;
+    if (idx < 0) {
+      int ok;
+      double x = scalar(r, name, &ok);
+      char nm[128];
+      SNPRINTF(nm, sizeof nm, "regression Fig. 3 HS %s", name);
+      if (!ok) { unknown++; continue; }
+      if (report) check_close(nm, x, val, rtol, atol, prov);
+      double tol = rtol * fabs(val) + atol, e = fabs(x - val);
+      all = fmax(all, tol > 0 ? e / tol : (e > 0 ? INFINITY : 0));
+      continue;
+    }
+    const double *c = curve(r, name);
+    if (!c || (size_t)idx >= N) { unknown++; continue; }
+    if (strcmp(cur, name)) {
+      FLUSHC();
+      SNPRINTF(cur, sizeof cur, "%s", name);
+      worst = 0;
+      ncur = 0;
+    }
+    double e = fabs(c[idx] - val), tol = rtol * fabs(val) + atol;
+    double q = tol > 0 ? e / tol : (e > 0 ? INFINITY : 0);
+    if (q >= worst) { worst = q; wval = c[idx]; wref = val; }
+    ncur++;
+  }
+  FLUSHC();
+  *nrows_out = nrows;
+  *unknown_out = unknown;
+  return all;
+}
+
 void test_regression(void)
 {
   FILE *in = fopen(REF, "r");
@@ -76,49 +134,18 @@ void test_regression(void)
   check_true("regression Fig. 3 HS: re-solved", st == 0, "status %d, N = %zu", st, N);
   char prov[300];
   SNPRINTF(prov, sizeof prov, "frozen regression %s, data revision %s", REF, rev);
-  rewind(in);
-  char cur[64] = "";
-  double worst = 0, wval = 0, wref = 0;
-  size_t nrows = 0, ncur = 0;
+  size_t nrows = 0;
   int unknown = 0;
-#define FLUSHC()                                                                               \
-  if (cur[0]) {                                                                                \
-    char nm[160];                                                                              \
-    SNPRINTF(nm, sizeof nm, "regression Fig. 3 HS %s: worst |x - ref|/tol over %zu samples "    \
-             "(x %.6g, ref %.6g)", cur, ncur, wval, wref);                                      \
-    check_close(nm, worst, 0, 0, 1.0, prov);                                                   \
-  }
-  while (st == 0 && fgets(line, sizeof line, in)) {
-    char g[64], name[64];
-    long idx;
-    double val, rtol, atol;
-    if (line[0] == '#' || sscanf(line, "%63[^,],%63[^,],%ld,%lf,%lf,%lf", g, name, &idx, &val,
-                                 &rtol, &atol) != 6 || strcmp(g, "/HS"))
-      continue;
-    nrows++;
-    if (idx < 0) {
-      int ok;
-      double x = scalar(r, name, &ok);
-      char nm[128];
-      SNPRINTF(nm, sizeof nm, "regression Fig. 3 HS %s", name);
-      if (!ok) { unknown++; continue; }
-      check_close(nm, x, val, rtol, atol, prov);
-      continue;
-    }
-    const double *c = curve(r, name);
-    if (!c || (size_t)idx >= N) { unknown++; continue; }
-    if (strcmp(cur, name)) {
-      FLUSHC();
-      SNPRINTF(cur, sizeof cur, "%s", name);
-      worst = 0;
-      ncur = 0;
-    }
-    double e = fabs(c[idx] - val), tol = rtol * fabs(val) + atol;
-    double q = tol > 0 ? e / tol : (e > 0 ? INFINITY : 0);
-    if (q >= worst) { worst = q; wval = c[idx]; wref = val; }
-    ncur++;
-  }
-  FLUSHC();
+  if (st == 0) compare(in, r, N, prov, 1, &nrows, &unknown);
+  /* negative test: the same case at a load 2e-5 higher (a solution that has really moved) must
+     fail the comparison */
+  vehl_params moved = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3 * (1 + 2e-5), 0.2, -0.4, N);
+  int st2 = vehl_solve(w, &moved, &opt, r);
+  size_t n2;
+  int u2;
+  double wm = st2 == 0 ? compare(in, r, N, prov, 0, &n2, &u2) : 0;
+  check_true("regression (negative): the HS solution at a 2e-5 larger load fails the comparison",
+             st2 == 0 && wm > 1, "status %d, worst |x - ref|/tol = %.3g > 1", st2, wm);
   fclose(in);
   check_true("regression Fig. 3 HS: every frozen /HS row compared", st == 0 && nrows > 100 && !unknown,
              "%zu rows, %d not understood", nrows, unknown);

@@ -21,8 +21,8 @@ atol` with rtol = REG_RTOL = 1e-6 and atol = REG_RTOL times a scale of the quant
 and gap, the curve's max |value| for p, uB, uJ, 1 rad/1 for angles and eps, max(chi_B, chi_J)
 for the torque parameters, P_in for powers); integer sweep statuses exactly. Why 1e-6: at the
 default Newton tolerance 1e-10 the converged residual is ~1e-15; re-solving the Fig. 3 HS case
-at tol 1e-8 moves scalars and p by a few 1e-9 relative (measured by vehl_macros, quoted in the
-paper), and a change of the continuation path (revision 5eff599 -> ed4e132) moved no frozen value
+at tol 1e-6 moves scalars and p by at most a few 1e-9 relative (measured by vehl_macros at every
+make paper, quoted there), and a change of the continuation path (revision 5eff599 -> ed4e132) moved no frozen value
 by more than 2.3e-4 of this tolerance; 1e-6 leaves a factor ~1000 for
 summation-order differences between BLAS/FFTW builds, and still catches any change of the
 discretisation, kernel or post-processing (those move results by 1e-4 and more). NaN (a sweep
