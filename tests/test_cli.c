@@ -118,6 +118,22 @@ static double h5_attr(const char *file, const char *group, const char *name)
   return v;
 }
 
+/* a string attribute into buf ("" if absent) */
+static void h5_attr_string(const char *file, const char *group, const char *name, char *buf,
+                           size_t n)
+{
+  buf[0] = '\0';
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return;
+  hsize_t dims[1];
+  H5T_class_t cls;
+  size_t sz = 0;
+  if (H5LTget_attribute_info(f, group, name, dims, &cls, &sz) >= 0 && sz < n)
+    H5LTget_attribute_string(f, group, name, buf);
+  H5Fclose(f);
+}
+
 static int h5_read(const char *file, const char *dset, double *d, int *iv)
 {
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
@@ -168,6 +184,11 @@ static void compare_case(const char *name, const char *ini, vehl_pairing pair, d
   snprintf(lab, sizeof lab, "cli %s: file /solution chi_vB_no_n1", name);
   check_close(lab, h5_attr(h5, "/solution", "chi_vB_no_n1"), r->chi_vB_no_n1, 1e-12, 1e-18,
               "in-process solve");
+  char cfg[4096];
+  h5_attr_string(h5, "/", "config", cfg, sizeof cfg);
+  snprintf(lab, sizeof lab, "cli %s: file keeps the configuration given", name);
+  check_true(lab, strstr(cfg, "case.N = 128\n") && strstr(cfg, "case.F = 2.2e-3\n"), "%s",
+             oneline(cfg, 200));
   snprintf(lab, sizeof lab, "cli %s: file status", name);
   check_true(lab, h5_attr(h5, "/solution", "status") == 0, "%g", h5_attr(h5, "/solution", "status"));
   vehl_result_free(r);
@@ -198,6 +219,9 @@ static void test_good(void)
              "exit %d, %d keys missing", rc, missing);
   check_true("cli --help: units and exit codes", strstr(out, "Pa s") && strstr(out, "rad/s") &&
              strstr(out, "1/Pa") && strstr(out, "Exit codes"), "%s", oneline(out, 60));
+  rc = vehl("");
+  check_true("cli without arguments: usage on stderr, exit 2", rc == 2 && strstr(err, "usage: vehl")
+             && !out[0], "exit %d", rc);
   rc = vehl("--version");
   char ver[128];
   snprintf(ver, sizeof ver, "vehl %s (revision %s)", VEHL_VERSION, vehl_revision());

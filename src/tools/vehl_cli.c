@@ -140,6 +140,11 @@ int main(int argc, char **argv)
   vehl_config *cfg = vehl_config_alloc();
   if (!fkey || !fval || !owned || !cfg) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
   int rc = EXIT_OK;
+  if (argc < 2) { /* a bare `vehl` is a question, not a request for the default solve */
+    usage(stderr);
+    fprintf(stderr, "vehl: no configuration file or --key=value given (vehl --help lists the keys)\n");
+    rc = EXIT_USAGE;
+  }
   for (int i = 1; i < argc && rc == EXIT_OK; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
