@@ -11,3 +11,24 @@ readme-convergence: data/convergence.md
 
 convergence: data/convergence.h5 readme-convergence
 .PHONY: convergence readme-convergence
+
+# benchmark: the paper's method against Newton, side by side, and cost against N
+$(B)/study/bench: bench/bench.c $(LIB) | $(B)/.dir
+	mkdir -p $(B)/study && $(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
+data/bench.h5 data/bench.txt: $(B)/study/bench
+	$< data/bench.h5 $(BENCH_NMAX) | tee data/bench.txt.tmp && mv data/bench.txt.tmp data/bench.txt
+BENCH_NMAX ?= 16384
+bench: data/bench.h5 figures/workprecision.pdf
+.PHONY: bench
+figures/workprecision.pdf figures/workprecision.png: figures/workprecision.gp data/bench.h5 $(B)/h5cols
+	gnuplot -e "data='data/bench.h5'; out='figures/workprecision'; h5cols='$(B)/h5cols'" $<
+
+# stability map (full tier)
+data/stability.h5: $(B)/study/stability
+	$< $@ | tee data/stability.txt
+figures/stability.pdf figures/stability.png: figures/stability.gp data/stability.h5 $(B)/h5cols
+	gnuplot -e "data='data/stability.h5'; out='figures/stability'; h5cols='$(B)/h5cols'" $<
+stability: figures/stability.pdf
+bench: figures/stability.pdf
+full: convergence bench
+.PHONY: stability full

@@ -984,8 +984,16 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* start where the rigid bearing would run at eps = EPS0 (half-Sommerfeld estimate; the rigid
      Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
      A larger EPS0 skips light-load steps whose pressurised arc (dense system) is largest. */
-  const double EPS0 = 0.8;
+  double EPS0 = 0.8;
   double W0 = fmin(par->W, rigid_capacity(w, EPS0));
+  if (W0 < rigid_capacity(w, EPS0)) { /* light load: the rigid eps that carries it (bisection) */
+    double lo = 1e-3, hi = EPS0;
+    for (int k = 0; k < 60; k++) {
+      double mid = 0.5 * (lo + hi);
+      if (rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
+    }
+    EPS0 = 0.5 * (lo + hi);
+  }
   set_load(w, W0, par->load_angle);
   guess_rigid(w, EPS0);
   refresh(w);
