@@ -984,21 +984,26 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* start where the rigid bearing would run at eps = EPS0 (half-Sommerfeld estimate; the rigid
      Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
      A larger EPS0 skips light-load steps whose pressurised arc (dense system) is largest. */
-  double EPS0 = 0.8;
-  double W0 = fmin(par->W, rigid_capacity(w, EPS0));
-  if (W0 < rigid_capacity(w, EPS0)) { /* light load: the rigid eps that carries it (bisection) */
-    double lo = 1e-3, hi = EPS0;
-    for (int k = 0; k < 60; k++) {
-      double mid = 0.5 * (lo + hi);
-      if (rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
+  double W0 = fmin(par->W, rigid_capacity(w, 0.8));
+  /* a soft body already deforms at the starting load: if the rigid start fails there, start
+     again at a quarter of the load (a stiffer-looking problem) */
+  for (int attempt = 0; attempt < 6; attempt++, W0 *= 0.25) {
+    double EPS0 = 0.8;
+    if (W0 < rigid_capacity(w, EPS0)) { /* light load: the rigid eps that carries it */
+      double lo = 1e-3, hi = EPS0;
+      for (int k = 0; k < 60; k++) {
+        double mid = 0.5 * (lo + hi);
+        if (rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
+      }
+      EPS0 = 0.5 * (lo + hi);
     }
-    EPS0 = 0.5 * (lo + hi);
+    set_load(w, W0, par->load_angle);
+    guess_rigid(w, EPS0);
+    refresh(w);
+    w->stats.steps++;
+    st = newton(w);
+    if (st == VEHL_SUCCESS || st < 0 || vehl_operator_is_zero(w->opM)) break;
   }
-  set_load(w, W0, par->load_angle);
-  guess_rigid(w, EPS0);
-  refresh(w);
-  w->stats.steps = 1;
-  st = newton(w);
   if (st == VEHL_SUCCESS && W0 < par->W) st = continuation(w, W0, par->W);
   return finish(w, st, res, "EHL solve");
 }
