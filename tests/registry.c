@@ -4,6 +4,7 @@ void test_rigid(void);
 void test_dry(void);
 void test_ehl(void);
 void test_ve(void);
+void test_methods(void);
 void test_operator(void);
 void test_digitised(void);
 void test_regression(void);
@@ -14,6 +15,7 @@ const test_entry vehl_tests[] = {
   {"dry", test_dry},
   {"ehl", test_ehl},
   {"ve", test_ve},
+  {"methods", test_methods},
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"cli", test_cli},

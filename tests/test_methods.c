@@ -1,0 +1,68 @@
+/*
+# test_methods.c: the paper's method (baseline) against the Newton solver, and grid sequencing
+
+Where both converge they solve the same discrete problem to the same stopping test, so they
+must agree to that tolerance; where the fixed point is known to fail (elastic EHL, Fig. 2 case)
+it must say so with a status and give no result; the grid-sequenced Newton (coarse-to-fine
+start) must agree with the plain continuation.
+*/
+#include "check.h"
+#include "vehl.h"
+#include <math.h>
+#include <stdio.h>
+
+static double maxrel(const double *a, const double *b, size_t n)
+{
+  double m = 0, s = 0;
+  for (size_t i = 0; i < n; i++) { m = fmax(m, fabs(a[i] - b[i])); s = fmax(s, fabs(b[i])); }
+  return m / s;
+}
+
+void test_methods(void)
+{
+  const size_t N = 128;
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *a = vehl_result_alloc(N), *b = vehl_result_alloc(N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  vehl_baseline_opts bo = vehl_baseline_opts_default();
+  /* HS at the paper's point: both converge */
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+  int s1 = vehl_solve(w, &p, &o, a);
+  int s2 = vehl_baseline_solve(w, &p, &o, &bo, b);
+  check_true("HS N=128: Newton and the paper's fixed point both converge", s1 == 0 && s2 == 0,
+             "statuses %d, %d; %zu Newton vs %zu fixed-point iterations", s1, s2,
+             a->stats.iterations, b->stats.iterations);
+  if (s1 == 0 && s2 == 0) {
+    check_close("baseline vs Newton: pressure (rel. max)", maxrel(b->p, a->p, N), 0, 0, 1e-7,
+                "same discrete problem, residual <= 1e-10");
+    check_close("baseline vs Newton: eccentricity", b->eps, a->eps, 1e-9, 0, "same discrete problem");
+    check_close("baseline vs Newton: chi_vB", b->chi_vB, a->chi_vB, 1e-7, 0, "same discrete problem");
+    check_true("baseline's stopping test is the Newton solver's", b->stats.residual <= o.tol,
+               "residual %.2e <= %.1e", b->stats.residual, o.tol);
+  }
+  /* elastic EHL (Fig. 2 case): the fixed point does not converge within its budget */
+  p = vehl_params_paper(VEHL_PAIR_EHL, 2.2e-3, 0.2, -0.4, N);
+  vehl_clear_error();
+  b->stats.status = 0;
+  s2 = vehl_baseline_solve(w, &p, &o, &bo, b);
+  check_true("Fig. 2 case: the paper's fixed point fails and says why (status, no result)",
+             s2 > 0 && b->stats.status == s2 && vehl_last_error()[0] != 0,
+             "status %d (%s): %s", s2, vehl_strerror(s2), vehl_last_error());
+  /* grid sequencing against the plain continuation, N = 512 */
+  const size_t M = 512;
+  vehl_workspace *w1 = vehl_workspace_alloc(M), *w2 = vehl_workspace_alloc(M);
+  vehl_result *c1 = vehl_result_alloc(M), *c2 = vehl_result_alloc(M);
+  vehl_solver_sequencing(w2, 0);
+  p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, M);
+  s1 = vehl_solve(w1, &p, &o, c1);
+  s2 = vehl_solve(w2, &p, &o, c2);
+  check_true("SS N=512: sequenced and plain continuation both converge", s1 == 0 && s2 == 0,
+             "statuses %d, %d; %zu vs %zu iterations", s1, s2, c1->stats.iterations,
+             c2->stats.iterations);
+  check_close("grid sequencing vs continuation: pressure (rel. max)", maxrel(c1->p, c2->p, M), 0,
+              0, 1e-8, "same discrete problem, residual <= 1e-10");
+  vehl_result_free(c1); vehl_result_free(c2);
+  vehl_workspace_free(w1); vehl_workspace_free(w2);
+  vehl_result_free(a); vehl_result_free(b);
+  vehl_workspace_free(w);
+}
