@@ -231,6 +231,17 @@ static void test_hereditary(void)
         check_close(name, maxdiff(col, ref, N) / maxabs(ref, N), 0, 0, 1e-10,
                     "GSL QAGS on the history variable");
       }
+  /* a three-term Prony spectrum (paper Eq. 3 with any number of terms) */
+  vehl_material m3 = vehl_material_sls(E0, Einf, tau, nu);
+  m3.nterms = 3;
+  m3.C[0] = 0.41 / E0; m3.tau[0] = 0.083;
+  m3.C[1] = 0.33 / E0; m3.tau[1] = 0.83;
+  m3.C[2] = 0.25 / E0; m3.tau[2] = 8.3;
+  vehl_operator_build(op, VEHL_KERNEL_BEARING, &m3, R, 0.7, 1.0);
+  vehl_dense_column(VEHL_KERNEL_BEARING, &m3, R, 0.7, 1.0, N, ref);
+  check_close("three-term Prony bearing: FFT operator vs direct hereditary integral",
+              maxdiff(vehl_operator_column(op), ref, N) / maxabs(ref, N), 0, 0, 1e-10,
+              "GSL QAGS on the history variable");
   vehl_operator_free(op);
 }
 

@@ -238,8 +238,36 @@ static void test_fig4_edges(void)
   vehl_workspace_free(w);
 }
 
+/* MODEL.md s. 4: the paper's one-revolution history truncation is harmless at the Fig. 3 speeds
+   (|w tau| = 0.2, 0.4) but not in a speed sweep: SS at |w_J| = 4 */
+static void test_truncation_departure(void)
+{
+  const size_t N = 256;
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *a = vehl_result_alloc(N), *b = vehl_result_alloc(N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  const double wJs[2] = {-0.4, -4.0};
+  double dev[2];
+  for (int k = 0; k < 2; k++) {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, wJs[k], N);
+    vehl_solve(w, &p, &o, a);
+    p.bearing.history = p.journal.history = VEHL_HISTORY_TRUNCATED;
+    vehl_solve(w, &p, &o, b);
+    dev[k] = fabs(b->chi_vJ - a->chi_vJ) / a->chi_vJ;
+  }
+  printf("     chi_vJ, truncated vs exact history: %.2e at |w_J| = 0.4, %.2e at |w_J| = 4\n", dev[0], dev[1]);
+  check_true("truncated history harmless at |w_J| = 0.4 (factor 1 - 5e-7)", dev[0] < 1e-4,
+             "relative change of chi_vJ %.2e", dev[0]);
+  check_true("truncated history departs at |w_J| = 4 (factor 1 - exp(-pi/2) = 0.79)", dev[1] > 1e-2,
+             "relative change of chi_vJ %.2e", dev[1]);
+  vehl_result_free(a);
+  vehl_result_free(b);
+  vehl_workspace_free(w);
+}
+
 void test_ve(void)
 {
+  test_truncation_departure();
   test_fig3_cases();
   test_fig4_edges();
   test_trends();
