@@ -49,6 +49,13 @@ $(LIB): $(LIBOBJ)
 	rm -f $@ && ar rcs $@ $^
 $(B)/run_tests: $(TESTOBJ) $(LIB)
 	$(CC) $(LDFLAGS) $(TESTOBJ) $(LIB) $(LDLIBS) -o $@
+# the revision compiled into vehl_io (HDF5 provenance): rebuilt whenever `git describe` changes
+$(B)/revision.stamp: FORCE | $(B)/.dir
+	@echo "$(REV)" | cmp -s - $@ || echo "$(REV)" > $@
+$(B)/vehl_io.o: $(B)/revision.stamp
+FORCE:
+.PHONY: FORCE
+
 $(B)/.dir:
 	mkdir -p $(B) $(B)/tests $(B)/figures && touch $@
 

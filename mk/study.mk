@@ -32,3 +32,6 @@ stability: figures/stability.pdf
 bench: figures/stability.pdf
 full: convergence bench
 .PHONY: stability full
+
+# the paper shows the work-precision chart and the stability map: build them when missing
+paper/vehl.pdf: figures/workprecision.pdf figures/stability.pdf
