@@ -64,6 +64,7 @@ static int run(int method, vehl_params p, double *t, size_t *its, double q[NQ], 
 
 int main(int argc, char **argv)
 {
+  setvbuf(stdout, NULL, _IOLBF, 0);
   if (argc < 2) { fprintf(stderr, "usage: bench OUT.h5 [NMAX]\n"); return 2; }
   const size_t NMAX = argc > 2 ? (size_t)atol(argv[2]) : 16384;
   const bcase cases[4] = {{"fig2", VEHL_PAIR_EHL}, {"fig3_HS", VEHL_PAIR_HS},

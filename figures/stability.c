@@ -18,6 +18,7 @@ enum { NF = 9, NW = 9 };
 
 int main(int argc, char **argv)
 {
+  setvbuf(stdout, NULL, _IOLBF, 0);
   if (argc < 2) { fprintf(stderr, "usage: stability OUT.h5 [N]\n"); return 2; }
   const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 128;
   const vehl_pairing pr[3] = {VEHL_PAIR_HS, VEHL_PAIR_SH, VEHL_PAIR_SS};

@@ -9,6 +9,10 @@ data/convergence.h5 data/convergence.md: $(B)/study/convergence
 readme-convergence: data/convergence.md
 	awk 'BEGIN{t=0} /<!-- BEGIN convergence -->/{print; while((getline l < "data/convergence.md")>0) print l; t=1; next} /<!-- END convergence -->/{t=0} !t' README.md > README.md.tmp && mv README.md.tmp README.md
 
+# the same for the benchmark and the stability map (plain text in fenced blocks)
+readme-%: data/%.txt
+	awk -v f=$< -v tag=$* 'BEGIN{t=0} $$0 ~ "<!-- BEGIN " tag " -->"{print; print "```"; while((getline l < f)>0) print l; print "```"; t=1; next} $$0 ~ "<!-- END " tag " -->"{t=0} !t' README.md > README.md.tmp && mv README.md.tmp README.md
+
 convergence: data/convergence.h5 readme-convergence
 .PHONY: convergence readme-convergence
 
@@ -18,14 +22,14 @@ $(B)/study/bench: bench/bench.c $(LIB) | $(B)/.dir
 data/bench.h5 data/bench.txt: $(B)/study/bench
 	$< data/bench.h5 $(BENCH_NMAX) | tee data/bench.txt.tmp && mv data/bench.txt.tmp data/bench.txt
 BENCH_NMAX ?= 16384
-bench: data/bench.h5 figures/workprecision.pdf
+bench: data/bench.h5 figures/workprecision.pdf readme-bench readme-stability
 .PHONY: bench
 figures/workprecision.pdf figures/workprecision.png: figures/workprecision.gp data/bench.h5 $(B)/h5cols
 	gnuplot -e "data='data/bench.h5'; out='figures/workprecision'; h5cols='$(B)/h5cols'" $<
 
 # stability map (full tier)
-data/stability.h5: $(B)/study/stability
-	$< $@ | tee data/stability.txt
+data/stability.h5 data/stability.txt: $(B)/study/stability
+	$< data/stability.h5 | tee data/stability.txt.tmp && mv data/stability.txt.tmp data/stability.txt
 figures/stability.pdf figures/stability.png: figures/stability.gp data/stability.h5 $(B)/h5cols
 	gnuplot -e "data='data/stability.h5'; out='figures/stability'; h5cols='$(B)/h5cols'" $<
 stability: figures/stability.pdf
