@@ -48,15 +48,19 @@ fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 	  echo "fuzz: exit $$st, findings in $(B)/fuzz-artifacts: $$(ls $(B)/fuzz-artifacts | wc -l)"; \
 	  exit $$st
 
-# ---- valgrind: a representative subset of the tests and the command line on a small case
+# ---- valgrind: a representative subset of the tests (operators, the coupled EHL solve and its
+# error paths; `dry` alone takes over 10 CPU minutes under memcheck) and the command line on small
+# cases: a solve with output, a sweep, a rejected input
 VALGRIND = OPENBLAS_NUM_THREADS=1 valgrind -q --error-exitcode=9 --leak-check=full \
   --errors-for-leak-kinds=definite
 valgrind: $(B)/run_tests $(B)/vehl
-	$(VALGRIND) ./$(B)/run_tests operator dry > $(B)/valgrind.log; st=$$?; tail -1 $(B)/valgrind.log; \
+	$(VALGRIND) ./$(B)/run_tests operator ehl > $(B)/valgrind.log; st=$$?; tail -1 $(B)/valgrind.log; \
 	  exit $$st
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 -o $(B)/valgrind.h5 > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs-sweep.ini --N=128 --points=3 -q > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --bearing.nu=0.7 2> /dev/null; test $$? -eq 2
+	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --max_iter=1 -o $(B)/valgrind.h5 \
+	  > /dev/null 2>&1; test $$? -eq 1
 
 # ---- install: library, headers, program, pkg-config file
 PREFIX ?= /usr/local
