@@ -113,9 +113,11 @@ static double complex alias_tail(const kernel_ctx *k, long m, int s)
   double complex S[ALIAS_Q + 1];
   double complex acc = 0;
   const long N = (long)k->N;
+  const double sm = sin(M_PI * (double)m / (double)N); /* sin((m + qN) pi/N) = (-1)^q sm */
   for (int q = 1; q <= ALIAS_Q; q++) {
     long n = m + s * q * N;
-    acc += gt(k, n) * sinc(M_PI * (double)n / (double)N);
+    double x = M_PI * (double)n / (double)N;
+    acc += gt(k, n) * ((q & 1) ? -sm : sm) / x;
     S[q] = acc;
   }
   /* average the last K+1 partial sums K times */
@@ -130,19 +132,21 @@ static double complex alias_tail(const kernel_ctx *k, long m, int s)
    rest is estimated as F(Q) Q^3 / (2 (Q + 1/2)^2) (midpoint Euler-Maclaurin of the q^-3 tail);
    the remaining error is O(Q^-3) relative to the tail, far below the mode's own size. */
 #define ALIAS_E 128
-static double complex edge_term(const kernel_ctx *k, long n)
+/* s2 = sin^2(n pi/N), the same for every alias n = m + qN */
+static double complex edge_term(const kernel_ctx *k, long n, double s2)
 {
   if (n == 0) return 0.0;
   double x = M_PI * (double)n / (double)k->N;
-  return gt(k, n) * 2.0 * I * sin(x) * sin(x) / x;
+  return gt(k, n) * 2.0 * I * s2 / x;
 }
 
 static double complex edge_eig(const kernel_ctx *k, long m)
 {
   const long N = (long)k->N;
-  double complex acc = edge_term(k, m), F = 0;
+  const double sm = sin(M_PI * (double)m / (double)N), s2 = sm * sm;
+  double complex acc = edge_term(k, m, s2), F = 0;
   for (long q = 1; q <= ALIAS_E; q++) {
-    F = edge_term(k, m + q * N) + edge_term(k, m - q * N);
+    F = edge_term(k, m + q * N, s2) + edge_term(k, m - q * N, s2);
     acc += F;
   }
   const double Q = ALIAS_E;

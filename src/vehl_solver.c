@@ -655,8 +655,9 @@ static int newton_direction(vehl_workspace *w)
   b[n] = bx;
   b[n + 1] = by;
 solve:;
-  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)m, 1, A, (lapack_int)m, w->ipiv,
-                                  b, (lapack_int)m);
+  /* _work: no NaN scan of the matrix (the residual test catches non-finite states) */
+  lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)m, 1, A, (lapack_int)m,
+                                       w->ipiv, b, (lapack_int)m);
   w->stats.linear_solves++;
   if (info != 0)
     VEHL_ERRORF(VEHL_ESING, "Newton system singular (LAPACK dgesv info = %d, %zu pressurised arcs)",
