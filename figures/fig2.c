@@ -8,6 +8,10 @@ Solid: the ring (holed-plane) kernel of paper Eq. 8. Dashed: the same gap, Reyno
 and load balance with the bearing kernel swapped for Flamant's half-plane along the arc
 (chord distance, reference length R_B; g_n = 2(1-nu^2)/|n|, g_0 = 0; MODEL.md s. 3).
 
+The figure asks for an accuracy (TARGET, relative error of eps, h_min, p_max, chi_B, chi_J),
+not a grid: each kernel's solve picks the smallest N that meets it (vehl_solve_adaptive); the
+chosen N and the estimate are stored. A fixed N on the command line overrides it.
+
 Output: the HDF5 file named on the command line, groups /ring and /halfplane.
 Usage: fig2 OUT.h5 [N]
 */
@@ -21,7 +25,9 @@ int main(int argc, char **argv)
   if (argc < 2) { fprintf(stderr, "usage: fig2 OUT.h5 [N]\n"); return 2; }
   const double E0 = 1e6, F = 2.2e-3, tau = 1.0;
   vehl_params par = vehl_params_default();        /* R_B = 0.1 m, c = 0.5 mm, eta = 1 mPa s */
-  par.N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const double TARGET = 1e-3;
+  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
+  par.N = Nfix ? Nfix : 1024;
   par.bearing = vehl_material_elastic(E0, 0.5);
   par.journal = vehl_material_rigid();
   par.omega_B = 0.2 / tau;
@@ -29,27 +35,31 @@ int main(int argc, char **argv)
   par.W = F * E0 * par.R_B;
 
   vehl_solver_opts opt = vehl_solver_opts_default();
-  vehl_workspace *w = vehl_workspace_alloc(par.N);
-  vehl_result *r = vehl_result_alloc(par.N);
   vehl_file *f = vehl_io_create(argv[1], "fig2");
-  if (!w || !r || !f) { fprintf(stderr, "fig2: %s\n", vehl_last_error()); return 1; }
+  if (!f) { fprintf(stderr, "fig2: %s\n", vehl_last_error()); return 1; }
   const char *group[2] = {"/ring", "/halfplane"};
   const vehl_kernel kernel[2] = {VEHL_KERNEL_BEARING, VEHL_KERNEL_HALFPLANE};
   int st = 0;
   for (int k = 0; k < 2 && !st; k++) {
     par.bearing_kernel = kernel[k];
-    st = vehl_solve(w, &par, &opt, r);
+    vehl_result *r = NULL;
+    vehl_adapt_info info;
+    st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
     if (st) break;
+    par.N = info.N;
     st = vehl_io_write_solution(f, group[k], &par, r);
+    vehl_io_attr_double(f, group[k], "target_rtol", TARGET, "1");
+    vehl_io_attr_double(f, group[k], "estimated_rel_error", info.est_error, "1");
     printf("fig2 %-10s eps = %.4f  attitude = %6.2f deg  h_min/c = %.4f  p_max/E0 = %.4e  "
            "(%zu Newton iterations)\n", group[k] + 1, r->eps, r->attitude * 180 / M_PI,
            r->h_min / par.c, r->p_max / E0, r->stats.iterations);
+    printf("fig2 %-10s N = %zu (estimated relative error %.1e, target %.0e)\n", group[k] + 1,
+           par.N, info.est_error, TARGET);
+    vehl_result_free(r);
   }
   vehl_io_attr_double(f, "/", "E0", E0, "Pa");
   vehl_io_attr_double(f, "/", "F", F, "1");
   if (st) fprintf(stderr, "fig2: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
-  vehl_result_free(r);
-  vehl_workspace_free(w);
   return st || cs ? 1 : 0;
 }

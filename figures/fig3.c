@@ -7,6 +7,11 @@ pairing: the deformed contour with the pressure and the net force (left), h/c an
 the angle (right). The entrainment u_bar = (U_B + U_J)/2 < 0: the film runs clockwise, its inlet
 is at the high-angle end of the contact, its outlet at the low-angle end.
 
+The figure asks for an accuracy, not a grid: each case is solved on the smallest N whose
+estimated relative error of eps, h_min, p_max, chi_B, chi_J, chi_v is below TARGET
+(vehl_solve_adaptive; the chosen N and the estimate are stored). A fixed N on the command line
+overrides it.
+
 Usage: fig3 OUT.h5 [N]
 */
 #include "vehl.h"
@@ -18,30 +23,38 @@ int main(int argc, char **argv)
 {
   if (argc < 2) { fprintf(stderr, "usage: fig3 OUT.h5 [N]\n"); return 2; }
   const double F = 2.2e-3, wB = 0.2, wJ = -0.4;
-  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const double TARGET = 1e-3; /* relative error of the reported quantities */
+  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
   const vehl_pairing pair[3] = {VEHL_PAIR_HS, VEHL_PAIR_SH, VEHL_PAIR_SS};
   const char *group[3] = {"/HS", "/SH", "/SS"};
 
   vehl_solver_opts opt = vehl_solver_opts_default();
-  vehl_workspace *w = vehl_workspace_alloc(N);
-  vehl_result *r = vehl_result_alloc(N);
   vehl_file *f = vehl_io_create(argv[1], "fig3");
-  if (!w || !r || !f) { fprintf(stderr, "fig3: %s\n", vehl_last_error()); return 1; }
+  if (!f) { fprintf(stderr, "fig3: %s\n", vehl_last_error()); return 1; }
   int st = 0;
   for (int k = 0; k < 3 && !st; k++) {
-    vehl_params par = vehl_params_paper(pair[k], F, wB, wJ, N);
-    st = vehl_solve(w, &par, &opt, r);
+    vehl_params par = vehl_params_paper(pair[k], F, wB, wJ, Nfix ? Nfix : 1024);
+    vehl_result *r = NULL;
+    vehl_adapt_info info;
+    st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+    par.N = info.N;
+    if (!st) st = vehl_io_write_solution(f, group[k], &par, r);
+    if (!st && !Nfix) {
+      vehl_io_attr_double(f, group[k], "target_rtol", TARGET, "1");
+      vehl_io_attr_double(f, group[k], "estimated_rel_error", info.est_error, "1");
+      vehl_io_attr_double(f, group[k], "N_chosen", (double)info.N, "1");
+    }
     if (st) break;
-    st = vehl_io_write_solution(f, group[k], &par, r);
     printf("fig3 %s: eps = %.4f attitude = %6.2f deg h_min/c = %.4f p_max/E0 = %.4e at %.1f deg "
            "chi_B = %.4e chi_J = %.4e chi_vB = %.4e (%.4e without n=1) chi_vJ = %.4e\n",
            group[k] + 1, r->eps, r->attitude * 180 / M_PI, r->h_min / par.c, r->p_max / 1e6,
            r->theta_p_max * 180 / M_PI, r->chi_B, r->chi_J, r->chi_vB, r->chi_vB_no_n1, r->chi_vJ);
+    printf("fig3 %s: N = %zu (estimated relative error %.1e, target %.0e)\n", group[k] + 1, par.N,
+           Nfix ? NAN : info.est_error, TARGET);
+    vehl_result_free(r);
   }
   vehl_io_attr_double(f, "/", "E0", 1e6, "Pa");
   if (st) fprintf(stderr, "fig3: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
-  vehl_result_free(r);
-  vehl_workspace_free(w);
   return st || cs ? 1 : 0;
 }

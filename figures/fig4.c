@@ -8,6 +8,8 @@ journal clockwise. The contact arc is taken where p > 10 % of p_max around the p
 is long and carries little load). The driver
 stores the four edge angles and the displacement there, so the plot and the checks read them.
 
+The grid is chosen for a target accuracy (TARGET, vehl_solve_adaptive) unless N is given.
+
 Usage: fig4 OUT.h5 [N]
 */
 #include "vehl.h"
@@ -18,15 +20,22 @@ Usage: fig4 OUT.h5 [N]
 int main(int argc, char **argv)
 {
   if (argc < 2) { fprintf(stderr, "usage: fig4 OUT.h5 [N]\n"); return 2; }
-  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
-  vehl_params par = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, N);
+  const double TARGET = 1e-3;
+  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
+  vehl_params par = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, Nfix ? Nfix : 1024);
   vehl_solver_opts opt = vehl_solver_opts_default();
-  vehl_workspace *w = vehl_workspace_alloc(N);
-  vehl_result *r = vehl_result_alloc(N);
+  vehl_result *r = NULL;
+  vehl_adapt_info info;
   vehl_file *f = vehl_io_create(argv[1], "fig4");
-  if (!w || !r || !f) { fprintf(stderr, "fig4: %s\n", vehl_last_error()); return 1; }
-  int st = vehl_solve(w, &par, &opt, r);
+  if (!f) { fprintf(stderr, "fig4: %s\n", vehl_last_error()); return 1; }
+  int st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+  const size_t N = info.N;
+  par.N = N;
   if (!st) st = vehl_io_write_solution(f, "/SS", &par, r);
+  if (!st) {
+    vehl_io_attr_double(f, "/SS", "target_rtol", TARGET, "1");
+    vehl_io_attr_double(f, "/SS", "estimated_rel_error", info.est_error, "1");
+  }
   if (!st) {
     /* contact arc: contiguous p > 0.1 p_max around the peak */
     size_t im = 0;
@@ -51,7 +60,6 @@ int main(int argc, char **argv)
   }
   if (st) fprintf(stderr, "fig4: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
-  vehl_result_free(r);
-  vehl_workspace_free(w);
+  if (!st) vehl_result_free(r);
   return st || cs ? 1 : 0;
 }

@@ -6,6 +6,10 @@ speeds of Fig. 5; we start clear of zero entrainment (w_J = -w_B R_B/R_J = -0.20
 past where the film takes over: |w_J| = 0.25, 0.3, 0.4, 0.6, 1, 2, 4, solved from the fast end
 down, each point warm-started from the previous one.
 
+The grid is the one vehl_solve_adaptive picks for a target accuracy TARGET at the paper's
+operating point (HS, F = 2.2e-3, w_J = -0.4), stored with its estimate; N on the command line
+overrides it.
+
 Usage: fig5 OUT.h5 [N]
 */
 #include "vehl.h"
@@ -16,7 +20,23 @@ Usage: fig5 OUT.h5 [N]
 int main(int argc, char **argv)
 {
   if (argc < 2) { fprintf(stderr, "usage: fig5 OUT.h5 [N]\n"); return 2; }
-  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const double TARGET = 1e-3;
+  size_t N = argc > 2 ? (size_t)atol(argv[2]) : 0;
+  double est = NAN;
+  if (!N) {
+    vehl_params pp = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 1024);
+    vehl_result *rr = NULL;
+    vehl_adapt_info info;
+    if (vehl_solve_target(&pp, NULL, 0, TARGET, &rr, &info)) {
+      fprintf(stderr, "fig5: choosing the grid: %s\n", vehl_last_error());
+      return 1;
+    }
+    vehl_result_free(rr);
+    N = info.N;
+    est = info.est_error;
+  }
+  fprintf(stderr, "fig5: N = %zu (estimated relative error %.1e at the paper point, target %.0e)\n",
+          N, est, TARGET);
   const double wJ[] = {0.25, 0.3, 0.4, 0.6, 1.0, 2.0, 4.0};
   const size_t n = sizeof wJ / sizeof *wJ;
   vehl_solver_opts opt = vehl_solver_opts_default();
@@ -40,6 +60,9 @@ int main(int argc, char **argv)
   }
   vehl_io_attr_double(f, "/", "ncurves", (double)n, "1");
   vehl_io_attr_double(f, "/", "E0", 1e6, "Pa");
+  vehl_io_attr_double(f, "/", "target_rtol", TARGET, "1");
+  vehl_io_attr_double(f, "/", "estimated_rel_error", est, "1");
+  vehl_io_attr_double(f, "/", "N", (double)N, "1");
   if (st) fprintf(stderr, "fig5: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
   vehl_result_free(r);

@@ -9,6 +9,10 @@ chi_vB = P_vd,B/(omega_B W R_B) (paper Eq. 19) with the paper's n = 1 term, and 
 (MODEL.md s. 3). Each sweep is warm-started point to point; a point that stops is stored with
 its status and NaN values.
 
+The grid is the one vehl_solve_adaptive picks for a target accuracy TARGET at the paper's
+operating point (HS, F = 2.2e-3, w_J = -0.4), stored with its estimate; N on the command line
+overrides it.
+
 Usage: fig6 OUT.h5 [N]
 */
 #include "vehl.h"
@@ -25,7 +29,23 @@ static void progress(size_t i, size_t n, double x, int st, void *ctx)
 int main(int argc, char **argv)
 {
   if (argc < 2) { fprintf(stderr, "usage: fig6 OUT.h5 [N]\n"); return 2; }
-  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 1024;
+  const double TARGET = 1e-3;
+  size_t N = argc > 2 ? (size_t)atol(argv[2]) : 0;
+  double est = NAN;
+  if (!N) {
+    vehl_params pp = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 1024);
+    vehl_result *rr = NULL;
+    vehl_adapt_info info;
+    if (vehl_solve_target(&pp, NULL, 0, TARGET, &rr, &info)) {
+      fprintf(stderr, "fig6: choosing the grid: %s\n", vehl_last_error());
+      return 1;
+    }
+    vehl_result_free(rr);
+    N = info.N;
+    est = info.est_error;
+  }
+  fprintf(stderr, "fig6: N = %zu (estimated relative error %.1e at the paper point, target %.0e)\n",
+          N, est, TARGET);
   const double F[3] = {1e-3, 2.2e-3, 4e-3};
   const char *Fs[3] = {"1e-3", "2.2e-3", "4e-3"};
   enum { NP = 17 };
@@ -53,6 +73,9 @@ int main(int argc, char **argv)
              s->chi_J[i], s->chi_B[i], s->chi_vB[i], s->chi_vB_no_n1[i], 100 * s->chi_vB[i] / s->chi_B[i]);
   }
   vehl_io_attr_double(f, "/", "w_B", 0.2, "1");
+  vehl_io_attr_double(f, "/", "target_rtol", TARGET, "1");
+  vehl_io_attr_double(f, "/", "estimated_rel_error", est, "1");
+  vehl_io_attr_double(f, "/", "N", (double)N, "1");
   if (st) fprintf(stderr, "fig6: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
   vehl_sweep_free(s);

@@ -130,3 +130,32 @@ int vehl_solve_adaptive(const vehl_params *par, const vehl_solver_opts *opt0,
   }
   return VEHL_SUCCESS;
 }
+
+int vehl_solve_target(const vehl_params *par, const vehl_solver_opts *opt, size_t Nfix,
+                      double rtol, vehl_result **res, vehl_adapt_info *info)
+{
+  if (!par || !res) VEHL_ERROR("solve_target: NULL argument", VEHL_EINVAL);
+  vehl_adapt_info inf = {0, NAN, NAN, 0, 0};
+  vehl_solver_opts o = opt ? *opt : vehl_solver_opts_default();
+  int st;
+  if (Nfix) {
+    vehl_params p = *par;
+    p.N = Nfix;
+    vehl_workspace *w = vehl_workspace_alloc(Nfix);
+    vehl_result *r = vehl_result_alloc(Nfix);
+    if (!w || !r) { vehl_workspace_free(w); vehl_result_free(r); VEHL_ERROR("solve_target: out of memory", VEHL_ENOMEM); }
+    st = vehl_solve(w, &p, &o, r);
+    vehl_workspace_free(w);
+    inf.N = Nfix;
+    inf.solves = 1;
+    inf.iterations = r->stats.iterations;
+    if (st) vehl_result_free(r);
+    else *res = r;
+  } else {
+    vehl_adapt_opts a = vehl_adapt_opts_default();
+    a.rtol = rtol;
+    st = vehl_solve_adaptive(par, &o, &a, res, &inf);
+  }
+  if (info) *info = inf;
+  return st;
+}

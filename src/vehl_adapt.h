@@ -35,4 +35,9 @@ vehl_adapt_opts vehl_adapt_opts_default(void); /* rtol 1e-3, N0 128, Nmax 8192 *
 int vehl_solve_adaptive(const vehl_params *par, const vehl_solver_opts *opt,
                         const vehl_adapt_opts *a, vehl_result **res, vehl_adapt_info *info);
 
+/* Driver convenience: a fixed grid when Nfix > 0 (info->est_error = NaN), else the adaptive
+   solve to rtol. *res is allocated on success. */
+int vehl_solve_target(const vehl_params *par, const vehl_solver_opts *opt, size_t Nfix,
+                      double rtol, vehl_result **res, vehl_adapt_info *info);
+
 #endif
