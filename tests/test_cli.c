@@ -282,10 +282,11 @@ static void test_good(void)
     check_close(lab, eps[k], r->eps, 1e-7, 0, "in-process cold vehl_solve");
   }
 
-  /* a sweep with a stopped point carries on: F = 0.5 does not converge */
+  /* a sweep with a stopped point carries on: near zero entrainment (w_J = -0.2 R_B/R_J) the
+     film collapses */
   snprintf(a, sizeof a, "%s/sweep-fail.h5", tmp);
-  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --sweep.parameter=F "
-           "--values=2.2e-3,0.5,3e-3 -o %s", N, a);
+  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --sweep.parameter=w_J "
+           "--values=-0.4,-0.2015,-0.6 -o %s", N, a);
   rc = vehl(args);
   e = h5_read(a, "/sweep/status", NULL, sts) | h5_read(a, "/sweep/eps", eps, NULL);
   check_true("cli sweep with a stopped point: exit 1, file written, statuses recorded",
@@ -293,10 +294,10 @@ static void test_good(void)
              "exit %d, read %d, status %d %d %d", rc, e, sts[0], sts[1], sts[2]);
   check_true("cli sweep with a stopped point: reported on stderr", strstr(err, "1 of 3 points stopped") != NULL,
              "%s", oneline(err, 200));
-  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 3e-3, 0.2, -0.4, N);
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.6, N);
   direct(&p, r);
   check_close("cli sweep with a stopped point: the point after it", eps[2], r->eps, 1e-7, 0,
-              "in-process cold vehl_solve at F = 3e-3");
+              "in-process cold vehl_solve at w_J = -0.6");
   vehl_result_free(r);
 
   /* a stopped single solve: exit 1, the reason, no file */
