@@ -343,7 +343,9 @@ typedef struct {
 static void test_bad(void)
 {
   static const bad_case cases[] = {
-    {"[case]\nR_b = 0.1\n", "", 2, "unknown key 'R_b' in [case]"},
+    {"[case]\nR_b = 0.1\n", "", 2, "unknown key 'R_b' in [case]; did you mean 'R_B'?"},
+    {"[case]\nradius = 0.1\n", "", 2, "unknown key 'radius' in [case] (see vehl --help)"},
+    {"[case]\nN = 128\n  256\n", "", 2, "bad.ini:3: duplicate key case.N (first given at"},
     {"[bering]\nE = 1e6\n", "", 2, "unknown section [bering]"},
     {"[case]\nN = 256\nN = 512\n", "", 2, "bad.ini:3: duplicate key case.N (first given at"},
     {"[case]\neta = 1e-3x\n", "", 2, "bad.ini:2: case.eta = 1e-3x: not a number"},

@@ -15,6 +15,7 @@ means exactly what it means in the file (W = F E_ref R_B, omega = w / tau), poin
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 enum { T_NUM, T_INT, T_ENUM, T_LIST, T_KEY };
 
@@ -217,15 +218,22 @@ static int put(vehl_config *c, const char *sec, const char *name, const char *va
   if (!section_keys(sec))
     return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep)",
                 where, sec);
-  if (!find_def(sec, name))
-    return fail(c, "%s: unknown key '%s' in [%s] (see vehl --help)", where, name, sec);
+  if (!find_def(sec, name)) {
+    /* the commonest slip is the case of a letter (R_b, e_inf): name the key meant */
+    const char *near = NULL;
+    for (const keydef *t = section_keys(sec); t->name; t++)
+      if (!strcasecmp(t->name, name)) near = t->name;
+    return fail(c, "%s: unknown key '%s' in [%s]%s%s%s (see vehl --help)", where, name, sec,
+                near ? "; did you mean '" : "", near ? near : "", near ? "'?" : "");
+  }
   snprintf(key, sizeof key, "%s.%s", sec, name);
   if (!*val) return fail(c, "%s: %s has no value", where, key);
   if (strlen(val) >= VAL_MAX)
     return fail(c, "%s: %s: value longer than %d characters", where, key, VAL_MAX - 1);
   entry *e = lookup(c, key);
   if (e && e->src == src)
-    return fail(c, "%s: duplicate key %s (first given at %s)", where, key, e->where);
+    return fail(c, "%s: duplicate key %s (first given at %s%s)", where, key, e->where,
+                src == SRC_FILE ? "; an indented line continues the previous value" : "");
   if (src == SRC_FILE) {
     const char *p = partner(key);
     entry *q = p ? lookup(c, p) : NULL;
