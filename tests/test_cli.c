@@ -263,6 +263,13 @@ static void test_good(void)
   for (const char *p = err; (p = strstr(p, "vehl: point ")); p++) lines++;
   check_true("cli sweep: one progress line per point on stderr (not a terminal)",
              lines == (int)np, "%d lines", lines);
+  /* on a terminal (a pty from script(1)) the progress line is rewritten in place */
+  snprintf(args, sizeof args, "script -qfec '%s examples/hs-sweep.ini --N=%zu --points=3 "
+           ">/dev/null' /dev/null", bin(), N);
+  rc = sh(args);
+  check_true("cli sweep: progress rewritten in place on a terminal", rc == 0 &&
+             strstr(out, "\033[K\rvehl: point 2/3") && strstr(out, "\033[K\rvehl: point 3/3"),
+             "exit %d: %s", rc, oneline(out, 120));
   double x[4], eps[4];
   int sts[4] = {-9, -9, -9, -9};
   int e = h5_read(a, "/sweep/x", x, NULL) | h5_read(a, "/sweep/eps", eps, NULL) |
