@@ -184,6 +184,10 @@ int vehl_baseline_solve(vehl_workspace *ws, const vehl_params *par, const vehl_s
 /* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on half the
    arcs. Off: the continuation from the rigid state alone (for comparisons). */
 void vehl_solver_sequencing(vehl_workspace *ws, int on);
+/* Newton-Krylov on grids N >= 4096 (default on): FFT products, two-grid preconditioner from the
+   dense LU of a coarser level. Off: the dense reduced LU on every grid. */
+void vehl_solver_krylov(vehl_workspace *ws, int on);
+size_t vehl_solver_krylov_iterations(const vehl_workspace *ws);
 
 /* Internal access for tests and the baseline: the dimensionless state (p/(W/2R_B), e/c). */
 double *vehl_solver_state(vehl_workspace *ws);

@@ -63,6 +63,30 @@ void test_methods(void)
               0, 1e-8, "same discrete problem, residual <= 1e-10");
   vehl_result_free(c1); vehl_result_free(c2);
   vehl_workspace_free(w1); vehl_workspace_free(w2);
+  /* the fast path (Newton-Krylov with the two-grid preconditioner) against the dense Newton */
+  const size_t L = 2048;
+  w1 = vehl_workspace_alloc(L);
+  w2 = vehl_workspace_alloc(L);
+  c1 = vehl_result_alloc(L);
+  c2 = vehl_result_alloc(L);
+  vehl_solver_krylov(w2, 0);
+  const vehl_pairing prs[2] = {VEHL_PAIR_HS, VEHL_PAIR_SS};
+  for (int k = 0; k < 2; k++) {
+    p = vehl_params_paper(prs[k], 2.2e-3, 0.2, -0.4, L);
+    s1 = vehl_solve(w1, &p, &o, c1);
+    s2 = vehl_solve(w2, &p, &o, c2);
+    char name[128];
+    snprintf(name, sizeof name, "%s N=2048: Newton-Krylov (FFT) and dense Newton both converge", k ? "SS" : "HS");
+    check_true(name, s1 == 0 && s2 == 0 && vehl_solver_krylov_iterations(w1) > 0 &&
+               vehl_solver_krylov_iterations(w2) == 0, "statuses %d, %d; %zu GMRES iterations",
+               s1, s2, vehl_solver_krylov_iterations(w1));
+    snprintf(name, sizeof name, "%s N=2048: Newton-Krylov vs dense Newton, pressure (rel. max)", k ? "SS" : "HS");
+    check_close(name, maxrel(c1->p, c2->p, L), 0, 0, 1e-8, "same discrete problem, residual <= 1e-10");
+    snprintf(name, sizeof name, "%s N=2048: Newton-Krylov vs dense Newton, chi_B", k ? "SS" : "HS");
+    check_close(name, c1->chi_B, c2->chi_B, 1e-8, 0, "same discrete problem");
+  }
+  vehl_result_free(c1); vehl_result_free(c2);
+  vehl_workspace_free(w1); vehl_workspace_free(w2);
   vehl_result_free(a); vehl_result_free(b);
   vehl_workspace_free(w);
 }
