@@ -146,29 +146,48 @@ int main(int argc, char **argv)
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
-  /* cost of the Newton solver against N (HS, Fig. 3) */
+  /* cost of the Newton solver against N (HS, Fig. 3): the fast path (Newton-Krylov on
+     N >= 1024) and the dense reduced Newton, side by side */
   {
-    double Nd[16], t[16], its[16], sx = 0, sy = 0, sxx = 0, sxy = 0;
+    double Nd[16], t[16], td[16], its[16], sx = 0, sy = 0, sxx = 0, sxy = 0;
     size_t n = 0, nf = 0;
-    printf("# Newton solver cost against N (Fig. 3 HS, grid sequencing from N = 128)\n");
+    printf("# Newton solver cost against N (Fig. 3 HS, grid sequencing from N = 128):\n"
+           "# fast path (Newton-Krylov, FFT products, two-grid preconditioner) vs dense reduced LU\n");
     for (size_t N = 128; N <= NMAX; N *= 2, n++) {
       vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
-      double q[NQ];
-      size_t it;
-      int st = run(0, p, &t[n], &it, q, N <= 2048 ? 3 : 1);
+      double best[2] = {INFINITY, INFINITY};
+      size_t it = 0, gm = 0;
+      int st = 0;
+      for (int mode = 0; mode < 2; mode++)
+        for (int k = 0; k < (N <= 2048 ? 3 : 1); k++) {
+          vehl_workspace *w = vehl_workspace_alloc(N);
+          vehl_result *r = vehl_result_alloc(N);
+          vehl_solver_opts o = vehl_solver_opts_default();
+          vehl_solver_krylov(w, mode == 0);
+          double t0 = now();
+          int s0 = vehl_solve(w, &p, &o, r);
+          best[mode] = fmin(best[mode], now() - t0);
+          if (mode == 0) { st = s0; it = r->stats.iterations; gm = vehl_solver_krylov_iterations(w); }
+          vehl_result_free(r);
+          vehl_workspace_free(w);
+        }
       Nd[n] = (double)N;
+      t[n] = best[0];
+      td[n] = best[1];
       its[n] = (double)it;
-      printf("N %6zu: %9.4f s, %4zu Newton iterations (all levels), status %d\n", N, t[n], it, st);
+      printf("N %6zu: fast %9.4f s (%3zu Newton its all levels, %4zu GMRES its), dense %9.4f s, "
+             "dense/fast %6.1f, status %d\n", N, t[n], it, gm, td[n], td[n] / t[n], st);
       if (N >= 1024) { /* fit the growth on the large grids */
         double x = log(Nd[n]), y = log(t[n]);
         sx += x; sy += y; sxx += x * x; sxy += x * y; nf++;
       }
     }
     double slope = (nf * sxy - sx * sy) / (nf * sxx - sx * sx);
-    printf("fitted growth exponent t ~ N^%.2f over N = 1024 .. %zu (the FFT limit is N log N)\n",
-           slope, NMAX);
+    printf("fitted growth exponent of the fast path t ~ N^%.2f over N = 1024 .. %zu "
+           "(N log N over that range: ~1.1)\n", slope, NMAX);
     vehl_io_write_array(f, "/growth", "N", Nd, n, "1");
     vehl_io_write_array(f, "/growth", "time", t, n, "s");
+    vehl_io_write_array(f, "/growth", "dense_time", td, n, "s");
     vehl_io_write_array(f, "/growth", "iterations", its, n, "1");
     vehl_io_attr_double(f, "/growth", "exponent", slope, "1");
   }
