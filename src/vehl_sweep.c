@@ -4,6 +4,7 @@
 #include "vehl_sweep.h"
 #include "vehl_error.h"
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 void vehl_sweep_set_wJ(vehl_params *p, double wJ) { p->omega_J = wJ; }
@@ -34,22 +35,27 @@ void vehl_sweep_free(vehl_sweep *s)
   free(s);
 }
 
-int vehl_sweep_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_setter *set,
-                   const double *x, size_t n, const vehl_solver_opts *opt, vehl_sweep *out,
-                   void (*progress)(size_t, size_t, double, int, void *), void *ctx)
+int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const double *x, size_t n,
+                          const vehl_solver_opts *opt, vehl_sweep *out,
+                          void (*progress)(size_t, size_t, double, int, void *), void *ctx)
 {
-  if (!ws || !base || !set || !x || !out) VEHL_ERROR("sweep: NULL argument", VEHL_EINVAL);
+  if (!ws || !pts || !x || !out) VEHL_ERROR("sweep: NULL argument", VEHL_EINVAL);
   if (n == 0) VEHL_ERROR("sweep: no points (n = 0)", VEHL_EINVAL);
   if (out->n < n) VEHL_ERRORF(VEHL_EINVAL, "sweep: output holds %zu points, %zu asked", out->n, n);
-  vehl_result *r = vehl_result_alloc(base->N);
+  for (size_t i = 0; i < n; i++) {
+    int st = vehl_params_check(&pts[i]);
+    if (st < 0) {
+      char msg[1024];
+      snprintf(msg, sizeof msg, "sweep point %zu (x = %g): %s", i, x[i], vehl_last_error());
+      VEHL_ERROR(msg, st);
+    }
+  }
+  vehl_result *r = vehl_result_alloc(pts[0].N);
   if (!r) VEHL_ERROR("sweep: out of memory", VEHL_ENOMEM);
   int failed = 0, warm = 0;
   for (size_t i = 0; i < n; i++) {
-    vehl_params p = *base;
-    set(&p, x[i]);
-    int st = vehl_params_check(&p);
-    if (st < 0) { vehl_result_free(r); return st; }
-    st = warm ? vehl_solve_warm(ws, &p, opt, r) : vehl_solve(ws, &p, opt, r);
+    const vehl_params *p = &pts[i];
+    int st = warm ? vehl_solve_warm(ws, p, opt, r) : vehl_solve(ws, p, opt, r);
     out->x[i] = x[i];
     out->status[i] = st;
     out->iterations[i] = (double)r->stats.iterations;
@@ -73,4 +79,22 @@ int vehl_sweep_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_sette
   }
   vehl_result_free(r);
   return failed;
+}
+
+int vehl_sweep_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_setter *set,
+                   const double *x, size_t n, const vehl_solver_opts *opt, vehl_sweep *out,
+                   void (*progress)(size_t i, size_t n, double x, int status, void *ctx),
+                   void *ctx)
+{
+  if (!ws || !base || !set || !x || !out) VEHL_ERROR("sweep: NULL argument", VEHL_EINVAL);
+  if (n == 0) VEHL_ERROR("sweep: no points (n = 0)", VEHL_EINVAL);
+  vehl_params *pts = malloc(n * sizeof *pts);
+  if (!pts) VEHL_ERROR("sweep: out of memory", VEHL_ENOMEM);
+  for (size_t i = 0; i < n; i++) {
+    pts[i] = *base;
+    set(&pts[i], x[i]);
+  }
+  int st = vehl_sweep_run_points(ws, pts, x, n, opt, out, progress, ctx);
+  free(pts);
+  return st;
 }

@@ -21,7 +21,7 @@ typedef struct {
 
 /* sets the swept parameter of `p` to `x` */
 typedef void vehl_sweep_setter(vehl_params *p, double x);
-void vehl_sweep_set_wJ(vehl_params *p, double wJ);   /* omega_J = wJ / tau, tau = 1 s */
+void vehl_sweep_set_wJ(vehl_params *p, double wJ);   /* omega_J = x [rad/s] (= w_J for tau = 1 s) */
 void vehl_sweep_set_load(vehl_params *p, double W);  /* W [N/m] */
 
 vehl_sweep *vehl_sweep_alloc(size_t n);
@@ -32,5 +32,13 @@ int vehl_sweep_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_sette
                    const double *x, size_t n, const vehl_solver_opts *opt, vehl_sweep *out,
                    void (*progress)(size_t i, size_t n, double x, int status, void *ctx),
                    void *ctx);
+
+/* The general form: one full parameter set per point (any parameter, any scaling: loads as F,
+   speeds with another tau, materials ...); x[i] is the value recorded for point i. All points
+   are checked before the first solve (a negative status names the bad point's parameter). */
+int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *points, const double *x,
+                          size_t n, const vehl_solver_opts *opt, vehl_sweep *out,
+                          void (*progress)(size_t i, size_t n, double x, int status, void *ctx),
+                          void *ctx);
 
 #endif

@@ -10,6 +10,7 @@ start) must agree with the plain continuation.
 #include "vehl.h"
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 static double maxrel(const double *a, const double *b, size_t n)
 {
@@ -18,8 +19,36 @@ static double maxrel(const double *a, const double *b, size_t n)
   return m / s;
 }
 
+static void test_sweep_points(void)
+{
+  /* vehl_sweep_run_points: a sweep in the dimensionless load F (any parameter per point) */
+  const size_t N = 256;
+  vehl_params pts[2] = {vehl_params_paper(VEHL_PAIR_HS, 1e-3, 0.2, -1.0, N),
+                        vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -1.0, N)};
+  const double F[2] = {1e-3, 2.2e-3};
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_sweep *s = vehl_sweep_alloc(2);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  int nf = vehl_sweep_run_points(w, pts, F, 2, &o, s, NULL, NULL);
+  vehl_solve(w, &pts[1], &o, r);
+  check_true("sweep over parameter sets (load F): both points converge", nf == 0, "%d failed", nf);
+  check_close("sweep point F = 2.2e-3 (warm) equals the cold solve: eps", s->eps[1], r->eps, 1e-9, 0,
+              "same discrete problem");
+  pts[1].bearing.nu = 0.6;
+  vehl_clear_error();
+  nf = vehl_sweep_run_points(w, pts, F, 2, &o, s, NULL, NULL);
+  check_true("sweep with a bad point: refused before any solve, naming the point and parameter",
+             nf == VEHL_EINVAL && strstr(vehl_last_error(), "sweep point 1") &&
+             strstr(vehl_last_error(), "nu"), "status %d: %s", nf, vehl_last_error());
+  vehl_sweep_free(s);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+}
+
 void test_methods(void)
 {
+  test_sweep_points();
   const size_t N = 128;
   vehl_workspace *w = vehl_workspace_alloc(N);
   vehl_result *a = vehl_result_alloc(N), *b = vehl_result_alloc(N);
