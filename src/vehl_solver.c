@@ -67,6 +67,7 @@ struct vehl_workspace {
   double *kV;              /* Krylov: Arnoldi basis */
   long *cpos;              /* preconditioner: position of a coarse arc in the coarse system */
   size_t krylov_its;       /* total GMRES iterations */
+  size_t dense_max;        /* sequencing: largest level solved densely (0: decided here) */
 #define VEHL_NM_MEMORY 8
   double mem[VEHL_NM_MEMORY]; /* merits of the last iterations (non-monotone line search) */
   size_t nmem, imem;
@@ -1159,8 +1160,12 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     const size_t N = w->N, Nc = N / 2;
     vehl_params pc = *par;
     pc.N = Nc;
+    /* the finest level decides where the dense LU that preconditions the Krylov levels sits:
+       at most 16 times coarser than the top grid (the preconditioner degrades with the ratio) */
+    const size_t dense_max = w->dense_max ? w->dense_max
+                             : (N / 16 > VEHL_NK_MIN / 2 ? N / 16 : VEHL_NK_MIN / 2);
     vehl_workspace *wc = vehl_workspace_alloc(Nc);
-    if (wc) wc->seq_inner = 1; /* a coarse level does not fall back to a continuation itself */
+    if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
     if (sc == VEHL_SUCCESS) {
       for (size_t i = 0; i < N; i++) w->x[i] = wc->x[i / 2];
@@ -1175,7 +1180,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
       w->keep = NULL;
       w->pc = NULL;
       const vehl_workspace *lu = wc->pc ? wc->pc : wc;
-      if (N >= VEHL_NK_MIN && !w->no_krylov && lu->last_m > 2) {
+      if (N > dense_max && !w->no_krylov && lu->last_m > 2) {
         w->keep = wc;
         w->pc = (vehl_workspace *)lu;
       }
