@@ -485,6 +485,10 @@ static int plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opt
   for (size_t j = 0; j < N; j++) { w->Mext[N + j] = col[j]; w->Mext[j] = col[j]; }
   w->planned = 1;
   w->lcp_predict = 1;
+  /* a preconditioner belongs to the sequenced solve that built it */
+  vehl_workspace_free(w->keep);
+  w->keep = NULL;
+  w->pc = NULL;
   memset(&w->stats, 0, sizeof w->stats);
   return VEHL_SUCCESS;
 }
@@ -581,7 +585,7 @@ static size_t lcp_solve(vehl_workspace *w, const double *h, int *act, double *p_
    (its last Newton system, factorised during the sequencing), prolongs the correction
    piecewise-constantly and adds one damped Jacobi sweep for the fine scales. */
 #define KRYLOV_M 60
-#define KRYLOV_RESTARTS 6
+#define KRYLOV_RESTARTS 8
 static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
 {
   const size_t N = w->N;
@@ -749,8 +753,8 @@ static int krylov_direction(vehl_workspace *w, size_t n)
   free(xs); free(wv); free(zt);
   if (w->opt.verbose)
     fprintf(stderr, "  krylov: %zu GMRES iterations so far, %s\n", w->krylov_its,
-            st == VEHL_SUCCESS ? "converged" : "not converged (step used anyway)");
-  return VEHL_SUCCESS;
+            st == VEHL_SUCCESS ? "converged" : "not converged: dense fallback");
+  return st;
 }
 
 /* Assemble and solve the reduced Newton system at w->x; the full step goes to w->dx. */
@@ -779,7 +783,12 @@ static int newton_direction(vehl_workspace *w)
   w->stats.active = N - n;
   const int pe = w->par.prescribe_e;
   const size_t m = pe ? n : n + 2;
-  if (ehl && !pe && w->pc && soft) return krylov_direction(w, n);
+  if (ehl && !pe && w->pc && soft) {
+    int sk = krylov_direction(w, n);
+    if (sk == VEHL_SUCCESS || sk == VEHL_ENOMEM) return sk;
+    /* GMRES did not reach its tolerance: this and the following steps go dense */
+    w->pc = NULL;
+  }
   int st = ensure_dense(w, m);
   if (st) return st;
   double *A = w->A, *b = w->b;
