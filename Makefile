@@ -39,7 +39,10 @@ figures/%.pdf figures/%.png: figures/%.gp data/%.h5 $(B)/h5cols
 	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='$(B)/h5cols'" $<
 
 data: $(FIGS:%=data/%.h5)
-figures: $(FIGS:%=figures/%.pdf)
+# the figures are independent: both cores (the sub-make keeps `make deps figures` in order)
+figures:
+	$(MAKE) -j2 figures-all
+figures-all: $(FIGS:%=figures/%.pdf)
 
 $(B)/%.o: src/%.c $(wildcard src/*.h) | $(B)/.dir
 	$(CC) $(CFLAGS) -c $< -o $@
@@ -68,7 +71,7 @@ check: $(B)/run_tests
 clean:
 	rm -rf build build-*
 
-.PHONY: all check clean data figures deps
+.PHONY: all check clean data figures figures-all deps
 
 # feature fragments (command line, paper, benchmarks ...): mk/*.mk
 -include $(wildcard mk/*.mk)
