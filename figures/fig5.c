@@ -25,15 +25,10 @@ int main(int argc, char **argv)
   double est = NAN;
   if (!N) {
     vehl_params pp = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 1024);
-    vehl_result *rr = NULL;
-    vehl_adapt_info info;
-    if (vehl_solve_target(&pp, NULL, 0, TARGET, &rr, &info)) {
+    if (!(N = vehl_choose_N(&pp, TARGET, &est))) {
       fprintf(stderr, "fig5: choosing the grid: %s\n", vehl_last_error());
       return 1;
     }
-    vehl_result_free(rr);
-    N = info.N;
-    est = info.est_error;
   }
   fprintf(stderr, "fig5: N = %zu (estimated relative error %.1e at the paper point, target %.0e)\n",
           N, est, TARGET);

@@ -159,3 +159,13 @@ int vehl_solve_target(const vehl_params *par, const vehl_solver_opts *opt, size_
   if (info) *info = inf;
   return st;
 }
+
+size_t vehl_choose_N(const vehl_params *par, double rtol, double *est)
+{
+  vehl_result *r = NULL;
+  vehl_adapt_info info;
+  if (vehl_solve_target(par, NULL, 0, rtol, &r, &info)) return 0;
+  vehl_result_free(r);
+  if (est) *est = info.est_error;
+  return info.N;
+}
