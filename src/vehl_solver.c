@@ -1433,59 +1433,16 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
       i = j;
     }
   }
-  /* dry mode: contact half-angle. Near an edge p^2 is smooth and vanishes linearly; the arc
-     that straddles the edge is skipped, p^2 on the next four arcs is fitted by a quadratic
-     (least squares) and extrapolated to its zero */
+  /* dry mode: contact half-angle, from the contiguous loaded arcs lo..hi around the peak */
   res->contact_half_angle = 0;
   if (!ehl) {
     size_t ic = imax, lo = ic, hi = ic;
     while (res->p[(lo + N - 1) % N] > 0 && (ic + N - lo) % N < N / 2) lo = (lo + N - 1) % N;
     while (res->p[(hi + 1) % N] > 0 && (hi + N - ic) % N < N / 2) hi = (hi + 1) % N;
-    double edge[2];
-    for (int side = 0; side < 2; side++) {
-      /* distance t (in arcs) inward from the outermost contact arc */
-      size_t e0 = side ? hi : lo;
-      long dir = side ? -1 : 1;
-      double S[5] = {0}, T[3] = {0};
-      size_t np = 0;
-      for (long k = 1; k <= 4; k++) {
-        size_t j = (size_t)(((long)e0 + dir * k + (long)N) % (long)N);
-        if (res->p[j] <= 0) break;
-        double t = (double)k, y = res->p[j] * res->p[j];
-        double tp = 1;
-        for (int q = 0; q < 5; q++) { S[q] += tp; if (q < 3) T[q] += tp * y; tp *= t; }
-        np++;
-      }
-      double t0 = -0.5; /* fallback: the edge of the outermost arc */
-      if (np == 4) {
-        /* normal equations of y = c0 + c1 t + c2 t^2 */
-        double Mx[3][4] = {{S[0], S[1], S[2], T[0]}, {S[1], S[2], S[3], T[1]}, {S[2], S[3], S[4], T[2]}};
-        for (int a = 0; a < 3; a++)
-          for (int b = a + 1; b < 3; b++) {
-            double f = Mx[b][a] / Mx[a][a];
-            for (int q = a; q < 4; q++) Mx[b][q] -= f * Mx[a][q];
-          }
-        double c2 = Mx[2][3] / Mx[2][2];
-        double c1 = (Mx[1][3] - Mx[1][2] * c2) / Mx[1][1];
-        double c0 = (Mx[0][3] - Mx[0][1] * c1 - Mx[0][2] * c2) / Mx[0][0];
-        /* root nearest t = 0 */
-        if (fabs(c2) < 1e-300) t0 = -c0 / c1;
-        else {
-          double disc = c1 * c1 - 4 * c2 * c0;
-          if (disc >= 0) {
-            double s = sqrt(disc);
-            double r1 = (-c1 + s) / (2 * c2), r2 = (-c1 - s) / (2 * c2);
-            t0 = fabs(r1) < fabs(r2) ? r1 : r2;
-          }
-        }
-        if (!(t0 > -1.5 && t0 < 1.0)) t0 = -0.5;
-      }
-      edge[side] = t0;
-    }
     /* the gap outside grows like (theta - a)^(3/2): a linear fit of g^(2/3) on the arcs 2..5
-       beyond the edge, extrapolated to zero, gives a second estimate. Measured against the
-       closed form (tests/test_dry.c) the gap estimate scatters by about Delta/50 with the grid
-       position of the edge, the pressure one by Delta/6: the gap estimate is returned. */
+       beyond the edge, extrapolated to zero. Measured against the closed form (tests/test_dry.c)
+       it scatters by about Delta/50 with the grid position of the edge; a quadratic fit of p^2
+       inside (tried first) scattered by Delta/6. */
     double gedge[2];
     for (int side = 0; side < 2; side++) {
       size_t e0 = side ? hi : lo;
@@ -1507,11 +1464,8 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
       }
       gedge[side] = t0; /* arcs outward from the outermost contact arc */
     }
-    /* width: centres lo..hi span (hi - lo) arcs; each edge lies -t0 arcs beyond its end arc */
-    double w_p = (double)((hi + N - lo) % N) - edge[0] - edge[1];
-    double w_g = (double)((hi + N - lo) % N) + gedge[0] + gedge[1];
-    (void)w_p;
-    res->contact_half_angle = 0.5 * w_g * dth;
+    /* width: centres lo..hi span (hi - lo) arcs; each edge lies t0 arcs beyond its end arc */
+    res->contact_half_angle = 0.5 * ((double)((hi + N - lo) % N) + gedge[0] + gedge[1]) * dth;
   }
   return VEHL_SUCCESS;
 }
