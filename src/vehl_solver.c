@@ -1045,7 +1045,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
   double *save = malloc((N + 2) * sizeof(double)), *prev = malloc((N + 2) * sizeof(double));
   if (!save || !prev) { free(save); free(prev); VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM); }
   double Wc = W0, Wp = 0, rho = 2.0;
-  int st = VEHL_SUCCESS, jumped = 0;
+  int st = VEHL_SUCCESS;
   const double angle = w->par.load_angle;
   while (Wc < W1 * (1 - 1e-14)) {
     if (w->stats.steps >= w->opt.max_steps) { st = VEHL_EMAXITER; break; }
@@ -1084,20 +1084,6 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     set_load(w, Wc, angle);
     refresh(w);
     rho = sqrt(rho);
-    if (rho < 1.01 && !jumped) {
-      /* small steps stall where the load-film curve turns (measured: HS, F = 4e-3,
-         |w_J| = 0.315 stalls near 0.73 of the load): a bold jump to the target with the full
-         Newton budget often lands on the branch beyond */
-      jumped = 1;
-      set_load(w, W1, angle);
-      refresh(w);
-      w->stats.steps++;
-      int sj = newton(w);
-      if (sj == VEHL_SUCCESS && validity(w, 0) == VEHL_SUCCESS) { st = VEHL_SUCCESS; break; }
-      memcpy(w->x, save, (N + 2) * sizeof(double));
-      set_load(w, Wc, angle);
-      refresh(w);
-    }
     if (rho < 1.0 + 1e-3) {
       if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
         set_load(w, Wn, angle);
