@@ -11,9 +11,11 @@ Unknowns: the pressure on N equal arcs and the journal centre `(e_x, e_y)`. Equa
 - load balance: the pressure force of the film on the journal balances the external load.
 
 The complementarity is written with the min-function and solved by a semismooth (active-set)
-Newton method on the reduced system of the pressurised arcs, with a backtracking line search on
-the residual norm and load continuation from a nearly rigid state (STYLE.md: init / iterate /
-test plus a driver). A dry-contact mode replaces Reynolds by the gap complementarity
+Newton method on the reduced system of the pressurised arcs, with a watchdog / non-monotone line
+search on the residual norm and load continuation from a nearly rigid state (STYLE.md: init /
+iterate / test plus a driver). A fine grid starts from the solution on half the arcs (grid
+sequencing); from N = 1024 on its Newton systems are solved by GMRES with FFT products and a
+two-grid preconditioner (the dense LU of a coarser level), below that by a dense LU. A dry-contact mode replaces Reynolds by the gap complementarity
 (`gap >= 0`, `p >= 0`, `p gap = 0`) with the same operators.
 
 All solves report a status (vehl_error.h): 0 with a result, or the reason they stopped with the
