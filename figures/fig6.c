@@ -30,15 +30,10 @@ int main(int argc, char **argv)
 {
   if (argc < 2) { fprintf(stderr, "usage: fig6 OUT.h5 [N]\n"); return 2; }
   const double TARGET = 1e-3;
-  size_t N = argc > 2 ? (size_t)atol(argv[2]) : 0;
-  double est = NAN;
-  if (!N) {
-    vehl_params pp = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 1024);
-    if (!(N = vehl_choose_N(&pp, TARGET, &est))) {
-      fprintf(stderr, "fig6: choosing the grid: %s\n", vehl_last_error());
-      return 1;
-    }
-  }
+  const vehl_params paper_point = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 1024);
+  double est;
+  const size_t N = vehl_choose_N(&paper_point, argc > 2 ? (size_t)atol(argv[2]) : 0, TARGET, &est);
+  if (!N) { fprintf(stderr, "fig6: choosing the grid: %s\n", vehl_last_error()); return 1; }
   fprintf(stderr, "fig6: N = %zu (estimated relative error %.1e at the paper point, target %.0e)\n",
           N, est, TARGET);
   const double F[3] = {1e-3, 2.2e-3, 4e-3};

@@ -160,8 +160,10 @@ int vehl_solve_target(const vehl_params *par, const vehl_solver_opts *opt, size_
   return st;
 }
 
-size_t vehl_choose_N(const vehl_params *par, double rtol, double *est)
+size_t vehl_choose_N(const vehl_params *par, size_t Nfix, double rtol, double *est)
 {
+  if (est) *est = NAN;
+  if (Nfix) return Nfix;
   vehl_result *r = NULL;
   vehl_adapt_info info;
   if (vehl_solve_target(par, NULL, 0, rtol, &r, &info)) return 0;

@@ -40,9 +40,9 @@ int vehl_solve_adaptive(const vehl_params *par, const vehl_solver_opts *opt,
 int vehl_solve_target(const vehl_params *par, const vehl_solver_opts *opt, size_t Nfix,
                       double rtol, vehl_result **res, vehl_adapt_info *info);
 
-/* The grid a sweep should use: the N that vehl_solve_adaptive picks for rtol at the
-   representative point `par` (0 on failure, with the reason in vehl_last_error());
-   *est receives its estimated relative error. */
-size_t vehl_choose_N(const vehl_params *par, double rtol, double *est);
+/* The grid a sweep should use: Nfix when it is > 0 (*est = NaN), else the N that
+   vehl_solve_adaptive picks for rtol at the representative point `par` (0 on failure, with the
+   reason in vehl_last_error()); *est receives its estimated relative error. */
+size_t vehl_choose_N(const vehl_params *par, size_t Nfix, double rtol, double *est);
 
 #endif

@@ -65,6 +65,7 @@ struct vehl_workspace {
   double *kc;              /* Krylov: per-row stencil coefficients (9 per row) */
   double *kz, *kMz;        /* Krylov: full-grid scratch */
   double *kV;              /* Krylov: Arnoldi basis */
+  double *kx, *kw, *kt;    /* Krylov: solution, product and preconditioned vectors (N + 2) */
   long *cpos;              /* preconditioner: position of a coarse arc in the coarse system */
   size_t krylov_its;       /* total GMRES iterations */
   size_t dense_max;        /* sequencing: largest level solved densely (0: decided here) */
@@ -259,6 +260,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
   free(w->act); free(w->act_prev); free(w->idx); free(w->A); free(w->b); free(w->ipiv);
   free(w->kc); free(w->kz); free(w->kMz); free(w->kV); free(w->cpos);
+  free(w->kx); free(w->kw); free(w->kt);
   vehl_workspace_free(w->keep);
   free(w);
 }
@@ -645,7 +647,11 @@ static int krylov_direction(vehl_workspace *w, size_t n)
     w->kMz = malloc((N + 2) * sizeof(double));
     w->kV = malloc((size_t)(KRYLOV_M + 3) * (N + 2) * sizeof(double));
     w->cpos = malloc(N * sizeof(long));
-    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos) VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
+    w->kx = malloc((N + 2) * sizeof(double));
+    w->kw = malloc((N + 2) * sizeof(double));
+    w->kt = malloc((N + 2) * sizeof(double));
+    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos || !w->kx || !w->kw || !w->kt)
+      VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
   /* position of each coarse arc in the coarse system */
   for (size_t j = 0; j < c->N; j++) w->cpos[j] = -1;
@@ -678,9 +684,9 @@ static int krylov_direction(vehl_workspace *w, size_t n)
   b[n] = bx;
   b[n + 1] = by;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
-  double *xs = calloc(m, sizeof(double)), *wv = malloc(m * sizeof(double)), *zt = malloc(m * sizeof(double));
+  double *xs = w->kx, *wv = w->kw, *zt = w->kt;
+  memset(xs, 0, m * sizeof(double));
   double H[(KRYLOV_M + 1) * KRYLOV_M], cs[KRYLOV_M], sn[KRYLOV_M], g[KRYLOV_M + 1];
-  if (!xs || !wv || !zt) { free(xs); free(wv); free(zt); VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM); }
   double bn = 0;
   for (size_t i = 0; i < m; i++) bn += b[i] * b[i];
   bn = sqrt(bn);
@@ -750,7 +756,6 @@ static int krylov_direction(vehl_workspace *w, size_t n)
   for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = xs[ii];
   w->dx[N] = xs[n];
   w->dx[N + 1] = xs[n + 1];
-  free(xs); free(wv); free(zt);
   if (w->opt.verbose)
     fprintf(stderr, "  krylov: %zu GMRES iterations so far, %s\n", w->krylov_its,
             st == VEHL_SUCCESS ? "converged" : "not converged: dense fallback");
