@@ -69,7 +69,7 @@ install: $(LIB) $(B)/vehl
 	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/vehl \
 	  $(DESTDIR)$(PREFIX)/bin
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libvehl.a
-	install -m 644 $(wildcard src/*.h) $(DESTDIR)$(PREFIX)/include/vehl/
+	install -m 644 $(filter-out src/vehl_solver_impl.h,$(wildcard src/*.h)) $(DESTDIR)$(PREFIX)/include/vehl/
 	install -m 755 $(B)/vehl $(DESTDIR)$(PREFIX)/bin/vehl
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' 'includedir=$${prefix}/include' '' \
 	  'Name: vehl' 'Description: viscoelastohydrodynamic lubrication of polymer journal bearings' \

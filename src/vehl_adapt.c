@@ -2,6 +2,7 @@
 # vehl_adapt.c: grid doubling with warm starts and Richardson error estimates
 */
 #include "vehl_adapt.h"
+#include "vehl_solver_impl.h"
 #include "vehl_error.h"
 #include <math.h>
 #include <stdlib.h>

@@ -5,9 +5,8 @@ Unknowns: the pressure on N equal arcs and the journal centre `(e_x, e_y)`. Equa
 
 - film (MODEL.md s. 2): `h = c - e_x cos(theta) - e_y sin(theta) + u_B - u_J`, `u = L p` with the
   circulant compliance operators of vehl_operator.h (paper Eqs. 11, 15);
-- Reynolds (paper Eq. 14), finite volumes, flux `q = -h^3/(12 eta) dp/ds + u_bar h` at the arc
-  ends, with Reynolds (Swift-Stieber) cavitation as a complementarity problem at every arc
-  (`p >= 0`, `dq/ds >= 0`, `p dq/ds = 0`) and the supply condition `p = 0` at `theta_supply`;
+- Reynolds (paper Eq. 14) with Reynolds (Swift-Stieber) cavitation and the supply condition
+  (vehl_reynolds.h);
 - load balance: the pressure force of the film on the journal balances the external load.
 
 The complementarity is written with the min-function and solved by a semismooth (active-set)
@@ -15,8 +14,25 @@ Newton method on the reduced system of the pressurised arcs, with a watchdog / n
 search on the residual norm and load continuation from a nearly rigid state (STYLE.md: init /
 iterate / test plus a driver). A fine grid starts from the solution on half the arcs (grid
 sequencing); from N = 1024 on its Newton systems are solved by GMRES with FFT products and a
-two-grid preconditioner (the dense LU of a coarser level), below that by a dense LU. A dry-contact mode replaces Reynolds by the gap complementarity
-(`gap >= 0`, `p >= 0`, `p gap = 0`) with the same operators.
+two-grid preconditioner (the dense LU of a coarser level), below that by a dense LU. A dry-contact
+mode replaces Reynolds by the gap complementarity (`gap >= 0`, `p >= 0`, `p gap = 0`) with the
+same operators.
+
+One file per method (GSL multiroots style); the workspace internals are in the private header
+vehl_solver_impl.h:
+
+| file | what |
+|---|---|
+| vehl_params.c | parameters, their checks, the paper's cases |
+| vehl_workspace.c | workspace, plan (operators at the bodies' speeds), load, state, getters |
+| vehl_system.c | the coupled residual: film, Reynolds or gap complementarity, load rows |
+| vehl_reynolds.c | Reynolds on a prescribed film (residual, Jacobian rows, fixed-film LCP) |
+| vehl_newton.c | semismooth Newton step (dense reduced system), watchdog line search |
+| vehl_krylov.c | Newton-Krylov step: GMRES with FFT products, two-grid preconditioner |
+| vehl_continuation.c | the driver: start, load continuation, grid sequencing, warm starts |
+| vehl_post.c | post-processing, paper Eqs. 16-19 |
+| vehl_dry.c | dry contact: start and contact edge |
+| vehl_baseline.c | the paper's method (vehl_baseline.h) |
 
 All solves report a status (vehl_error.h): 0 with a result, or the reason they stopped with the
 iteration count and the residual history.
@@ -24,53 +40,7 @@ iteration count and the residual history.
 #ifndef VEHL_SOLVER_H
 #define VEHL_SOLVER_H
 #include <stddef.h>
-#include "vehl_material.h"
-#include "vehl_operator.h"
-
-typedef enum { VEHL_MODE_EHL = 0, VEHL_MODE_DRY = 1 } vehl_mode;
-typedef enum {
-  VEHL_N1_PAPER = 0,   /* n = 1 log terms of Eqs. 8 and 10 with lengths in metres (paper) */
-  VEHL_N1_PHYSICAL = 1 /* bearing referred to the housing radius, journal to its own radius */
-} vehl_n1;
-
-typedef enum {
-  VEHL_CAV_REYNOLDS = 0, /* Reynolds (Swift-Stieber) complementarity (default) */
-  VEHL_CAV_NONE = 1,     /* full Sommerfeld: no cavitation, sub-ambient pressure allowed */
-  VEHL_CAV_GUMBEL = 2    /* half Sommerfeld: full-Sommerfeld film, negative pressure discarded
-                            (rigid bodies with prescribed eccentricity only) */
-} vehl_cavitation;
-
-typedef struct {
-  double R_B;           /* bearing radius R_B [m] */
-  double c;             /* radial clearance c = R_B - R_J [m] */
-  double eta;           /* lubricant viscosity eta [Pa s] (isoviscous) */
-  double omega_B;       /* bearing angular speed [rad/s], counter-clockwise positive */
-  double omega_J;       /* journal angular speed [rad/s], counter-clockwise positive */
-  double W;             /* external load on the journal per unit length [N/m] */
-  double load_angle;    /* direction of the external load on the journal [rad] (-pi/2: down) */
-  double theta_supply;  /* supply groove, p = 0 there [rad]; NAN: opposite the load line */
-  vehl_material bearing;
-  vehl_material journal;
-  vehl_kernel bearing_kernel; /* VEHL_KERNEL_BEARING (ring) or VEHL_KERNEL_HALFPLANE (Fig. 2) */
-  vehl_n1 n1;           /* convention for the n = 1 rigid-translation term (MODEL.md s. 3) */
-  double housing_radius;/* bearing outer radius for VEHL_N1_PHYSICAL [m] */
-  int couette_full;     /* 1: Couette shear over 360 deg (Raimondi-Boyd); 0: full-film zone only */
-  vehl_mode mode;       /* EHL (default) or dry contact */
-  vehl_cavitation cavitation; /* cavitation model (EHL) */
-  int prescribe_e;      /* 1: journal centre given (ex, ey), the load is an output; W is then
-                           only the pressure scale; default supply at the maximum film */
-  double ex, ey;        /* prescribed journal centre [m] (prescribe_e = 1) */
-  size_t N;             /* number of equal arcs (elements) */
-} vehl_params;
-
-typedef struct {
-  double tol;           /* tolerance on the scaled residual (inf-norm, pressure / (W / 2 R_B)) */
-  size_t max_iter;      /* Newton iterations per continuation step */
-  size_t max_steps;     /* continuation steps */
-  double h_min_valid;   /* minimum film / c below which the lubrication model is left [-] */
-  double e_max_valid;   /* maximum eccentricity / R_B of the small-gap film [-] */
-  int verbose;          /* 1: one line per Newton iteration on stderr */
-} vehl_solver_opts;
+#include "vehl_params.h"
 
 #define VEHL_HISTORY_MAX 512
 
@@ -78,7 +48,8 @@ typedef struct {
   int status;              /* 0: converged result; >0 stopped (reason); <0 failure */
   size_t iterations;       /* Newton iterations, all continuation steps */
   size_t steps;            /* continuation steps taken */
-  size_t linear_solves;    /* dense LU factorisations */
+  size_t linear_solves;    /* linear systems solved for a Newton step (dense LU or GMRES); the
+                              baseline: Reynolds solves at a given film */
   double residual;         /* final scaled residual (inf-norm) */
   size_t nhistory;
   double history[VEHL_HISTORY_MAX]; /* scaled residual after each Newton iteration */
@@ -125,22 +96,6 @@ typedef struct {
 
 typedef struct vehl_workspace vehl_workspace;
 
-vehl_params vehl_params_default(void);      /* the paper's HS case of Fig. 3, N = 1024 */
-
-typedef enum {
-  VEHL_PAIR_HS = 0, /* rigid journal, soft (viscoelastic) bearing */
-  VEHL_PAIR_SH = 1, /* soft journal, rigid bearing */
-  VEHL_PAIR_SS = 2, /* both soft */
-  VEHL_PAIR_EHL = 3 /* rigid journal, elastic bearing E = E_0 (Fig. 2) */
-} vehl_pairing;
-/* The paper's data (Section 3): R_B = 0.1 m, c = 0.5 mm, eta = 1 mPa s, nu = 1/2, one creep
-   term E_inf = 100 MPa, E_0 = 1 MPa, tau = 1 s; load F = W/(E_0 R_B) [-], dimensionless speeds
-   w = omega tau [-]; downward load, supply at the top. */
-vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double wJ, size_t N);
-vehl_solver_opts vehl_solver_opts_default(void);
-/* Validate every parameter; the message names the parameter, its value and valid range. */
-int vehl_params_check(const vehl_params *par);
-
 vehl_workspace *vehl_workspace_alloc(size_t N);
 void vehl_workspace_free(vehl_workspace *ws);
 
@@ -168,34 +123,15 @@ int vehl_solve_warm(vehl_workspace *ws, const vehl_params *par, const vehl_solve
 vehl_result *vehl_result_alloc(size_t N);
 void vehl_result_free(vehl_result *r);
 
-/* The paper's method as a baseline (vehl_solver.c, last section): dense quadrature matrices
-   (Eq. 12-13), Reynolds at a given film, Aitken-accelerated under-relaxed fixed point, Broyden
-   load balance; the same stopping test as vehl_solve. Stats: iterations = fixed-point
-   iterations, steps = load-balance steps, linear_solves = Reynolds solves. */
-typedef struct {
-  double relax;      /* initial under-relaxation factor of the film update [-] */
-  int aitken;        /* 1: Irons-Tuck dynamic relaxation */
-  size_t max_iter;   /* fixed-point iterations per journal position */
-  size_t max_outer;  /* load-balance iterations */
-  int warm;          /* 1: start from the workspace's current state (same N and load) */
-} vehl_baseline_opts;
-vehl_baseline_opts vehl_baseline_opts_default(void);
-int vehl_baseline_solve(vehl_workspace *ws, const vehl_params *par, const vehl_solver_opts *opt,
-                        const vehl_baseline_opts *bopt, vehl_result *res);
-
 /* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on half the
    arcs. Off: the continuation from the rigid state alone (for comparisons). */
 void vehl_solver_sequencing(vehl_workspace *ws, int on);
-/* Newton-Krylov on grids N >= 4096 (default on): FFT products, two-grid preconditioner from the
+/* Newton-Krylov on grids N >= 1024 (default on): FFT products, two-grid preconditioner from the
    dense LU of a coarser level. Off: the dense reduced LU on every grid. */
 void vehl_solver_krylov(vehl_workspace *ws, int on);
 size_t vehl_solver_krylov_iterations(const vehl_workspace *ws);
 
-/* Internal access for tests and the baseline: the dimensionless state (p/(W/2R_B), e/c). */
-double *vehl_solver_state(vehl_workspace *ws);
 /* Fill `res` from the current state (post-processing, Eqs. 16-19). */
 int vehl_solver_result(vehl_workspace *ws, vehl_result *res);
-/* Test hook: Jacobian consistency of one Newton step of length t (see vehl_solver.c). */
-double vehl_solver_jacobian_defect(vehl_workspace *ws, double t);
 
 #endif

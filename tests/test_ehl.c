@@ -8,6 +8,7 @@ solve, the Newton Jacobian, and the error paths.
 */
 #include "check.h"
 #include "vehl.h"
+#include "vehl_solver_impl.h" /* test hook: vehl_solver_jacobian_defect */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>

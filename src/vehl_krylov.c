@@ -1,0 +1,189 @@
+/*
+# vehl_krylov.c: the Newton step on fine grids by preconditioned GMRES (Newton-Krylov)
+
+J v costs one FFT product with the film compliance (O(N log N)) and the 3-point stencils.
+*/
+#include "vehl_solver_impl.h"
+#include "vehl_error.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Newton-Krylov direction (fine grids): J dx = -G by right-preconditioned GMRES.
+   J v costs one FFT product with the film compliance (O(N log N)) and the 3-point stencils; the
+   preconditioner restricts a residual to the coarse grid of w->pc (summing the flux balances of
+   the children: a coarse arc's balance is the sum of its halves'), solves with that grid's LU
+   (its last Newton system, factorised during the sequencing), prolongs the correction
+   piecewise-constantly and adds one damped Jacobi sweep for the fine scales. */
+#define KRYLOV_M 60
+#define KRYLOV_RESTARTS 8
+static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
+{
+  const size_t N = w->N;
+  const double f = w->ps / w->par.c;
+  double *z = w->kz, *Mz = w->kMz;
+  memset(z, 0, N * sizeof(double));
+  for (size_t kk = 0; kk < n; kk++) z[w->idx[kk]] = x[kk];
+  vehl_operator_apply(w->opM, z, Mz);
+  double lx = 0, ly = 0;
+  for (size_t ii = 0; ii < n; ii++) {
+    const double *k = w->kc + 9 * ii;
+    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    y[ii] = k[0] * z[ip] + k[1] * z[i] + k[2] * z[im] +
+            f * (k[3] * Mz[ip] + k[4] * Mz[i] + k[5] * Mz[im]) + k[6] * x[n] + k[7] * x[n + 1];
+    lx += w->cs[i] * x[ii];
+    ly += w->sn[i] * x[ii];
+  }
+  y[n] = 0.5 * w->dth * lx;
+  y[n + 1] = 0.5 * w->dth * ly;
+}
+
+static void kry_precond(vehl_workspace *w, size_t n, const double *v, double *u)
+{
+  const vehl_workspace *c = w->pc;
+  const size_t N = w->N, Nc = c->N, R = N / Nc, mc = c->last_m, nc = mc - 2;
+  double *rc = w->kMz; /* scratch, size >= N >= mc */
+  memset(rc, 0, mc * sizeof(double));
+  for (size_t kk = 0; kk < n; kk++) {
+    long p = w->cpos[w->idx[kk] / R];
+    if (p >= 0) rc[p] += v[kk];
+  }
+  rc[nc] = v[n];
+  rc[nc + 1] = v[n + 1];
+  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc, c->ipiv, rc,
+                      (lapack_int)mc);
+  for (size_t kk = 0; kk < n; kk++) {
+    long p = w->cpos[w->idx[kk] / R];
+    u[kk] = p >= 0 ? rc[p] : 0.0;
+  }
+  u[n] = rc[nc];
+  u[n + 1] = rc[nc + 1];
+  /* one damped Jacobi sweep on the fine residual v - J u */
+  double *t = w->kV + (size_t)(KRYLOV_M + 2) * (n + 2); /* the spare column */
+  kry_matvec(w, n, u, t);
+  for (size_t ii = 0; ii < n; ii++) u[ii] += 0.7 * (v[ii] - t[ii]) / w->kc[9 * ii + 8];
+}
+
+int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
+{
+  const size_t N = w->N, m = n + 2;
+  const double f = w->ps / w->par.c, dth = w->dth;
+  const vehl_workspace *c = w->pc;
+  if (!c->last_m || N % c->N) return VEHL_EFAILED;
+  if (!w->kc) {
+    w->kc = malloc(9 * N * sizeof(double));
+    w->kz = malloc(N * sizeof(double));
+    w->kMz = malloc((N + 2) * sizeof(double));
+    w->kV = malloc((size_t)(KRYLOV_M + 3) * (N + 2) * sizeof(double));
+    w->cpos = malloc(N * sizeof(long));
+    w->kx = malloc((N + 2) * sizeof(double));
+    w->kw = malloc((N + 2) * sizeof(double));
+    w->kt = malloc((N + 2) * sizeof(double));
+    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos || !w->kx || !w->kw || !w->kt)
+      VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
+  }
+  /* position of each coarse arc in the coarse system */
+  for (size_t j = 0; j < c->N; j++) w->cpos[j] = -1;
+  for (size_t jj = 0; jj + 2 < c->last_m; jj++) w->cpos[c->idx[jj]] = (long)jj;
+  /* right-hand side (as in the dense path) and the row coefficients */
+  double *dA = w->tmp, *MdA = w->tmp2;
+  for (size_t i = 0; i < N; i++) dA[i] = w->act[i] ? -w->x[i] : 0.0;
+  vehl_operator_apply(w->opM, dA, MdA);
+  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  double *b = w->kV + (size_t)(KRYLOV_M + 1) * m; /* basis: columns 0..M; rhs: M+1; spare: M+2 */
+  const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
+  for (size_t ii = 0; ii < n; ii++) {
+    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    double *k = w->kc + 9 * ii;
+    vehl_reynolds_row(&w->rey, h, x, i, k, k + 3);
+    k[6] = -(k[3] * w->cs[ip] + k[4] * w->cs[i] + k[5] * w->cs[im]);
+    k[7] = -(k[3] * w->sn[ip] + k[4] * w->sn[i] + k[5] * w->sn[im]);
+    k[8] = k[1] + f * (k[3] * col[1] + k[4] * col[0] + k[5] * col[N - 1]); /* diagonal */
+    b[ii] = -w->r[i] - (k[0] * dA[ip] + k[1] * dA[i] + k[2] * dA[im] + k[3] * MdA[ip] +
+                        k[4] * MdA[i] + k[5] * MdA[im]);
+  }
+  double bx = -w->phi[N], by = -w->phi[N + 1];
+  for (size_t i = 0; i < N; i++)
+    if (w->act[i]) { bx -= 0.5 * dth * w->cs[i] * dA[i]; by -= 0.5 * dth * w->sn[i] * dA[i]; }
+  b[n] = bx;
+  b[n + 1] = by;
+  /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
+  double *xs = w->kx, *wv = w->kw, *zt = w->kt;
+  memset(xs, 0, m * sizeof(double));
+  double H[(KRYLOV_M + 1) * KRYLOV_M], cs[KRYLOV_M], sn[KRYLOV_M], g[KRYLOV_M + 1];
+  double bn = 0;
+  for (size_t i = 0; i < m; i++) bn += b[i] * b[i];
+  bn = sqrt(bn);
+  const double rtol = 1e-10;
+  int st = VEHL_EMAXITER;
+  for (int rs = 0; rs < KRYLOV_RESTARTS && bn > 0; rs++) {
+    /* r = b - J xs */
+    double *V0 = w->kV;
+    kry_matvec(w, n, xs, wv);
+    double beta = 0;
+    for (size_t i = 0; i < m; i++) { V0[i] = b[i] - wv[i]; beta += V0[i] * V0[i]; }
+    beta = sqrt(beta);
+    if (beta <= rtol * bn) { st = VEHL_SUCCESS; break; }
+    for (size_t i = 0; i < m; i++) V0[i] /= beta;
+    memset(g, 0, sizeof g);
+    g[0] = beta;
+    int j = 0;
+    for (; j < KRYLOV_M; j++) {
+      double *Vj = w->kV + (size_t)j * m, *Vn = w->kV + (size_t)(j + 1) * m;
+      kry_precond(w, n, Vj, zt);
+      kry_matvec(w, n, zt, Vn);
+      w->krylov_its++;
+      for (int i = 0; i <= j; i++) {
+        const double *Vi = w->kV + (size_t)i * m;
+        double s = 0;
+        for (size_t q = 0; q < m; q++) s += Vi[q] * Vn[q];
+        H[i * KRYLOV_M + j] = s;
+        for (size_t q = 0; q < m; q++) Vn[q] -= s * Vi[q];
+      }
+      double hn = 0;
+      for (size_t q = 0; q < m; q++) hn += Vn[q] * Vn[q];
+      hn = sqrt(hn);
+      H[(j + 1) * KRYLOV_M + j] = hn;
+      if (hn > 0) for (size_t q = 0; q < m; q++) Vn[q] /= hn;
+      for (int i = 0; i < j; i++) { /* apply the previous rotations */
+        double a = H[i * KRYLOV_M + j], bb = H[(i + 1) * KRYLOV_M + j];
+        H[i * KRYLOV_M + j] = cs[i] * a + sn[i] * bb;
+        H[(i + 1) * KRYLOV_M + j] = -sn[i] * a + cs[i] * bb;
+      }
+      double a = H[j * KRYLOV_M + j], bb = H[(j + 1) * KRYLOV_M + j], d = hypot(a, bb);
+      cs[j] = d > 0 ? a / d : 1;
+      sn[j] = d > 0 ? bb / d : 0;
+      H[j * KRYLOV_M + j] = d;
+      H[(j + 1) * KRYLOV_M + j] = 0;
+      g[j + 1] = -sn[j] * g[j];
+      g[j] = cs[j] * g[j];
+      if (fabs(g[j + 1]) <= rtol * bn) { j++; st = VEHL_SUCCESS; break; }
+    }
+    /* y = H^{-1} g, xs += M^{-1} (V y) */
+    double y[KRYLOV_M];
+    for (int i = j - 1; i >= 0; i--) {
+      double s = g[i];
+      for (int k2 = i + 1; k2 < j; k2++) s -= H[i * KRYLOV_M + k2] * y[k2];
+      y[i] = s / H[i * KRYLOV_M + i];
+    }
+    memset(wv, 0, m * sizeof(double));
+    for (int i = 0; i < j; i++) {
+      const double *Vi = w->kV + (size_t)i * m;
+      for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
+    }
+    kry_precond(w, n, wv, zt);
+    for (size_t q = 0; q < m; q++) xs[q] += zt[q];
+    if (st == VEHL_SUCCESS) break;
+  }
+  w->stats.linear_solves++;
+  for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
+  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = xs[ii];
+  w->dx[N] = xs[n];
+  w->dx[N + 1] = xs[n + 1];
+  if (w->opt.verbose)
+    fprintf(stderr, "  krylov: %zu GMRES iterations so far, %s\n", w->krylov_its,
+            st == VEHL_SUCCESS ? "converged" : "not converged: dense fallback");
+  return st;
+}
+

@@ -1,0 +1,282 @@
+/*
+# vehl_newton.c: one semismooth Newton step of the coupled problem, and its globalisation
+
+A Newton step fixes the active set A (`pt_i <= r_i/d_i`: cavitated, pt = 0; predicted from the
+fixed-film LCP of vehl_reynolds.h) and solves the reduced system on the pressurised arcs I plus the
+two eccentricities. The film's dependence on pressure is the dense circulant Mt; its Jacobian
+block is the 3-point stencil of dr/dh (vehl_reynolds_row) times Mt, assembled row by row (no
+N x N product). Large grids solve the same system by GMRES (vehl_krylov.c).
+*/
+#include "vehl_solver_impl.h"
+#include "vehl_error.h"
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Assemble and solve the reduced Newton system at w->x; the full step goes to w->dx. */
+int vehl_ws_newton_direction(vehl_workspace *w)
+{
+  const size_t N = w->N;
+  const int ehl = w->par.mode == VEHL_MODE_EHL;
+  const double f = w->ps / w->par.c; /* Mt = f * Mext */
+  const int soft = !vehl_operator_is_zero(w->opM);
+  size_t n = 0;
+  for (size_t i = 0; i < N; i++) {
+    if (ehl && i == w->rey.supply) w->act[i] = 1;
+    else if (ehl && w->par.cavitation != VEHL_CAV_REYNOLDS) w->act[i] = 0;
+    else w->act[i] = w->x[i] <= w->r[i] / w->d[i];
+  }
+  if (ehl && w->lcp_predict && w->par.cavitation == VEHL_CAV_REYNOLDS) {
+    vehl_reynolds_lcp(&w->rey, w->h, w->act, NULL, w->lcpw);
+    w->act[w->rey.supply] = 1;
+  }
+  w->set_changed = 0;
+  for (size_t i = 0; i < N; i++) {
+    if (!w->act[i]) w->idx[n++] = i;
+    if (w->act[i] != w->act_prev[i]) w->set_changed = 1;
+    w->act_prev[i] = w->act[i];
+  }
+  w->stats.active = N - n;
+  const int pe = w->par.prescribe_e;
+  const size_t m = pe ? n : n + 2;
+  if (ehl && !pe && w->pc && soft) {
+    int sk = vehl_ws_krylov_direction(w, n);
+    if (sk == VEHL_SUCCESS || sk == VEHL_ENOMEM) return sk;
+    /* GMRES did not reach its tolerance: this and the following steps go dense */
+    w->pc = NULL;
+  }
+  int st = vehl_ws_ensure_dense(w, m);
+  if (st) return st;
+  double *A = w->A, *b = w->b;
+  memset(A, 0, m * m * sizeof(double));
+  /* delta_A = -x on active arcs: its effect goes to the right-hand side */
+  double *dA = w->tmp, *MdA = w->tmp2;
+  int any = 0;
+  for (size_t i = 0; i < N; i++) {
+    dA[i] = w->act[i] ? -w->x[i] : 0.0;
+    any |= dA[i] != 0.0;
+  }
+  if (any && soft) vehl_operator_apply(w->opM, dA, MdA);
+  else memset(MdA, 0, N * sizeof(double));
+  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+
+  if (ehl) {
+    const double *h = w->h, *x = w->x;
+    for (size_t ii = 0; ii < n; ii++) {
+      size_t i = w->idx[ii];
+      size_t ip = (i + 1) % N, im = (i + N - 1) % N;
+      double tq[3], Dq[3]; /* dr_i/dp and dr_i/dh at ip, i, im */
+      vehl_reynolds_row(&w->rey, h, x, i, tq, Dq);
+      const double tp = tq[0], t0 = tq[1], tm = tq[2], Dp = Dq[0], D0 = Dq[1], Dm = Dq[2];
+      /* rhs: -r_i - J_i . delta_A */
+      double Jd = tp * dA[ip] + t0 * dA[i] + tm * dA[im] + Dp * MdA[ip] + D0 * MdA[i] +
+                  Dm * MdA[im];
+      b[ii] = -w->r[i] - Jd;
+      for (size_t kk = 0; kk < n; kk++) {
+        size_t k = w->idx[kk];
+        double v = 0;
+        if (soft) {
+          v = f * (Dp * w->Mext[N + ip - k] + D0 * w->Mext[N + i - k] + Dm * w->Mext[N + im - k]);
+        }
+        if (k == ip) v += tp;
+        if (k == i) v += t0;
+        if (k == im) v += tm;
+        A[kk * m + ii] = v;
+      }
+      if (pe) continue;
+      A[n * m + ii] = -(Dp * w->cs[ip] + D0 * w->cs[i] + Dm * w->cs[im]);
+      A[(n + 1) * m + ii] = -(Dp * w->sn[ip] + D0 * w->sn[i] + Dm * w->sn[im]);
+    }
+  } else {
+    for (size_t ii = 0; ii < n; ii++) {
+      size_t i = w->idx[ii];
+      b[ii] = -w->h[i] - MdA[i];
+      for (size_t kk = 0; kk < n; kk++) A[kk * m + ii] = f * w->Mext[N + i - w->idx[kk]];
+      if (pe) continue;
+      A[n * m + ii] = -w->cs[i];
+      A[(n + 1) * m + ii] = -w->sn[i];
+    }
+  }
+  /* load rows */
+  if (pe) goto solve;
+  double bx = -w->phi[N], by = -w->phi[N + 1];
+  for (size_t i = 0; i < N; i++)
+    if (w->act[i]) { bx -= 0.5 * w->dth * w->cs[i] * dA[i]; by -= 0.5 * w->dth * w->sn[i] * dA[i]; }
+  for (size_t kk = 0; kk < n; kk++) {
+    size_t k = w->idx[kk];
+    A[kk * m + n] = 0.5 * w->dth * w->cs[k];
+    A[kk * m + n + 1] = 0.5 * w->dth * w->sn[k];
+  }
+  b[n] = bx;
+  b[n + 1] = by;
+solve:;
+  /* _work: no NaN scan of the matrix (the residual test catches non-finite states) */
+  lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)m, 1, A, (lapack_int)m,
+                                       w->ipiv, b, (lapack_int)m);
+  w->stats.linear_solves++;
+  w->last_m = info == 0 ? m : 0;
+  if (info != 0)
+    VEHL_ERRORF(VEHL_ESING, "Newton system singular (LAPACK dgesv info = %d, %zu pressurised arcs)",
+                (int)info, n);
+  for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
+  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
+  w->dx[N] = pe ? 0.0 : b[n];
+  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+  return VEHL_SUCCESS;
+}
+
+
+#define VEHL_WATCHDOG 8
+static void accept_trial(vehl_workspace *w, double alpha)
+{
+  double *t = w->x; w->x = w->xt; w->xt = t;
+  w->mem[w->imem] = w->merit;
+  w->imem = (w->imem + 1) % VEHL_NM_MEMORY;
+  if (w->nmem < VEHL_NM_MEMORY) w->nmem++;
+  vehl_ws_refresh(w);
+  w->stats.iterations++;
+  if (w->stats.nhistory < VEHL_HISTORY_MAX) w->stats.history[w->stats.nhistory++] = w->resid;
+  w->stats.residual = w->resid;
+  if (w->merit < w->best_merit) {
+    w->best_merit = w->merit;
+    memcpy(w->xbest, w->x, (w->N + 2) * sizeof(double));
+    w->watch = 0;
+  } else if (w->set_changed && w->watch < VEHL_WATCHDOG && w->set_resets < 4 * VEHL_WATCHDOG) {
+    /* a step that changed the active set is combinatorial progress (the active-set iteration
+       of an M-matrix complementarity problem terminates), even when the merit rose; capped,
+       because the coupled problem is not an M-matrix one and its sets can cycle */
+    w->watch = 0;
+    w->set_resets++;
+  }
+  if (w->opt.verbose)
+    fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu%s\n", w->stats.iterations,
+            w->resid, alpha, w->stats.active, w->lcp_predict ? "" : " (plain active set)");
+}
+
+/* Globalisation. Semismooth Newton on the min-function converges fast with full steps, but a
+   full step that moves a cavitation front raises the min-residual at the front for one
+   iteration, so a monotone line search cuts such steps to nothing (measured: thousands of
+   iterations instead of tens). A watchdog therefore takes full steps while the best merit keeps
+   improving within VEHL_WATCHDOG iterations; otherwise it returns to the best state and uses a
+   non-monotone backtracking search (reference: the largest of the last merits). */
+static int line_search(vehl_workspace *w)
+{
+  const size_t N = w->N;
+  const int ehl = w->par.mode == VEHL_MODE_EHL;
+  if (w->watch < VEHL_WATCHDOG) {
+    for (size_t i = 0; i < N + 2; i++) w->xt[i] = w->x[i] + w->dx[i];
+    vehl_ws_film(w, w->xt, w->ht);
+    if (!ehl || vehl_ws_hmin(w->ht, N) > 0) {
+      double mt = vehl_ws_residual(w, w->xt, w->ht, w->phit, 0, NULL);
+      if (isfinite(mt)) {
+        w->watch++;
+        accept_trial(w, 1.0);
+        return VEHL_SUCCESS;
+      }
+    }
+  } else if (w->watch == VEHL_WATCHDOG && w->best_merit < w->merit) {
+    /* the full steps went nowhere: back to the best state, then monotone-ish steps */
+    memcpy(w->x, w->xbest, (N + 2) * sizeof(double));
+    vehl_ws_refresh(w);
+    vehl_ws_reset_memory(w);
+    w->watch++;
+    return vehl_ws_newton_direction(w) ? VEHL_ESTALL : line_search(w);
+  }
+  double alpha = 1.0;
+  for (int ls = 0; ls < 30; ls++, alpha *= 0.5) {
+    for (size_t i = 0; i < N + 2; i++) w->xt[i] = w->x[i] + alpha * w->dx[i];
+    vehl_ws_film(w, w->xt, w->ht);
+    if (ehl && !(vehl_ws_hmin(w->ht, N) > 0)) continue;
+    double mt = vehl_ws_residual(w, w->xt, w->ht, w->phit, 0, NULL);
+    double mref = w->merit;
+    for (size_t k = 0; k < w->nmem; k++) mref = fmax(mref, w->mem[k]);
+    if (isfinite(mt) && (mt <= (1 - 1e-4 * alpha) * mref || mt < 1e-30)) {
+      accept_trial(w, alpha);
+      return VEHL_SUCCESS;
+    }
+  }
+  return VEHL_ESTALL;
+}
+
+int vehl_solver_iterate(vehl_workspace *w)
+{
+  if (!w || !w->planned) VEHL_ERROR("iterate: workspace not planned", VEHL_EINVAL);
+  /* first with the active set predicted by the fixed-film LCP, then (if the merit does not
+     decrease along it) with the plain semismooth (min-rule) set */
+  int st = VEHL_ESTALL;
+  for (int pass = 0; pass < 2 && st == VEHL_ESTALL; pass++) {
+    w->lcp_predict = pass == 0;
+    st = vehl_ws_newton_direction(w);
+    if (st) break;
+    st = line_search(w);
+  }
+  w->lcp_predict = 1;
+  w->stats.residual = w->resid;
+  return st;
+}
+
+/* The scaled residual cannot go below round-off: in dry mode the gap (in units of c, terms of
+   size 1 + |e|/c) is divided by the one-arc compliance d0, which is tiny for light loads or
+   fine grids; the test accepts 64 eps (1 + |e|/c) / d0 as the floor (reported in the stats). */
+static double residual_floor(const vehl_workspace *w)
+{
+  if (w->par.mode != VEHL_MODE_DRY) return 0.0;
+  const size_t N = w->N;
+  const double d0 = w->ps / w->par.c * vehl_operator_column(w->opM)[0];
+  return 64 * DBL_EPSILON * (1 + hypot(w->x[N], w->x[N + 1])) / d0;
+}
+
+int vehl_solver_test(const vehl_workspace *w, double tol)
+{
+  return w->resid <= fmax(tol, residual_floor(w)) ? VEHL_SUCCESS : VEHL_CONTINUE;
+}
+/* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
+int vehl_ws_newton(vehl_workspace *w, size_t max_iter)
+{
+  vehl_ws_reset_watch(w);
+  for (size_t it = 0; it < max_iter; it++) {
+    if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
+    int st = vehl_solver_iterate(w);
+    if (st) return st;
+  }
+  return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
+}
+
+/* Test hook: with the active set of the current state fixed, the Newton step dx solves
+   J dx = -G(x) for the smooth residual G (p on active arcs, r on the others, load rows).
+   Returns max_i |G_i(x + t dx) - (1 - t) G_i(x)| / max_i |G_i(x)|, which is O(t) when the
+   assembled Jacobian is the derivative of G. */
+double vehl_solver_jacobian_defect(vehl_workspace *w, double t)
+{
+  const size_t N = w->N;
+  w->lcp_predict = 0;
+  if (vehl_ws_newton_direction(w)) return NAN;
+  w->lcp_predict = 1;
+  double *G0 = malloc((N + 2) * sizeof(double)), *G1 = malloc((N + 2) * sizeof(double));
+  double *x1 = malloc((N + 2) * sizeof(double)), *h1 = malloc(N * sizeof(double));
+  double *phi = malloc((N + 2) * sizeof(double));
+  double *rs = malloc(N * sizeof(double)), *dsave = malloc(N * sizeof(double));
+  memcpy(rs, w->r, N * sizeof(double));
+  memcpy(dsave, w->d, N * sizeof(double));
+  for (size_t i = 0; i < N; i++) G0[i] = w->act[i] ? w->x[i] : w->r[i];
+  G0[N] = w->phi[N];
+  G0[N + 1] = w->phi[N + 1];
+  for (size_t i = 0; i < N + 2; i++) x1[i] = w->x[i] + t * w->dx[i];
+  vehl_ws_film(w, x1, h1);
+  vehl_ws_residual(w, x1, h1, phi, 1, NULL);
+  for (size_t i = 0; i < N; i++) G1[i] = w->act[i] ? x1[i] : w->r[i];
+  G1[N] = phi[N];
+  G1[N + 1] = phi[N + 1];
+  double num = 0, den = 0;
+  for (size_t i = 0; i < N + 2; i++) {
+    num = fmax(num, fabs(G1[i] - (1 - t) * G0[i]));
+    den = fmax(den, fabs(G0[i]));
+  }
+  memcpy(w->r, rs, N * sizeof(double));
+  memcpy(w->d, dsave, N * sizeof(double));
+  free(G0); free(G1); free(x1); free(h1); free(phi); free(rs); free(dsave);
+  return num / den;
+}
+

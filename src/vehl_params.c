@@ -1,0 +1,144 @@
+/*
+# vehl_params.c: parameters, their checks, the paper's cases (MODEL.md s. 1, 6)
+*/
+#include "vehl_solver_impl.h"
+#include "vehl_error.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+vehl_params vehl_params_default(void)
+{
+  vehl_params p;
+  memset(&p, 0, sizeof p);
+  p.R_B = 0.1;
+  p.c = 5e-4;
+  p.eta = 1e-3;
+  const double tau = 1.0;
+  p.omega_B = 0.2 / tau;
+  p.omega_J = -0.4 / tau;
+  p.W = 2.2e-3 * 1e6 * p.R_B;          /* F = W/(E0 R_B) = 2.2e-3 */
+  p.load_angle = -M_PI / 2;
+  p.theta_supply = NAN;
+  p.bearing = vehl_material_sls(1e6, 1e8, tau, 0.5);
+  p.journal = vehl_material_rigid();
+  p.bearing_kernel = VEHL_KERNEL_BEARING;
+  p.n1 = VEHL_N1_PAPER;
+  p.housing_radius = 2 * p.R_B;
+  p.couette_full = 1;
+  p.mode = VEHL_MODE_EHL;
+  p.N = 1024;
+  return p;
+}
+
+vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double wJ, size_t N)
+{
+  vehl_params p = vehl_params_default();
+  const double E0 = 1e6, Einf = 1e8, tau = 1.0, nu = 0.5;
+  vehl_material soft = vehl_material_sls(E0, Einf, tau, nu);
+  p.bearing = pairing == VEHL_PAIR_SH ? vehl_material_rigid()
+              : pairing == VEHL_PAIR_EHL ? vehl_material_elastic(E0, nu) : soft;
+  p.journal = (pairing == VEHL_PAIR_SH || pairing == VEHL_PAIR_SS) ? soft : vehl_material_rigid();
+  p.omega_B = wB / tau;
+  p.omega_J = wJ / tau;
+  p.W = F * E0 * p.R_B;
+  p.N = N;
+  return p;
+}
+
+vehl_solver_opts vehl_solver_opts_default(void)
+{
+  vehl_solver_opts o;
+  o.tol = 1e-10;
+  o.max_iter = 60;
+  o.max_steps = 200;
+  o.h_min_valid = 1e-3;
+  o.e_max_valid = 0.05;
+  o.verbose = 0;
+  return o;
+}
+
+#define CHECK_POS(field, unit)                                                              \
+  if (!isfinite(par->field) || par->field <= 0)                                             \
+  VEHL_ERRORF(VEHL_EINVAL, #field " = %g " unit ": must be finite and > 0", par->field)
+
+int vehl_params_check(const vehl_params *par)
+{
+  if (!par) VEHL_ERROR("parameters are NULL", VEHL_EINVAL);
+  CHECK_POS(R_B, "m");
+  CHECK_POS(c, "m");
+  if (par->c > 0.05 * par->R_B)
+    VEHL_ERRORF(VEHL_EINVAL,
+                "c = %g m: the clearance must be small against the radius (0 < c/R_B <= 0.05; "
+                "here c/R_B = %g)", par->c, par->c / par->R_B);
+  if (par->mode != VEHL_MODE_EHL && par->mode != VEHL_MODE_DRY)
+    VEHL_ERRORF(VEHL_EINVAL, "mode = %d: must be ehl (0) or dry (1)", (int)par->mode);
+  if (par->mode == VEHL_MODE_EHL) CHECK_POS(eta, "Pa s");
+  if (!isfinite(par->omega_B))
+    VEHL_ERRORF(VEHL_EINVAL, "omega_B = %g rad/s: must be finite", par->omega_B);
+  if (!isfinite(par->omega_J))
+    VEHL_ERRORF(VEHL_EINVAL, "omega_J = %g rad/s: must be finite", par->omega_J);
+  CHECK_POS(W, "N/m");
+  if (!isfinite(par->load_angle))
+    VEHL_ERRORF(VEHL_EINVAL, "load_angle = %g rad: must be finite", par->load_angle);
+  if (isinf(par->theta_supply))
+    VEHL_ERRORF(VEHL_EINVAL, "theta_supply = %g rad: must be finite (or NaN for the default)",
+                par->theta_supply);
+  if (par->N < 32 || par->N > (1u << 20))
+    VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the number of elements must lie in [32, 1048576]", par->N);
+  if (par->bearing_kernel != VEHL_KERNEL_BEARING && par->bearing_kernel != VEHL_KERNEL_HALFPLANE)
+    VEHL_ERRORF(VEHL_EINVAL, "bearing_kernel = %d: must be ring (0) or half-plane (2)",
+                (int)par->bearing_kernel);
+  if (par->n1 != VEHL_N1_PAPER && par->n1 != VEHL_N1_PHYSICAL)
+    VEHL_ERRORF(VEHL_EINVAL, "n1 = %d: must be paper (0) or physical (1)", (int)par->n1);
+  if (par->n1 == VEHL_N1_PHYSICAL &&
+      (!isfinite(par->housing_radius) || par->housing_radius <= par->R_B))
+    VEHL_ERRORF(VEHL_EINVAL, "housing_radius = %g m: must be finite and > R_B = %g m",
+                par->housing_radius, par->R_B);
+  if (par->cavitation != VEHL_CAV_REYNOLDS && par->cavitation != VEHL_CAV_NONE &&
+      par->cavitation != VEHL_CAV_GUMBEL)
+    VEHL_ERRORF(VEHL_EINVAL, "cavitation = %d: must be reynolds (0), none (1) or gumbel (2)",
+                (int)par->cavitation);
+  if (par->prescribe_e) {
+    if (!isfinite(par->ex) || !isfinite(par->ey))
+      VEHL_ERRORF(VEHL_EINVAL, "ex, ey = %g, %g m: the prescribed journal centre must be finite",
+                  par->ex, par->ey);
+    if (par->mode == VEHL_MODE_EHL && par->bearing.kind == VEHL_RIGID &&
+        par->journal.kind == VEHL_RIGID && hypot(par->ex, par->ey) >= par->c)
+      VEHL_ERRORF(VEHL_EINVAL, "ex, ey: eccentricity ratio %g must be < 1 for rigid bodies",
+                  hypot(par->ex, par->ey) / par->c);
+  }
+  if (par->cavitation == VEHL_CAV_GUMBEL &&
+      (!par->prescribe_e || par->bearing.kind != VEHL_RIGID || par->journal.kind != VEHL_RIGID))
+    VEHL_ERROR("cavitation = gumbel: only for rigid bodies with a prescribed eccentricity",
+               VEHL_EINVAL);
+  int st = vehl_material_check(&par->bearing, "bearing");
+  if (st) return st;
+  st = vehl_material_check(&par->journal, "journal");
+  if (st) return st;
+  const double RJ = par->R_B - par->c;
+  const double ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
+  const double umax = fmax(fabs(par->omega_B * par->R_B), fabs(par->omega_J * RJ));
+  if (par->mode == VEHL_MODE_EHL && (umax == 0 || fabs(ubar) <= 1e-12 * umax))
+    VEHL_ERRORF(VEHL_EINVAL,
+                "omega_B = %g, omega_J = %g rad/s: zero entrainment (u_bar = %g m/s) cannot carry "
+                "the load W = %g N/m; need omega_B R_B + omega_J R_J != 0",
+                par->omega_B, par->omega_J, ubar, par->W);
+  if (par->mode == VEHL_MODE_DRY && par->bearing.kind == VEHL_RIGID &&
+      par->journal.kind == VEHL_RIGID)
+    VEHL_ERROR("bearing and journal are both rigid: dry contact needs a deformable body",
+               VEHL_EINVAL);
+  return VEHL_SUCCESS;
+}
+
+int vehl_solver_opts_check(const vehl_solver_opts *opt)
+{
+  if (!opt) VEHL_ERROR("solver options are NULL", VEHL_EINVAL);
+  if (!(opt->tol > 0) || !isfinite(opt->tol))
+    VEHL_ERRORF(VEHL_EINVAL, "tol = %g: must be finite and > 0", opt->tol);
+  if (opt->max_iter < 1) VEHL_ERROR("max_iter = 0: must be >= 1", VEHL_EINVAL);
+  if (!(opt->h_min_valid >= 0) || !(opt->h_min_valid < 1))
+    VEHL_ERRORF(VEHL_EINVAL, "h_min_valid = %g: must lie in [0, 1)", opt->h_min_valid);
+  return VEHL_SUCCESS;
+}

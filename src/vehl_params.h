@@ -1,0 +1,72 @@
+/*
+# vehl_params: the parameters of a bearing case, the solver options, the paper's cases
+
+Plain structs with `_default()` constructors (STYLE.md). SI units throughout; the paper's
+dimensionless groups (F = W/(E_0 R_B), w = omega tau) are formed by `vehl_params_paper`. Every
+parameter is validated by `vehl_params_check`, whose message names the parameter, its value and
+the valid range.
+*/
+#ifndef VEHL_PARAMS_H
+#define VEHL_PARAMS_H
+#include <stddef.h>
+#include "vehl_material.h"
+#include "vehl_operator.h"
+#include "vehl_reynolds.h"
+
+typedef enum { VEHL_MODE_EHL = 0, VEHL_MODE_DRY = 1 } vehl_mode;
+typedef enum {
+  VEHL_N1_PAPER = 0,   /* n = 1 log terms of Eqs. 8 and 10 with lengths in metres (paper) */
+  VEHL_N1_PHYSICAL = 1 /* bearing referred to the housing radius, journal to its own radius */
+} vehl_n1;
+
+typedef struct {
+  double R_B;           /* bearing radius R_B [m] */
+  double c;             /* radial clearance c = R_B - R_J [m] */
+  double eta;           /* lubricant viscosity eta [Pa s] (isoviscous) */
+  double omega_B;       /* bearing angular speed [rad/s], counter-clockwise positive */
+  double omega_J;       /* journal angular speed [rad/s], counter-clockwise positive */
+  double W;             /* external load on the journal per unit length [N/m] */
+  double load_angle;    /* direction of the external load on the journal [rad] (-pi/2: down) */
+  double theta_supply;  /* supply groove, p = 0 there [rad]; NAN: opposite the load line */
+  vehl_material bearing;
+  vehl_material journal;
+  vehl_kernel bearing_kernel; /* VEHL_KERNEL_BEARING (ring) or VEHL_KERNEL_HALFPLANE (Fig. 2) */
+  vehl_n1 n1;           /* convention for the n = 1 rigid-translation term (MODEL.md s. 3) */
+  double housing_radius;/* bearing outer radius for VEHL_N1_PHYSICAL [m] */
+  int couette_full;     /* 1: Couette shear over 360 deg (Raimondi-Boyd); 0: full-film zone only */
+  vehl_mode mode;       /* EHL (default) or dry contact */
+  vehl_cavitation cavitation; /* cavitation model (EHL) */
+  int prescribe_e;      /* 1: journal centre given (ex, ey), the load is an output; W is then
+                           only the pressure scale; default supply at the maximum film */
+  double ex, ey;        /* prescribed journal centre [m] (prescribe_e = 1) */
+  size_t N;             /* number of equal arcs (elements) */
+} vehl_params;
+
+typedef struct {
+  double tol;           /* tolerance on the scaled residual (inf-norm, pressure / (W / 2 R_B)) */
+  size_t max_iter;      /* Newton iterations per continuation step */
+  size_t max_steps;     /* continuation steps */
+  double h_min_valid;   /* minimum film / c below which the lubrication model is left [-] */
+  double e_max_valid;   /* maximum eccentricity / R_B of the small-gap film [-] */
+  int verbose;          /* 1: one line per Newton iteration on stderr */
+} vehl_solver_opts;
+
+vehl_params vehl_params_default(void);      /* the paper's HS case of Fig. 3, N = 1024 */
+
+typedef enum {
+  VEHL_PAIR_HS = 0, /* rigid journal, soft (viscoelastic) bearing */
+  VEHL_PAIR_SH = 1, /* soft journal, rigid bearing */
+  VEHL_PAIR_SS = 2, /* both soft */
+  VEHL_PAIR_EHL = 3 /* rigid journal, elastic bearing E = E_0 (Fig. 2) */
+} vehl_pairing;
+/* The paper's data (Section 3): R_B = 0.1 m, c = 0.5 mm, eta = 1 mPa s, nu = 1/2, one creep
+   term E_inf = 100 MPa, E_0 = 1 MPa, tau = 1 s; load F = W/(E_0 R_B) [-], dimensionless speeds
+   w = omega tau [-]; downward load, supply at the top. */
+vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double wJ, size_t N);
+vehl_solver_opts vehl_solver_opts_default(void);
+/* Validate every parameter; the message names the parameter, its value and valid range. */
+int vehl_params_check(const vehl_params *par);
+/* Validate the solver options (same style). */
+int vehl_solver_opts_check(const vehl_solver_opts *opt);
+
+#endif

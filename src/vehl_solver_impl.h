@@ -1,0 +1,106 @@
+/*
+# vehl_solver_impl.h: the workspace internals shared by the solver's files (private, not installed)
+
+Scaled unknowns `x = (pt_0 .. pt_{N-1}, et_x, et_y)` with `pt = p / p_s`, `p_s = W/(2 R_B)` and
+`et = e / c`; film `ht = h / c`. The Reynolds problem (K, flow sign, supply arc) is `w->rey`
+(vehl_reynolds.h). Load balance (scaled): `(dth/2) sum pt_i (cos th_i, sin th_i) = (cos a, sin a)`,
+a = load direction. The film's dependence on pressure is the circulant `Mt = (p_s/c)(L_B - L_J)`
+(operator opM without the factor p_s/c).
+*/
+#ifndef VEHL_SOLVER_IMPL_H
+#define VEHL_SOLVER_IMPL_H
+#include "vehl_solver.h"
+#include "vehl_reynolds.h"
+#include <lapacke.h>
+
+
+struct vehl_workspace {
+  size_t N;
+  vehl_params par;
+  vehl_solver_opts opt;
+  vehl_operator *opB, *opJ, *opM;
+  double *th, *cs, *sn;
+  double *x, *xt, *dx;     /* state, trial state, step (N+2) */
+  double *h, *ht;          /* film of x, of xt */
+  double *r, *d, *phi;     /* arc residual, scaling, min-residual of x */
+  double *phit;            /* min-residual of the trial */
+  double *Mext;            /* Mt column, doubled: Mext[N + j] = Mt_j, j in (-N, N) */
+  double *tmp, *tmp2;
+  int *act;                /* 1: active (pt = 0 imposed) */
+  int *act_prev;           /* the active set of the previous Newton step */
+  int set_changed;         /* the last Newton step changed the active set */
+  size_t *idx;             /* inactive arcs */
+  double *A, *b;           /* dense reduced system */
+  lapack_int *ipiv;
+  size_t Acap;
+  vehl_reynolds rey;       /* the Reynolds problem: K, flow sign sg, supply arc, cavitation */
+  double *lcpw;            /* scratch of the fixed-film LCP (VEHL_REYNOLDS_WORK(N)) */
+  double ps, ubar, dth, wx, wy;
+  double merit;            /* 0.5 |phi|^2 of x */
+  double resid;            /* |phi|_inf of x */
+  int planned;
+  int lcp_predict;         /* predict the active set from the fixed-film LCP */
+  int no_sequence;         /* 1: no grid sequencing in vehl_solve (tests, benchmarks) */
+  int no_krylov;           /* 1: dense Newton on every grid */
+  int seq_inner;           /* 1: a coarse level of grid sequencing */
+  /* Newton-Krylov (large N): FFT matrix-vector products, preconditioned by the dense LU of a
+     coarser grid's last Newton system (two-grid), kept alive in `keep` */
+  struct vehl_workspace *keep; /* the coarse level kept for the preconditioner (owned) */
+  struct vehl_workspace *pc;   /* the level whose LU preconditions this one (not owned) */
+  size_t last_m;           /* size of the last dense system factorised (for the LU's reuse) */
+  double *kc;              /* Krylov: per-row stencil coefficients (9 per row) */
+  double *kz, *kMz;        /* Krylov: full-grid scratch */
+  double *kV;              /* Krylov: Arnoldi basis */
+  double *kx, *kw, *kt;    /* Krylov: solution, product and preconditioned vectors (N + 2) */
+  long *cpos;              /* preconditioner: position of a coarse arc in the coarse system */
+  size_t krylov_its;       /* total GMRES iterations */
+  size_t dense_max;        /* sequencing: largest level solved densely (0: decided here) */
+#define VEHL_NM_MEMORY 8
+  double mem[VEHL_NM_MEMORY]; /* merits of the last iterations (non-monotone line search) */
+  size_t nmem, imem;
+  double *xbest;           /* watchdog: best state since the last reset, and its merit */
+  double best_merit;
+  size_t watch, set_resets;
+  vehl_stats stats;
+};
+
+/* angle reduced to [0, 2 pi) */
+double vehl_wrap_angle(double a);
+
+/* vehl_system.c: the coupled equations */
+void vehl_ws_film(vehl_workspace *w, const double *x, double *hout);
+double vehl_ws_hmin(const double *h, size_t N);
+double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, double *phi,
+                        int store, double *resid_inf);
+void vehl_ws_refresh(vehl_workspace *w);
+
+/* vehl_workspace.c */
+int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt);
+void vehl_ws_set_load(vehl_workspace *w, double W, double angle);
+void vehl_ws_reset_memory(vehl_workspace *w);
+void vehl_ws_reset_watch(vehl_workspace *w);
+int vehl_ws_ensure_dense(vehl_workspace *w, size_t n);
+
+/* vehl_newton.c, vehl_krylov.c */
+int vehl_ws_newton_direction(vehl_workspace *w);
+int vehl_ws_krylov_direction(vehl_workspace *w, size_t n);
+/* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
+int vehl_ws_newton(vehl_workspace *w, size_t max_iter);
+
+/* vehl_continuation.c */
+void vehl_ws_guess_rigid(vehl_workspace *w, double eps);
+double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps);
+int vehl_ws_validity(vehl_workspace *w, int report);
+int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *where);
+
+/* vehl_dry.c */
+void vehl_ws_guess_dry_depth(vehl_workspace *w, double depth);
+int vehl_ws_solve_dry(vehl_workspace *w, vehl_result *res);
+double vehl_ws_contact_half_angle(const vehl_workspace *w, const vehl_result *res, size_t imax);
+
+/* Internal access for tests and the adaptive driver: the dimensionless state (p/(W/2R_B), e/c). */
+double *vehl_solver_state(vehl_workspace *ws);
+/* Test hook: Jacobian consistency of one Newton step of length t (vehl_newton.c). */
+double vehl_solver_jacobian_defect(vehl_workspace *ws, double t);
+
+#endif

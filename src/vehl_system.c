@@ -1,0 +1,70 @@
+/*
+# vehl_system.c: the coupled equations of the state x = (pt, et) (paper Eqs. 11, 14, 15)
+
+Film `ht = 1 - et_x cos(theta) - et_y sin(theta) + Mt pt` (MODEL.md s. 2; Mt the film compliance
+L_B - L_J scaled by p_s/c), the complementarity residual of every arc (Reynolds on the film,
+vehl_reynolds.h; or in dry mode the gap complementarity `min(pt, gap/d0)`), and the two load rows.
+The merit is half the squared 2-norm of the residual, the reported residual its inf-norm.
+*/
+#include "vehl_solver_impl.h"
+#include "vehl_error.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* film ht of the state x (into hout) */
+void vehl_ws_film(vehl_workspace *w, const double *x, double *hout)
+{
+  const size_t N = w->N;
+  vehl_operator_apply(w->opM, x, hout); /* Mt without the p_s/c factor */
+  const double f = w->ps / w->par.c;
+  for (size_t i = 0; i < N; i++)
+    hout[i] = 1.0 - x[N] * w->cs[i] - x[N + 1] * w->sn[i] + f * hout[i];
+}
+
+double vehl_ws_hmin(const double *h, size_t N)
+{
+  double m = h[0];
+  for (size_t i = 1; i < N; i++) m = h[i] < m ? h[i] : m;
+  return m;
+}
+
+/* residuals of state x with film hf: r, d (into w->r, w->d when store), phi, merit */
+double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, double *phi,
+                       int store, double *resid_inf)
+{
+  const size_t N = w->N;
+  double merit = 0, rinf = 0;
+  if (w->par.mode == VEHL_MODE_EHL) {
+    for (size_t i = 0; i < N; i++) {
+      double ri, di;
+      vehl_reynolds_arc(&w->rey, hf, x, i, &ri, &di);
+      if (store) { w->r[i] = ri; w->d[i] = di; }
+      phi[i] = vehl_reynolds_phi(&w->rey, i, x[i], ri, di);
+    }
+  } else {
+    const double d0 = w->ps / w->par.c * vehl_operator_column(w->opM)[0];
+    for (size_t i = 0; i < N; i++) {
+      if (store) { w->r[i] = hf[i]; w->d[i] = d0; }
+      phi[i] = fmin(x[i], hf[i] / d0);
+    }
+  }
+  double Lx = 0, Ly = 0;
+  for (size_t i = 0; i < N; i++) { Lx += x[i] * w->cs[i]; Ly += x[i] * w->sn[i]; }
+  phi[N] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Lx - w->wx;
+  phi[N + 1] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Ly - w->wy;
+  for (size_t i = 0; i < N + 2; i++) {
+    merit += phi[i] * phi[i];
+    double a = fabs(phi[i]);
+    rinf = a > rinf ? a : rinf;
+  }
+  if (resid_inf) *resid_inf = rinf;
+  return 0.5 * merit;
+}
+
+void vehl_ws_refresh(vehl_workspace *w)
+{
+  vehl_ws_film(w, w->x, w->h);
+  w->merit = vehl_ws_residual(w, w->x, w->h, w->phi, 1, &w->resid);
+}
