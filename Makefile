@@ -26,8 +26,8 @@ DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 all: $(LIB) $(B)/run_tests $(B)/h5cols $(DRIVERS)
 
-$(B)/h5cols: src/tools/h5cols.c | $(B)/.dir
-	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+$(B)/h5cols: src/tools/h5cols.c $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 $(B)/figures/%: figures/%.c $(LIB) | $(B)/.dir
 	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 

@@ -57,10 +57,12 @@ int main(int argc, char **argv)
     snprintf(g, sizeof g, "/F%d", k);
     vehl_io_write_sweep(f, g, s, "1 (w_J = omega_J tau)");
     vehl_io_attr_double(f, g, "F", F[k], "1");
+    const double *eps = s->q[VEHL_Q_EPS], *cJ = s->q[VEHL_Q_CHI_J], *cB = s->q[VEHL_Q_CHI_B],
+                 *vB = s->q[VEHL_Q_CHI_VB], *vB1 = s->q[VEHL_Q_CHI_VB_NO_N1];
     for (int i = 0; i < NP; i++)
       printf("fig6 F = %-6s |w_J| = %6.3f status %d eps = %.4f chi_J = %.4e chi_B = %.4e chi_vB = %.4e "
-             "(%.4e without n=1) chi_vB/chi_B = %5.1f %%\n", Fs[k], -wJ[i], s->status[i], s->eps[i],
-             s->chi_J[i], s->chi_B[i], s->chi_vB[i], s->chi_vB_no_n1[i], 100 * s->chi_vB[i] / s->chi_B[i]);
+             "(%.4e without n=1) chi_vB/chi_B = %5.1f %%\n", Fs[k], -wJ[i], s->status[i], eps[i],
+             cJ[i], cB[i], vB[i], vB1[i], 100 * vB[i] / cB[i]);
   }
   vehl_io_attr_double(f, "/", "w_B", 0.2, "1");
   vehl_io_attr_double(f, "/", "target_rtol", TARGET, "1");

@@ -16,12 +16,12 @@ PAPER_OPTFIGS = $(wildcard figures/workprecision.pdf figures/stability.pdf figur
 REGRESS = $(FIGS:%=data/regression/%.csv)
 DIGITISED = $(wildcard data/digitised/*.csv)
 
-$(B)/vehl_regress: src/tools/vehl_regress.c | $(B)/.dir
-	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+$(B)/vehl_regress: src/tools/vehl_regress.c $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 $(B)/vehl_macros: src/tools/vehl_macros.c $(LIB) | $(B)/.dir
 	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
-$(B)/vehl_digitise: src/tools/vehl_digitise.c | $(B)/.dir
-	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
+$(B)/vehl_digitise: src/tools/vehl_digitise.c $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 
 # ---- paper ----
 paper/gen/.dir:

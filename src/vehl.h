@@ -14,6 +14,8 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_operator.h"
 #include "vehl_solver.h"
 #include "vehl_io.h"
+#include "vehl_quantity.h"
+#include "vehl_h5read.h"
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"

@@ -2,17 +2,24 @@
 # vehl_io.c: HDF5 writer (parameters, units, solver statistics, revision as attributes)
 
 Files are reproducible: no object carries a time stamp, so a rerun of the same build on the
-same input writes the same bytes (tested by the `cli` group with cmp).
+same input writes the same bytes (tested by the `cli` group with cmp). The file is assembled in
+memory by the core driver and written out by close() with plain POSIX calls, so that every
+failure of the disk (no space, quota, I/O error) is seen here, reported with its errno text,
+and never surfaces later inside libhdf5.
 */
 #include "vehl_io.h"
 #include "vehl_error.h"
+#include "vehl_quantity.h"
 #include "vehl_sweep.h"
+#include <errno.h>
 #include <hdf5.h>
 #include <hdf5_hl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #ifndef VEHL_REVISION
 #define VEHL_REVISION "unknown"
@@ -21,16 +28,19 @@ same input writes the same bytes (tested by the `cli` group with cmp).
 struct vehl_file {
   hid_t id;
   hid_t gcpl, dcpl;         /* group / dataset creation lists without time tracking */
+  int fd;                   /* the temporary file (mkstemp) */
   char path[1024], tmp[1040];
 };
 
 const char *vehl_revision(void) { return VEHL_REVISION; }
+const char *vehl_io_tmp_path(const vehl_file *f) { return f ? f->tmp : ""; }
 
 /* Reruns must give byte-identical files: HDF5 stamps every object header with its creation
    and modification times unless told not to, so every creation property list we use (file,
    group, dataset) switches time tracking off. The lists are made once per file. */
 static hid_t group_open(vehl_file *f, const char *group)
 {
+  if (!f) return -1;
   if (!group || !*group || strcmp(group, "/") == 0) return H5Gopen2(f->id, "/", H5P_DEFAULT);
   /* walk the path and create each missing level ourselves: intermediate groups made by the
      link-creation property would get the default (time-stamped) creation list */
@@ -44,76 +54,211 @@ static hid_t group_open(vehl_file *f, const char *group)
     char save = path[i];
     path[i] = '\0';
     if (g >= 0) H5Gclose(g);
-    H5E_BEGIN_TRY { g = H5Gopen2(f->id, path, H5P_DEFAULT); } H5E_END_TRY;
-    if (g < 0) g = H5Gcreate2(f->id, path, H5P_DEFAULT, f->gcpl, H5P_DEFAULT);
+    g = -1;
+    if (H5Lexists(f->id, path, H5P_DEFAULT) > 0) g = H5Gopen2(f->id, path, H5P_DEFAULT);
+    else g = H5Gcreate2(f->id, path, H5P_DEFAULT, f->gcpl, H5P_DEFAULT);
     path[i] = save;
     if (g < 0) return -1;
   }
   return g;
 }
 
-/* a 1-D dataset without time stamps (H5LTmake_dataset uses the default creation list) */
-static herr_t make_dataset(vehl_file *f, hid_t g, const char *name, hid_t type, size_t n,
-                           const void *v)
+/* the UTF-8 variable-length string type (closed by the caller) */
+static hid_t vlen_string(void)
+{
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+/* scalar attributes on an object, replacing an existing one */
+static herr_t put_attr(hid_t obj, const char *name, hid_t ftype, hid_t mtype, const void *v)
+{
+  if (H5Aexists(obj, name) > 0 && H5Adelete(obj, name) < 0) return -1;
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = sp >= 0 ? H5Acreate2(obj, name, ftype, sp, H5P_DEFAULT, H5P_DEFAULT) : -1;
+  herr_t e = a >= 0 ? H5Awrite(a, mtype, v) : -1;
+  if (a >= 0 && H5Aclose(a) < 0) e = -1;
+  if (sp >= 0) H5Sclose(sp);
+  return e;
+}
+static herr_t put_double(hid_t obj, const char *name, double v)
+{
+  return put_attr(obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v);
+}
+static herr_t put_string(hid_t obj, const char *name, const char *v)
+{
+  hid_t t = vlen_string();
+  const char *s = v ? v : "";
+  herr_t e = put_attr(obj, name, t, t, &s);
+  H5Tclose(t);
+  return e;
+}
+
+/* a 1-D dataset without time stamps, with its "unit" attribute */
+static herr_t make_dataset(vehl_file *f, hid_t g, const char *name, hid_t ftype, hid_t mtype,
+                           size_t n, const void *v, const char *unit)
 {
   hsize_t dims[1] = {n};
   hid_t sp = H5Screate_simple(1, dims, NULL);
   if (sp < 0) return -1;
-  hid_t d = H5Dcreate2(g, name, type, sp, H5P_DEFAULT, f->dcpl, H5P_DEFAULT);
-  herr_t e = d < 0 ? -1 : (n ? H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : 0);
-  if (d >= 0) H5Dclose(d);
+  hid_t d = H5Dcreate2(g, name, ftype, sp, H5P_DEFAULT, f->dcpl, H5P_DEFAULT);
+  herr_t e = d < 0 ? -1 : (n ? H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) : 0);
+  if (e >= 0) e = put_string(d, "unit", unit ? unit : "");
+  if (d >= 0 && H5Dclose(d) < 0) e = -1;
   H5Sclose(sp);
+  return e;
+}
+
+/* `scale` (a dataset of g) becomes a dimension scale attached to each of `names` */
+static herr_t attach_scale(hid_t g, const char *scale, const char *const *names, size_t n)
+{
+  hid_t s = H5Dopen2(g, scale, H5P_DEFAULT);
+  herr_t e = s < 0 ? -1 : H5DSset_scale(s, scale);
+  for (size_t k = 0; k < n && e >= 0; k++) {
+    if (H5Lexists(g, names[k], H5P_DEFAULT) <= 0) continue;
+    hid_t d = H5Dopen2(g, names[k], H5P_DEFAULT);
+    e = d < 0 ? -1 : H5DSattach_scale(d, s, 0);
+    if (d >= 0) H5Dclose(d);
+  }
+  if (s >= 0) H5Dclose(s);
+  return e;
+}
+
+/* the status codes of vehl_error.h with their meanings, as a compound table */
+static herr_t status_table(vehl_file *f)
+{
+  typedef struct { int code; const char *meaning; } row;
+  row rows[64];
+  size_t n = 0;
+  for (int c = -32; c <= 32 && n < 64; c++)
+    if (strcmp(vehl_strerror(c), "unknown status")) rows[n++] = (row){c, vehl_strerror(c)};
+  hid_t s = vlen_string();
+  hid_t mt = H5Tcreate(H5T_COMPOUND, sizeof(row)), ft = H5Tcreate(H5T_COMPOUND, 4 + sizeof(char *));
+  H5Tinsert(mt, "code", HOFFSET(row, code), H5T_NATIVE_INT);
+  H5Tinsert(mt, "meaning", HOFFSET(row, meaning), s);
+  H5Tinsert(ft, "code", 0, H5T_STD_I32LE);
+  H5Tinsert(ft, "meaning", 4, s);
+  hid_t g = H5Gopen2(f->id, "/", H5P_DEFAULT);
+  herr_t e = g < 0 ? -1 : make_dataset(f, g, "status_codes", ft, mt, n, rows, "1");
+  if (e >= 0) {
+    hid_t d = H5Dopen2(g, "status_codes", H5P_DEFAULT);
+    e = d < 0 ? -1 : put_string(d, "description", "vehl status codes (vehl_error.h): 0 success "
+                                "(a result), > 0 stopped for this reason (no result), < 0 failure");
+    if (d >= 0) H5Dclose(d);
+  }
+  if (g >= 0) H5Gclose(g);
+  H5Tclose(ft); H5Tclose(mt); H5Tclose(s);
   return e;
 }
 
 vehl_file *vehl_io_create(const char *path, const char *driver)
 {
-  if (!path) {
-    vehl_error("output path is NULL", __FILE__, __LINE__, VEHL_EINVAL);
+  if (!path || !*path) {
+    vehl_error("output path is NULL or empty", __FILE__, __LINE__, VEHL_EINVAL);
+    return NULL;
+  }
+  if (strlen(path) >= 1000) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "output = %.40s...: path too long", path);
     return NULL;
   }
   vehl_file *f = calloc(1, sizeof *f);
-  if (!f) return NULL;
+  if (!f) { vehl_error("output: out of memory", __FILE__, __LINE__, VEHL_ENOMEM); return NULL; }
   snprintf(f->path, sizeof f->path, "%s", path);
-  snprintf(f->tmp, sizeof f->tmp, "%s.tmp", path);
+  /* a unique name in the target directory (so that rename is atomic), created with O_EXCL
+     and mode 0600: never an existing file, never through a symbolic link */
+  snprintf(f->tmp, sizeof f->tmp, "%s.tmp-XXXXXX", path);
+  f->fd = mkstemp(f->tmp);
+  if (f->fd < 0) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: cannot create the file (temporary "
+                "%s): %s", path, f->tmp, strerror(errno));
+    free(f);
+    return NULL;
+  }
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE), fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_obj_track_times(fcpl, 0); /* the root group */
+  H5Pset_fapl_core(fapl, 1 << 20, 0); /* in memory; written by vehl_io_close */
   f->gcpl = H5Pcreate(H5P_GROUP_CREATE);
   H5Pset_obj_track_times(f->gcpl, 0);
   f->dcpl = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_obj_track_times(f->dcpl, 0);
-  f->id = H5Fcreate(f->tmp, H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  f->id = H5Fcreate(f->tmp, H5F_ACC_TRUNC, fcpl, fapl);
   H5Pclose(fcpl);
-  if (f->id < 0) {
+  H5Pclose(fapl);
+  int st = f->id < 0 ? VEHL_EIO : VEHL_SUCCESS;
+  if (!st) st = vehl_io_attr_string(f, "/", "revision", vehl_revision());
+  if (!st) st = vehl_io_attr_string(f, "/", "driver", driver ? driver : "");
+  if (!st) st = vehl_io_attr_string(f, "/", "library", "vehl");
+  if (!st && status_table(f) < 0) st = VEHL_EIO;
+  if (st) {
+    if (f->id >= 0) H5Fclose(f->id);
     H5Pclose(f->gcpl);
     H5Pclose(f->dcpl);
-    vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: cannot create the file (directory "
-                "missing or not writable)", path);
+    close(f->fd);
+    unlink(f->tmp);
+    vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: HDF5 cannot create the file", path);
     free(f);
     return NULL;
   }
-  vehl_io_attr_string(f, "/", "revision", vehl_revision());
-  vehl_io_attr_string(f, "/", "driver", driver ? driver : "");
-  vehl_io_attr_string(f, "/", "library", "vehl");
   return f;
+}
+
+/* write all of buf to fd; 0 or errno */
+static int write_all(int fd, const unsigned char *buf, size_t n)
+{
+  while (n) {
+    ssize_t k = write(fd, buf, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return k < 0 ? errno : EIO;
+    buf += k;
+    n -= (size_t)k;
+  }
+  return 0;
 }
 
 int vehl_io_close(vehl_file *f, int commit)
 {
   if (!f) return VEHL_SUCCESS;
-  int st = VEHL_SUCCESS;
+  int st = VEHL_SUCCESS, err = 0;
+  const char *what = "";
+  unsigned char *img = NULL;
+  ssize_t sz = 0;
+  if (commit) {
+    /* the metadata cache is written into the image first */
+    sz = H5Fflush(f->id, H5F_SCOPE_GLOBAL) < 0 ? -1 : H5Fget_file_image(f->id, NULL, 0);
+    img = sz > 0 ? malloc((size_t)sz) : NULL;
+    if (!img || H5Fget_file_image(f->id, img, (size_t)sz) != sz) {
+      st = VEHL_EIO;
+      what = "HDF5 cannot assemble the file image";
+    }
+  }
+  /* every HDF5 object is closed here, whatever happened */
   H5Pclose(f->gcpl);
   H5Pclose(f->dcpl);
-  if (H5Fclose(f->id) < 0) st = VEHL_EIO;
-  if (commit && st == VEHL_SUCCESS) {
-    if (rename(f->tmp, f->path) != 0) {
-      vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: cannot rename from %s", f->path,
-                  f->tmp);
+  if (H5Fclose(f->id) < 0 && !st) { st = VEHL_EIO; what = "HDF5 cannot close the file"; }
+  if (commit && !st) {
+    mode_t um = umask(0);
+    umask(um);
+    if (fchmod(f->fd, 0666 & ~um) || (err = write_all(f->fd, img, (size_t)sz)) ||
+        fsync(f->fd)) {
+      err = err ? err : errno;
+      what = "cannot write";
       st = VEHL_EIO;
     }
   }
-  if (!commit || st != VEHL_SUCCESS) remove(f->tmp);
+  if (close(f->fd) && !st) { err = errno; what = "cannot write (close)"; st = VEHL_EIO; }
+  if (commit && !st && rename(f->tmp, f->path)) {
+    err = errno;
+    what = "cannot rename the temporary file";
+    st = VEHL_EIO;
+  }
+  if (st || !commit) unlink(f->tmp);
+  if (st)
+    vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "output = %s: %s%s%s", f->path, what,
+                err ? ": " : "", err ? strerror(err) : "");
+  free(img);
   free(f);
   return st;
 }
@@ -123,46 +268,75 @@ int vehl_io_attr_double(vehl_file *f, const char *group, const char *name, doubl
 {
   hid_t g = group_open(f, group);
   if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  herr_t e = H5LTset_attribute_double(g, ".", name, &v, 1);
-  if (unit && *unit) {
+  herr_t e = put_double(g, name, v);
+  if (e >= 0 && unit && *unit) {
     char un[256];
     snprintf(un, sizeof un, "%s_unit", name);
-    H5LTset_attribute_string(g, ".", un, unit);
+    e = put_string(g, un, unit);
   }
   H5Gclose(g);
-  return e < 0 ? VEHL_EIO : VEHL_SUCCESS;
+  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write attribute %s of %s", name, group);
+  return VEHL_SUCCESS;
 }
 
 int vehl_io_attr_string(vehl_file *f, const char *group, const char *name, const char *v)
 {
   hid_t g = group_open(f, group);
   if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  herr_t e = H5LTset_attribute_string(g, ".", name, v);
+  herr_t e = put_string(g, name, v);
   H5Gclose(g);
-  return e < 0 ? VEHL_EIO : VEHL_SUCCESS;
+  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write attribute %s of %s", name, group);
+  return VEHL_SUCCESS;
+}
+
+static int write_any(vehl_file *f, const char *group, const char *name, hid_t ft, hid_t mt,
+                     const void *v, size_t n, const char *unit)
+{
+  hid_t g = group_open(f, group);
+  if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
+  herr_t e = make_dataset(f, g, name, ft, mt, n, v, unit);
+  H5Gclose(g);
+  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write %s/%s", group, name);
+  return VEHL_SUCCESS;
 }
 
 int vehl_io_write_array(vehl_file *f, const char *group, const char *name, const double *v,
                         size_t n, const char *unit)
 {
-  hid_t g = group_open(f, group);
-  if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  herr_t e = make_dataset(f, g, name, H5T_NATIVE_DOUBLE, n, v);
-  if (e >= 0 && unit) e = H5LTset_attribute_string(g, name, "unit", unit);
-  H5Gclose(g);
-  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write %s/%s", group, name);
-  return VEHL_SUCCESS;
+  return write_any(f, group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, n, unit);
 }
 
 int vehl_io_write_int_array(vehl_file *f, const char *group, const char *name, const int *v,
                             size_t n)
 {
-  hid_t g = group_open(f, group);
-  if (g < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot open group %s", group);
-  herr_t e = make_dataset(f, g, name, H5T_NATIVE_INT, n, v);
-  H5Gclose(g);
-  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot write %s/%s", group, name);
-  return VEHL_SUCCESS;
+  return write_any(f, group, name, H5T_STD_I32LE, H5T_NATIVE_INT, v, n, "1");
+}
+
+/* ------------------------------------------------------------------ the parameter set */
+
+/* one parameter: a number (s == NULL) or a string */
+typedef struct {
+  char name[48];
+  double v;
+  const char *unit, *s;
+} item;
+enum { MAX_ITEMS = 64 + 4 * VEHL_MAX_PRONY };
+
+static void num(item *it, size_t *n, const char *name, double v, const char *unit)
+{
+  if (*n >= MAX_ITEMS) return;
+  snprintf(it[*n].name, sizeof it[*n].name, "%s", name);
+  it[*n].v = v;
+  it[*n].unit = unit;
+  it[(*n)++].s = NULL;
+}
+static void str(item *it, size_t *n, const char *name, const char *s)
+{
+  if (*n >= MAX_ITEMS) return;
+  snprintf(it[*n].name, sizeof it[*n].name, "%s", name);
+  it[*n].v = 0;
+  it[*n].unit = NULL;
+  it[(*n)++].s = s;
 }
 
 static const char *kind_name(vehl_material_kind k)
@@ -170,28 +344,93 @@ static const char *kind_name(vehl_material_kind k)
   return k == VEHL_RIGID ? "rigid" : k == VEHL_ELASTIC ? "elastic" : "viscoelastic";
 }
 
-static void write_material(vehl_file *f, const char *g, const char *who, const vehl_material *m)
+static void material_items(item *it, size_t *n, const char *who, const vehl_material *m)
 {
-  char n[128];
-  snprintf(n, sizeof n, "%s_kind", who);
-  vehl_io_attr_string(f, g, n, kind_name(m->kind));
+  char k[48];
+#define NM(fmt, ...) (snprintf(k, sizeof k, fmt, __VA_ARGS__), k)
+  str(it, n, NM("%s_kind", who), kind_name(m->kind));
   if (m->kind == VEHL_RIGID) return;
-  snprintf(n, sizeof n, "%s_E_inf", who);
-  vehl_io_attr_double(f, g, n, m->E_inf, "Pa");
-  snprintf(n, sizeof n, "%s_E0", who);
-  vehl_io_attr_double(f, g, n, vehl_material_E0(m), "Pa");
-  snprintf(n, sizeof n, "%s_nu", who);
-  vehl_io_attr_double(f, g, n, m->nu, "1");
-  if (m->kind == VEHL_VISCOELASTIC) {
-    snprintf(n, sizeof n, "%s_history", who);
-    vehl_io_attr_string(f, g, n, m->history == VEHL_HISTORY_EXACT ? "exact" : "truncated");
-    for (size_t k = 0; k < m->nterms; k++) {
-      snprintf(n, sizeof n, "%s_C%zu", who, k);
-      vehl_io_attr_double(f, g, n, m->C[k], "1/Pa");
-      snprintf(n, sizeof n, "%s_tau%zu", who, k);
-      vehl_io_attr_double(f, g, n, m->tau[k], "s");
-    }
+  num(it, n, NM("%s_E_inf", who), m->E_inf, "Pa");
+  num(it, n, NM("%s_E0", who), vehl_material_E0(m), "Pa");
+  num(it, n, NM("%s_nu", who), m->nu, "1");
+  if (m->kind != VEHL_VISCOELASTIC) return;
+  str(it, n, NM("%s_history", who), m->history == VEHL_HISTORY_EXACT ? "exact" : "truncated");
+  num(it, n, NM("%s_nterms", who), (double)m->nterms, "1");
+  for (size_t j = 0; j < m->nterms; j++) {
+    num(it, n, NM("%s_C%zu", who, j), m->C[j], "1/Pa");
+    num(it, n, NM("%s_tau%zu", who, j), m->tau[j], "s");
   }
+#undef NM
+}
+
+/* the full parameter set of P as a list of items */
+static size_t param_items(const vehl_params *P, item *it)
+{
+  size_t n = 0;
+  const int soft_b = P->bearing.kind != VEHL_RIGID;
+  const double E0 = soft_b ? vehl_material_E0(&P->bearing) : vehl_material_E0(&P->journal);
+  if (isfinite(E0)) {
+    num(it, &n, "F", P->W / (E0 * P->R_B), "1");
+    str(it, &n, "F_convention", soft_b ? "F = W/(E_0 R_B), E_0 = rubbery modulus of the bearing"
+                                       : "F = W/(E_0 R_B), E_0 = rubbery modulus of the journal");
+  }
+  num(it, &n, "R_B", P->R_B, "m");
+  num(it, &n, "c", P->c, "m");
+  num(it, &n, "eta", P->eta, "Pa s");
+  num(it, &n, "omega_B", P->omega_B, "rad/s");
+  num(it, &n, "omega_J", P->omega_J, "rad/s");
+  const double tau = vehl_params_tau(P);
+  if (isfinite(tau)) {
+    num(it, &n, "tau", tau, "s");
+    num(it, &n, "w_B", P->omega_B * tau, "1");
+    num(it, &n, "w_J", P->omega_J * tau, "1");
+    str(it, &n, "w_convention", P->bearing.kind == VEHL_VISCOELASTIC
+        ? "w = omega tau, tau = first Prony retardation time of the bearing"
+        : "w = omega tau, tau = first Prony retardation time of the journal");
+  } else {
+    str(it, &n, "w_convention", "none: no viscoelastic body (no time scale tau)");
+  }
+  num(it, &n, "W", P->W, "N/m");
+  num(it, &n, "load_angle", P->load_angle, "rad");
+  double ths = P->theta_supply;
+  const char *sc = "p = 0 on the arc containing theta_supply (given)";
+  if (isnan(ths)) {
+    ths = P->prescribe_e ? atan2(P->ey, P->ex) + M_PI : P->load_angle + M_PI;
+    sc = P->prescribe_e ? "p = 0 on the arc containing theta_supply = opposite the line of centres"
+                        : "p = 0 on the arc containing theta_supply = load_angle + pi (opposite "
+                          "the load line)";
+  }
+  num(it, &n, "theta_supply", ths, "rad");
+  str(it, &n, "supply", sc);
+  num(it, &n, "N", (double)P->N, "1");
+  str(it, &n, "mode", P->mode == VEHL_MODE_EHL ? "ehl" : "dry");
+  str(it, &n, "bearing_kernel", P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
+  str(it, &n, "n1", P->n1 == VEHL_N1_PAPER ? "paper" : "physical");
+  if (P->n1 == VEHL_N1_PHYSICAL) num(it, &n, "housing_radius", P->housing_radius, "m");
+  str(it, &n, "couette", P->couette_full ? "360" : "film");
+  str(it, &n, "cavitation", P->cavitation == VEHL_CAV_REYNOLDS ? "reynolds"
+                            : P->cavitation == VEHL_CAV_NONE   ? "none" : "gumbel");
+  num(it, &n, "prescribe_e", (double)P->prescribe_e, "1");
+  if (P->prescribe_e) {
+    num(it, &n, "prescribed_ex", P->ex, "m");
+    num(it, &n, "prescribed_ey", P->ey, "m");
+  }
+  str(it, &n, "chi_J_reference", "torque about the journal centre O' (T_J); T_J_O is about O");
+  material_items(it, &n, "bearing", &P->bearing);
+  material_items(it, &n, "journal", &P->journal);
+  return n;
+}
+
+int vehl_io_write_params(vehl_file *f, const char *g, const vehl_params *P)
+{
+  if (!f || !P) VEHL_ERROR("write_params: NULL argument", VEHL_EINVAL);
+  item it[MAX_ITEMS];
+  size_t n = param_items(P, it);
+  int st = 0;
+  for (size_t k = 0; k < n && !st; k++)
+    st = it[k].s ? vehl_io_attr_string(f, g, it[k].name, it[k].s)
+                 : vehl_io_attr_double(f, g, it[k].name, it[k].v, it[k].unit);
+  return st;
 }
 
 int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
@@ -199,100 +438,100 @@ int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
 {
   if (!f || !P || !r) VEHL_ERROR("write_solution: NULL argument", VEHL_EINVAL);
   const size_t N = r->N;
-  int st = 0;
-  st |= vehl_io_write_array(f, g, "theta", r->theta, N, "rad");
-  st |= vehl_io_write_array(f, g, "p", r->p, N, "Pa");
-  st |= vehl_io_write_array(f, g, "h", r->h, N, "m");
-  st |= vehl_io_write_array(f, g, "uB", r->uB, N, "m");
-  st |= vehl_io_write_array(f, g, "uJ", r->uJ, N, "m");
-  st |= vehl_io_write_array(f, g, "tauB", r->tauB, N, "Pa");
-  st |= vehl_io_write_array(f, g, "tauJ", r->tauJ, N, "Pa");
-  st |= vehl_io_write_array(f, g, "residual_history", r->stats.history, r->stats.nhistory, "1");
-  if (st) return VEHL_EIO;
-  /* parameters */
-  vehl_io_attr_double(f, g, "R_B", P->R_B, "m");
-  vehl_io_attr_double(f, g, "c", P->c, "m");
-  vehl_io_attr_double(f, g, "eta", P->eta, "Pa s");
-  vehl_io_attr_double(f, g, "omega_B", P->omega_B, "rad/s");
-  vehl_io_attr_double(f, g, "omega_J", P->omega_J, "rad/s");
-  vehl_io_attr_double(f, g, "W", P->W, "N/m");
-  vehl_io_attr_double(f, g, "load_angle", P->load_angle, "rad");
-  vehl_io_attr_double(f, g, "theta_supply", P->theta_supply, "rad");
-  vehl_io_attr_double(f, g, "N", (double)P->N, "1");
-  vehl_io_attr_string(f, g, "mode", P->mode == VEHL_MODE_EHL ? "ehl" : "dry");
-  vehl_io_attr_string(f, g, "bearing_kernel",
-                      P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
-  vehl_io_attr_string(f, g, "n1", P->n1 == VEHL_N1_PAPER ? "paper" : "physical");
-  vehl_io_attr_string(f, g, "couette", P->couette_full ? "360" : "film");
-  vehl_io_attr_string(f, g, "cavitation", P->cavitation == VEHL_CAV_REYNOLDS ? "reynolds"
-                                          : P->cavitation == VEHL_CAV_NONE   ? "none" : "gumbel");
-  write_material(f, g, "bearing", &P->bearing);
-  write_material(f, g, "journal", &P->journal);
+  static const char *const over_theta[] = {"p", "h", "uB", "uJ", "tauB", "tauJ"};
+  const double *arr[] = {r->p, r->h, r->uB, r->uJ, r->tauB, r->tauJ};
+  static const char *const unit[] = {"Pa", "m", "m", "m", "Pa", "Pa"};
+  int st = vehl_io_write_array(f, g, "theta", r->theta, N, "rad");
+  for (size_t k = 0; k < 6 && !st; k++) st = vehl_io_write_array(f, g, over_theta[k], arr[k], N, unit[k]);
+  if (!st) st = vehl_io_write_array(f, g, "residual_history", r->stats.history, r->stats.nhistory, "1");
+  if (st) return st;
+  hid_t gid = group_open(f, g);
+  herr_t e = gid < 0 ? -1 : attach_scale(gid, "theta", over_theta, 6);
+  if (gid >= 0) H5Gclose(gid);
+  if (e < 0) VEHL_ERRORF(VEHL_EIO, "HDF5: cannot attach the dimension scale theta in %s", g);
+  if ((st = vehl_io_write_params(f, g, P))) return st;
   /* status and statistics */
-  vehl_io_attr_double(f, g, "status", r->stats.status, "1");
-  vehl_io_attr_string(f, g, "status_text", vehl_strerror(r->stats.status));
-  vehl_io_attr_double(f, g, "iterations", (double)r->stats.iterations, "1");
-  vehl_io_attr_double(f, g, "continuation_steps", (double)r->stats.steps, "1");
-  vehl_io_attr_double(f, g, "linear_solves", (double)r->stats.linear_solves, "1");
-  vehl_io_attr_double(f, g, "residual", r->stats.residual, "1");
-  vehl_io_attr_string(f, g, "revision", vehl_revision());
-  /* results */
-  vehl_io_attr_double(f, g, "ex", r->ex, "m");
-  vehl_io_attr_double(f, g, "ey", r->ey, "m");
-  vehl_io_attr_double(f, g, "eps", r->eps, "1");
-  vehl_io_attr_double(f, g, "attitude", r->attitude, "rad");
-  vehl_io_attr_double(f, g, "h_min", r->h_min, "m");
-  vehl_io_attr_double(f, g, "theta_h_min", r->theta_h_min, "rad");
-  vehl_io_attr_double(f, g, "p_max", r->p_max, "Pa");
-  vehl_io_attr_double(f, g, "theta_p_max", r->theta_p_max, "rad");
-  vehl_io_attr_double(f, g, "u_bar", r->u_bar, "m/s");
-  vehl_io_attr_double(f, g, "hersey", r->hersey, "1");
-  vehl_io_attr_double(f, g, "T_B", r->T_B, "N m/m");
-  vehl_io_attr_double(f, g, "T_J", r->T_J, "N m/m");
-  vehl_io_attr_double(f, g, "T_J_O", r->T_J_O, "N m/m");
-  vehl_io_attr_double(f, g, "chi_B", r->chi_B, "1");
-  vehl_io_attr_double(f, g, "chi_J", r->chi_J, "1");
-  vehl_io_attr_double(f, g, "chi_vB", r->chi_vB, "1");
-  vehl_io_attr_double(f, g, "chi_vJ", r->chi_vJ, "1");
-  vehl_io_attr_double(f, g, "chi_vB_no_n1", r->chi_vB_no_n1, "1");
-  vehl_io_attr_double(f, g, "chi_vJ_no_n1", r->chi_vJ_no_n1, "1");
-  vehl_io_attr_double(f, g, "P_vd_B", r->P_vd_B, "W/m");
-  vehl_io_attr_double(f, g, "P_vd_J", r->P_vd_J, "W/m");
-  vehl_io_attr_double(f, g, "P_in", r->P_in, "W/m");
-  vehl_io_attr_double(f, g, "D_film", r->D_film, "W/m");
-  vehl_io_attr_double(f, g, "theta_app", r->theta_app, "rad");
-  vehl_io_attr_double(f, g, "arm", r->arm, "m");
-  vehl_io_attr_double(f, g, "Fp_x", r->Fp[0], "N/m");
-  vehl_io_attr_double(f, g, "Fp_y", r->Fp[1], "N/m");
-  vehl_io_attr_double(f, g, "Ft_x", r->Ft[0], "N/m");
-  vehl_io_attr_double(f, g, "Ft_y", r->Ft[1], "N/m");
-  vehl_io_attr_double(f, g, "q_film", r->q_film, "m^2/s");
-  if (P->mode == VEHL_MODE_DRY)
-    vehl_io_attr_double(f, g, "contact_half_angle", r->contact_half_angle, "rad");
-  return VEHL_SUCCESS;
+  st |= vehl_io_attr_double(f, g, "status", r->stats.status, "1");
+  st |= vehl_io_attr_string(f, g, "status_text", vehl_strerror(r->stats.status));
+  st |= vehl_io_attr_double(f, g, "iterations", (double)r->stats.iterations, "1");
+  st |= vehl_io_attr_double(f, g, "continuation_steps", (double)r->stats.steps, "1");
+  st |= vehl_io_attr_double(f, g, "linear_solves", (double)r->stats.linear_solves, "1");
+  st |= vehl_io_attr_double(f, g, "residual", r->stats.residual, "1");
+  st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
+  /* the reported quantities (vehl_quantity.h) */
+  for (int q = 0; q < VEHL_NQ && !st; q++) {
+    const vehl_quantity *Q = &vehl_quantities[q];
+    if ((Q->flags & VEHL_QF_DRY) && P->mode != VEHL_MODE_DRY) continue;
+    st = vehl_io_attr_double(f, g, Q->name, vehl_quantity_get(r, q), Q->unit);
+  }
+  return st ? VEHL_EIO : VEHL_SUCCESS;
+}
+
+/* a dataset of strings over the sweep points */
+static int write_strings(vehl_file *f, const char *g, const char *name, const char **v, size_t n)
+{
+  hid_t t = vlen_string();
+  int st = write_any(f, g, name, t, t, v, n, "");
+  H5Tclose(t);
+  return st;
 }
 
 int vehl_io_write_sweep(vehl_file *f, const char *g, const void *sweep, const char *x_unit)
 {
   const vehl_sweep *s = sweep;
+  if (!f || !s) VEHL_ERROR("write_sweep: NULL argument", VEHL_EINVAL);
   const size_t n = s->n;
-  int st = 0;
-  st |= vehl_io_write_array(f, g, "x", s->x, n, x_unit);
+  const char *names[VEHL_NQ + 3 + MAX_ITEMS];
+  size_t nn = 0;
+  int st = vehl_io_write_array(f, g, "x", s->x, n, x_unit);
   st |= vehl_io_write_int_array(f, g, "status", s->status, n);
-  st |= vehl_io_write_array(f, g, "eps", s->eps, n, "1");
-  st |= vehl_io_write_array(f, g, "attitude", s->attitude, n, "rad");
-  st |= vehl_io_write_array(f, g, "h_min", s->h_min, n, "m");
-  st |= vehl_io_write_array(f, g, "p_max", s->p_max, n, "Pa");
-  st |= vehl_io_write_array(f, g, "theta_p_max", s->theta_p_max, n, "rad");
-  st |= vehl_io_write_array(f, g, "theta_h_min", s->theta_h_min, n, "rad");
-  st |= vehl_io_write_array(f, g, "chi_B", s->chi_B, n, "1");
-  st |= vehl_io_write_array(f, g, "chi_J", s->chi_J, n, "1");
-  st |= vehl_io_write_array(f, g, "chi_vB", s->chi_vB, n, "1");
-  st |= vehl_io_write_array(f, g, "chi_vJ", s->chi_vJ, n, "1");
-  st |= vehl_io_write_array(f, g, "chi_vB_no_n1", s->chi_vB_no_n1, n, "1");
-  st |= vehl_io_write_array(f, g, "hersey", s->hersey, n, "1");
+  names[nn++] = "status";
+  for (int q = 0; q < VEHL_NQ; q++) {
+    const vehl_quantity *Q = &vehl_quantities[q];
+    if ((Q->flags & VEHL_QF_DRY) && s->par[0].mode != VEHL_MODE_DRY) continue;
+    st |= vehl_io_write_array(f, g, Q->name, s->q[q], n, Q->unit);
+    names[nn++] = Q->name;
+  }
   st |= vehl_io_write_array(f, g, "residual", s->residual, n, "1");
   st |= vehl_io_write_array(f, g, "iterations", s->iterations, n, "1");
+  names[nn++] = "residual";
+  names[nn++] = "iterations";
   st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
-  return st ? VEHL_EIO : VEHL_SUCCESS;
+  if (st) return VEHL_EIO;
+  /* the parameters: equal at every point -> attribute; otherwise a dataset over x */
+  item *all = malloc((n ? n : 1) * MAX_ITEMS * sizeof *all);
+  size_t *cnt = malloc((n ? n : 1) * sizeof *cnt);
+  double *col = malloc((n ? n : 1) * sizeof *col);
+  const char **scol = malloc((n ? n : 1) * sizeof *scol);
+  if (!all || !cnt || !col || !scol) st = VEHL_ENOMEM;
+  for (size_t i = 0; !st && i < n; i++) cnt[i] = param_items(&s->par[i], all + i * MAX_ITEMS);
+  for (size_t k = 0; !st && n && k < cnt[0]; k++) {
+    const item *a = &all[k];
+    int same = 1;
+    for (size_t i = 0; i < n; i++) {
+      const item *b = NULL;
+      for (size_t j = 0; j < cnt[i] && !b; j++)
+        if (!strcmp(all[i * MAX_ITEMS + j].name, a->name)) b = &all[i * MAX_ITEMS + j];
+      if (a->s) scol[i] = b && b->s ? b->s : "";
+      else col[i] = b && !b->s ? b->v : NAN;
+      if (a->s ? strcmp(scol[i], a->s) != 0
+               : !(col[i] == a->v || (isnan(col[i]) && isnan(a->v))))
+        same = 0;
+    }
+    if (same) st = a->s ? vehl_io_attr_string(f, g, a->name, a->s)
+                        : vehl_io_attr_double(f, g, a->name, a->v, a->unit);
+    else {
+      st = a->s ? write_strings(f, g, a->name, scol, n)
+                : vehl_io_write_array(f, g, a->name, col, n, a->unit);
+      if (nn < sizeof names / sizeof *names) names[nn++] = a->name;
+    }
+  }
+  if (!st) {
+    hid_t gid = group_open(f, g);
+    if (gid < 0 || attach_scale(gid, "x", names, nn) < 0) st = VEHL_EIO;
+    if (gid >= 0) H5Gclose(gid);
+  }
+  free(all); free(cnt); free(col); free(scol);
+  if (st) VEHL_ERRORF(st, "HDF5: cannot write the sweep %s", g);
+  return VEHL_SUCCESS;
 }

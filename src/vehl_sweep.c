@@ -7,7 +7,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-void vehl_sweep_set_wJ(vehl_params *p, double wJ) { p->omega_J = wJ; }
+double vehl_params_tau(const vehl_params *p)
+{
+  if (p->bearing.kind == VEHL_VISCOELASTIC && p->bearing.nterms) return p->bearing.tau[0];
+  if (p->journal.kind == VEHL_VISCOELASTIC && p->journal.nterms) return p->journal.tau[0];
+  return NAN;
+}
+
+void vehl_sweep_set_wJ(vehl_params *p, double wJ) { p->omega_J = wJ / vehl_params_tau(p); }
 void vehl_sweep_set_load(vehl_params *p, double W) { p->W = W; }
 
 vehl_sweep *vehl_sweep_alloc(size_t n)
@@ -15,24 +22,38 @@ vehl_sweep *vehl_sweep_alloc(size_t n)
   vehl_sweep *s = calloc(1, sizeof *s);
   if (!s) return NULL;
   s->n = n;
-  double **a[] = {&s->x, &s->eps, &s->attitude, &s->h_min, &s->p_max, &s->theta_p_max,
-                  &s->theta_h_min, &s->chi_B, &s->chi_J, &s->chi_vB, &s->chi_vJ,
-                  &s->chi_vB_no_n1, &s->hersey, &s->residual, &s->iterations};
-  for (size_t k = 0; k < sizeof a / sizeof *a; k++)
-    if (!(*a[k] = calloc(n ? n : 1, sizeof(double)))) { vehl_sweep_free(s); return NULL; }
-  s->status = calloc(n ? n : 1, sizeof(int));
-  if (!s->status) { vehl_sweep_free(s); return NULL; }
+  const size_t m = n ? n : 1;
+  /* one block for all quantities */
+  double *block = calloc(m * VEHL_NQ, sizeof(double));
+  s->x = calloc(m, sizeof(double));
+  s->residual = calloc(m, sizeof(double));
+  s->iterations = calloc(m, sizeof(double));
+  s->status = calloc(m, sizeof(int));
+  s->par = calloc(m, sizeof *s->par);
+  if (!block || !s->x || !s->residual || !s->iterations || !s->status || !s->par) {
+    free(block);
+    vehl_sweep_free(s);
+    return NULL;
+  }
+  for (size_t k = 0; k < VEHL_NQ; k++) s->q[k] = block + k * m;
   return s;
 }
 
 void vehl_sweep_free(vehl_sweep *s)
 {
   if (!s) return;
-  free(s->x); free(s->eps); free(s->attitude); free(s->h_min); free(s->p_max);
-  free(s->theta_p_max); free(s->theta_h_min); free(s->chi_B); free(s->chi_J); free(s->chi_vB);
-  free(s->chi_vJ); free(s->chi_vB_no_n1); free(s->hersey); free(s->residual);
-  free(s->iterations); free(s->status);
+  free(s->q[0]);
+  free(s->x); free(s->residual); free(s->iterations); free(s->status); free(s->par);
   free(s);
+}
+
+void vehl_sweep_store(vehl_sweep *s, size_t i, double x, int st, const vehl_result *r)
+{
+  s->x[i] = x;
+  s->status[i] = st;
+  s->iterations[i] = (double)r->stats.iterations;
+  s->residual[i] = r->stats.residual;
+  for (int k = 0; k < VEHL_NQ; k++) s->q[k][i] = st == 0 ? vehl_quantity_get(r, k) : NAN;
 }
 
 int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const double *x, size_t n,
@@ -56,25 +77,11 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
   for (size_t i = 0; i < n; i++) {
     const vehl_params *p = &pts[i];
     int st = warm ? vehl_solve_warm(ws, p, opt, r) : vehl_solve(ws, p, opt, r);
-    out->x[i] = x[i];
-    out->status[i] = st;
-    out->iterations[i] = (double)r->stats.iterations;
-    out->residual[i] = r->stats.residual;
-    if (st == 0) {
-      warm = 1;
-      out->eps[i] = r->eps; out->attitude[i] = r->attitude; out->h_min[i] = r->h_min;
-      out->p_max[i] = r->p_max; out->theta_p_max[i] = r->theta_p_max;
-      out->theta_h_min[i] = r->theta_h_min; out->chi_B[i] = r->chi_B; out->chi_J[i] = r->chi_J;
-      out->chi_vB[i] = r->chi_vB; out->chi_vJ[i] = r->chi_vJ;
-      out->chi_vB_no_n1[i] = r->chi_vB_no_n1; out->hersey[i] = r->hersey;
-    } else {
-      failed++;
-      warm = 0; /* the state is not a solution: the next point starts afresh */
-      double nan = NAN;
-      out->eps[i] = out->attitude[i] = out->h_min[i] = out->p_max[i] = nan;
-      out->theta_p_max[i] = out->theta_h_min[i] = out->chi_B[i] = out->chi_J[i] = nan;
-      out->chi_vB[i] = out->chi_vJ[i] = out->chi_vB_no_n1[i] = out->hersey[i] = nan;
-    }
+    out->par[i] = *p;
+    vehl_sweep_store(out, i, x[i], st, r);
+    /* after a stop the state is not a solution: the next point starts afresh */
+    warm = st == 0;
+    failed += st != 0;
     if (progress) progress(i, n, x[i], st, ctx);
   }
   vehl_result_free(r);

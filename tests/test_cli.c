@@ -18,8 +18,7 @@ installed library through pkg-config and run.
 */
 #include "check.h"
 #include "vehl.h"
-#include <hdf5.h>
-#include <hdf5_hl.h>
+#include <glob.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,11 +109,9 @@ static double stdout_value(const char *key)
 static double h5_attr(const char *file, const char *group, const char *name)
 {
   double v = NAN;
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return NAN;
-  if (H5LTget_attribute_double(f, group, name, &v) < 0) v = NAN;
-  H5Fclose(f);
+  vehl_h5 *f = vehl_h5_open(file);
+  if (f && vehl_h5_scalar(f, group, name, &v)) v = NAN;
+  vehl_h5_close(f);
   return v;
 }
 
@@ -123,25 +120,42 @@ static void h5_attr_string(const char *file, const char *group, const char *name
                            size_t n)
 {
   buf[0] = '\0';
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return;
-  hsize_t dims[1];
-  H5T_class_t cls;
-  size_t sz = 0;
-  if (H5LTget_attribute_info(f, group, name, dims, &cls, &sz) >= 0 && sz < n)
-    H5LTget_attribute_string(f, group, name, buf);
-  H5Fclose(f);
+  vehl_h5 *f = vehl_h5_open(file);
+  char *s = f ? vehl_h5_string(f, group, name) : NULL;
+  if (s && strlen(s) < n) memcpy(buf, s, strlen(s) + 1);
+  free(s);
+  vehl_h5_close(f);
 }
 
+/* a 1-D dataset "/group/name" into d (doubles) or iv (integers) */
 static int h5_read(const char *file, const char *dset, double *d, int *iv)
 {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  hid_t f = H5Fopen(file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return -1;
-  herr_t e = d ? H5LTread_dataset_double(f, dset, d) : H5LTread_dataset_int(f, dset, iv);
-  H5Fclose(f);
-  return e < 0 ? -1 : 0;
+  vehl_h5 *f = vehl_h5_open(file);
+  if (!f) return -1;
+  const char *sl = strrchr(dset, '/');
+  char g[256];
+  snprintf(g, sizeof g, "%.*s", (int)(sl - dset), dset);
+  size_t n = 0;
+  double *v = vehl_h5_array(f, *g ? g : "/", sl + 1, &n);
+  vehl_h5_close(f);
+  if (!v) return -1;
+  for (size_t i = 0; i < n; i++) {
+    if (d) d[i] = v[i];
+    else iv[i] = (int)v[i];
+  }
+  free(v);
+  return 0;
+}
+
+/* a temporary file of `path` (path.tmp-XXXXXX, vehl_io) left behind? */
+static int tmp_left(const char *path)
+{
+  char pat[400];
+  snprintf(pat, sizeof pat, "%s.tmp*", path);
+  glob_t gl;
+  int n = glob(pat, 0, NULL, &gl) == 0 ? (int)gl.gl_pathc : 0;
+  if (n) globfree(&gl);
+  return n;
 }
 
 /* the reference: the library called directly */
@@ -316,26 +330,22 @@ static void test_good(void)
     snprintf(a, sizeof a, "%s/stopped.h5", tmp);
     snprintf(args, sizeof args, "%s -o %s", stop[k].args, a);
     rc = vehl(args);
-    char t[320];
-    snprintf(t, sizeof t, "%s.tmp", a);
     snprintf(lab, sizeof lab, "cli stopped solve (%s): exit 1, reason, no file", stop[k].msg);
     check_true(lab, rc == 1 && strstr(err, "solve stopped") && strstr(err, stop[k].msg) &&
-               !exists(a) && !exists(t), "exit %d, file %d, tmp %d: %s", rc, exists(a),
-               exists(t), oneline(err, 200));
+               !exists(a) && !tmp_left(a), "exit %d, file %d, tmp %d: %s", rc, exists(a),
+               tmp_left(a), oneline(err, 200));
   }
 
   /* interrupted: SIGTERM while the temporary file exists removes it */
   snprintf(a, sizeof a, "%s/killed.h5", tmp);
   snprintf(args, sizeof args,
            "%s examples/hs-sweep.ini --N=512 --points=40 -q -o %s & pid=$!; "
-           "for i in 1 2 3 4 5 6 7 8 9 10; do test -e %s.tmp && break; sleep 0.05; done; "
-           "test -e %s.tmp && echo tmp-seen; kill -TERM $pid; wait $pid; echo rc=$?",
-           bin(), a, a, a);
+           "for i in 1 2 3 4 5 6 7 8 9 10; do ls %s.tmp-* >/dev/null 2>&1 && break; sleep 0.05; "
+           "done; ls %s.tmp-* >/dev/null 2>&1 && echo tmp-seen; kill -TERM $pid; wait $pid; "
+           "echo rc=$?", bin(), a, a, a);
   sh(args);
-  char t[320];
-  snprintf(t, sizeof t, "%s.tmp", a);
   check_true("cli interrupted: the temporary file is removed", strstr(out, "tmp-seen") &&
-             strstr(out, "rc=143") && !exists(a) && !exists(t), "%s", oneline(out, 100));
+             strstr(out, "rc=143") && !exists(a) && !tmp_left(a), "%s", oneline(out, 100));
 }
 
 /* ------------------------------------------------------------------ bad inputs */
@@ -346,6 +356,62 @@ typedef struct {
   int code;
   const char *msg;   /* must appear on stderr */
 } bad_case;
+
+/* mount a small tmpfs on dir (root only; 0 on success) */
+static int small_tmpfs(const char *dir, const char *opts)
+{
+  if (geteuid() != 0) return -1;
+  char cmd[600];
+  mkdir(dir, 0755);
+  snprintf(cmd, sizeof cmd, "mount -t tmpfs -o %s tmpfs '%s' 2>/dev/null", opts, dir);
+  return system(cmd) == 0 ? 0 : -1;
+}
+static void unmount(const char *dir)
+{
+  char cmd[600];
+  snprintf(cmd, sizeof cmd, "umount '%s'", dir);
+  if (system(cmd)) printf("  (could not unmount %s)\n", dir);
+  rmdir(dir);
+}
+
+/* the output file: -o = the input, no room for the file, a full disk */
+static void output_cases(void)
+{
+  char ini[300], args[1200], mnt[300], o[400];
+  snprintf(ini, sizeof ini, "%s/self.ini", tmp);
+  static const char text[] = "[case]\nN = 128\n";
+  write_file(ini, text, sizeof text - 1);
+  snprintf(args, sizeof args, "%s -o %s", ini, ini);
+  int rc = vehl(args);
+  char back[64];
+  slurp(ini, back, sizeof back);
+  check_true("cli -o equal to the input file: refused (exit 2), the input untouched",
+             rc == 2 && strstr(err, "is the configuration file") && !strcmp(back, text),
+             "exit %d: %s", rc, oneline(err, 200));
+  /* no inode left: the temporary file cannot be created (exit 3, the system's reason) */
+  snprintf(mnt, sizeof mnt, "%s/noinode", tmp);
+  if (small_tmpfs(mnt, "size=1m,nr_inodes=1") == 0) {
+    snprintf(o, sizeof o, "%s/x.h5", mnt);
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 -o %s", o);
+    rc = vehl(args);
+    check_true("cli output cannot be created: exit 3, the real cause, no file left",
+               rc == 3 && strstr(err, "cannot create the file") &&
+               strstr(err, "No space left on device") && !exists(o) && !tmp_left(o),
+               "exit %d: %s", rc, oneline(err, 240));
+    unmount(mnt);
+  } else printf("  skipped: cli output on a tmpfs without inodes (needs root and mount)\n");
+  /* a full disk while writing: exit 3, the real cause, no file left */
+  snprintf(mnt, sizeof mnt, "%s/full", tmp);
+  if (small_tmpfs(mnt, "size=8k") == 0) {
+    snprintf(o, sizeof o, "%s/x.h5", mnt);
+    snprintf(args, sizeof args, "examples/hs.ini --N=256 -o %s", o);
+    rc = vehl(args);
+    check_true("cli full disk: exit 3, the real cause, no file left",
+               rc == 3 && strstr(err, "No space left on device") && !exists(o) && !tmp_left(o),
+               "exit %d: %s", rc, oneline(err, 240));
+    unmount(mnt);
+  } else printf("  skipped: cli output on a full tmpfs (needs root and mount)\n");
+}
 
 static void test_bad(void)
 {
@@ -413,15 +479,11 @@ static void test_bad(void)
     {"[sweep]\nparameter = w_J\nvalues = -0.4\nfrom = 1\n", "", 2, "sweep.values conflicts with"},
     {"[sweep]\nparameter = w_J\nfrom = -1\nto = -2\npoints = 1\n", "", 2,
      "sweep.points = 1: must lie in [2, 1000]"},
-    /* exit 3: the output's temporary name cannot be created (it is a directory) */
-    {NULL, "examples/hs.ini --N=128 -o %T/blocked.h5", 3, "cannot create the file"},
   };
   const size_t n = sizeof cases / sizeof *cases;
-  char ini[300], o[300], t[300], args[2048], lab[256];
+  char ini[300], o[300], args[2048], lab[256];
   snprintf(ini, sizeof ini, "%s/bad.ini", tmp);
   snprintf(o, sizeof o, "%s/bad-out.h5", tmp);
-  snprintf(t, sizeof t, "%s/blocked.h5.tmp", tmp);
-  mkdir(t, 0755);
   int n_ok = 0;
   for (size_t k = 0; k < n; k++) {
     const bad_case *c = &cases[k];
@@ -439,10 +501,7 @@ static void test_bad(void)
     if (c->ini) write_file(ini, c->ini, strlen(c->ini));
     snprintf(args, sizeof args, "%s %s %s %s", c->ini ? ini : "", op ? "" : "-o", op ? "" : o, a);
     int rc = vehl(args);
-    char tmpf[320];
-    snprintf(tmpf, sizeof tmpf, "%s.tmp", outp);
-    int left = (exists(outp) && strcmp(outp, tmp) != 0) ||
-               (exists(tmpf) && strcmp(tmpf, t) != 0);
+    int left = (exists(outp) && strcmp(outp, tmp) != 0) || tmp_left(outp);
     int ok = rc == c->code && strstr(err, c->msg) && !left;
     n_ok += ok;
     snprintf(lab, sizeof lab, "cli bad input %zu: exit %d, message, no output", k + 1, c->code);
@@ -465,7 +524,7 @@ static void test_bad(void)
              "exit %d: %s", rc, oneline(err, 200));
   check_true("cli bad inputs: catalogue size", n + 2 >= 25 && n_ok == (int)n, "%zu cases, %d ok",
              n + 2, n_ok);
-  rmdir(t);
+  output_cases();
 }
 
 static void mktmp(void)

@@ -19,8 +19,8 @@ in y, or shifted in x, or when a point lies outside the computed range.
 */
 #include "check.h"
 #include <dirent.h>
-#include <hdf5.h>
-#include <hdf5_hl.h>
+#include "vehl_h5read.h"
+#include "vehl_io.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -86,17 +86,10 @@ static int dig_read(const char *path, digitised *d)
   return 0;
 }
 
-static double *h5vec(hid_t f, const char *g, const char *name, size_t *n)
+static double *h5vec(vehl_h5 *f, const char *g, const char *name, size_t *n)
 {
-  char p[160];
-  if (snprintf(p, sizeof p, "%s/%s", g, name) >= (int)sizeof p) return NULL;
-  hsize_t dims[2] = {0, 0};
-  H5T_class_t c;
-  size_t sz;
-  if (H5LTget_dataset_info(f, p, dims, &c, &sz) < 0 || !dims[0]) return NULL;
-  double *v = malloc(dims[0] * sizeof *v);
-  if (H5LTread_dataset_double(f, p, v) < 0) { free(v); return NULL; }
-  *n = dims[0];
+  double *v = vehl_h5_array(f, g, name, n);
+  if (v && !*n) { free(v); v = NULL; }
   return v;
 }
 
@@ -111,12 +104,12 @@ static int cmp_pt(const void *a, const void *b)
    `nout` receives the number of digitised points outside the computed range. */
 static double dig_worst(const digitised *d, size_t *nout, double *worst_x)
 {
-  hid_t f = H5Fopen(d->h5file, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return -1;
+  vehl_h5 *f = vehl_h5_open(d->h5file);
+  if (!f) return -1;
   size_t nx = 0, ny = 0, no = 0;
   double *X = h5vec(f, d->group, d->xname, &nx), *Y = h5vec(f, d->group, d->yname, &ny);
   double *O = d->yover[0] ? h5vec(f, d->group, d->yover, &no) : NULL;
-  H5Fclose(f);
+  vehl_h5_close(f);
   if (!X || !Y || nx != ny || (d->yover[0] && (!O || no != nx))) {
     free(X); free(Y); free(O);
     return -1;
@@ -164,13 +157,12 @@ static void negative_tests(void)
     double s = (th[i] * 180 / M_PI - 270) / 70;
     p[i] = fabs(s) < 1 ? 2.385e3 * (1 - s * s) * (1 + 0.3 * s) : 0;
   }
-  hid_t f = H5Fcreate(h5, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  hid_t g = H5Gcreate2(f, "/synthetic", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  hsize_t dims[1] = {NC};
-  H5LTmake_dataset_double(g, "theta", 1, dims, th);
-  H5LTmake_dataset_double(g, "p", 1, dims, p);
-  H5Gclose(g);
-  H5Fclose(f);
+  vehl_file *f = vehl_io_create(h5, "test_digitised");
+  if (f) {
+    vehl_io_write_array(f, "/synthetic", "theta", th, NC, "rad");
+    vehl_io_write_array(f, "/synthetic", "p", p, NC, "Pa");
+    vehl_io_close(f, 1);
+  }
   /* "digitised": y in kPa, x in degrees, noise 0.3 % of the y range, tolerance 1.5 % of it */
   digitised d;
   memset(&d, 0, sizeof d);
@@ -231,7 +223,6 @@ static void negative_tests(void)
 
 void test_digitised(void)
 {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   negative_tests();
   const char *dirname = "data/digitised";
   DIR *dir = opendir(dirname);

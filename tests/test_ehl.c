@@ -165,13 +165,13 @@ static void test_io_atomic(void)
   char dir[] = "/tmp/vehl_io_XXXXXX", path[256], tmp[300], bad[300];
   if (!mkdtemp(dir)) { check_true("temporary directory", 0, "mkdtemp failed"); return; }
   snprintf(path, sizeof path, "%s/io_atomic.h5", dir);
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
   snprintf(bad, sizeof bad, "%s/no/such/dir/x.h5", dir);
   vehl_file *f = vehl_io_create(path, "test");
+  snprintf(tmp, sizeof tmp, "%s", vehl_io_tmp_path(f)); /* path.tmp-XXXXXX (mkstemp) */
   double v[3] = {1, 2, 3};
   vehl_io_write_array(f, "/g", "v", v, 3, "m");
   check_true("output written under a temporary name", access(path, F_OK) != 0 &&
-             access(tmp, F_OK) == 0, "only %s.tmp exists", path);
+             access(tmp, F_OK) == 0, "only %s exists", tmp);
   vehl_io_close(f, 0);
   check_true("failed run leaves no output file", access(path, F_OK) != 0 &&
              access(tmp, F_OK) != 0, "neither %s nor .tmp", path);

@@ -33,7 +33,7 @@ static void test_sweep_points(void)
   int nf = vehl_sweep_run_points(w, pts, F, 2, &o, s, NULL, NULL);
   vehl_solve(w, &pts[1], &o, r);
   check_true("sweep over parameter sets (load F): both points converge", nf == 0, "%d failed", nf);
-  check_close("sweep point F = 2.2e-3 (warm) equals the cold solve: eps", s->eps[1], r->eps, 1e-9, 0,
+  check_close("sweep point F = 2.2e-3 (warm) equals the cold solve: eps", s->q[VEHL_Q_EPS][1], r->eps, 1e-9, 0,
               "same discrete problem");
   pts[1].bearing.nu = 0.6;
   vehl_clear_error();

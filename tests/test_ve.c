@@ -130,26 +130,26 @@ static void test_trends(void)
     snprintf(name, sizeof name, "sweep F = %g: every point converged", F[k]);
     check_true(name, nf == 0, "%d failed", nf);
     double ratio[16];
-    for (size_t i = 0; i < n; i++) ratio[i] = s[k]->chi_vB[i] / s[k]->chi_B[i];
+    for (size_t i = 0; i < n; i++) ratio[i] = s[k]->q[VEHL_Q_CHI_VB][i] / s[k]->q[VEHL_Q_CHI_B][i];
     snprintf(name, sizeof name, "F = %g: eps falls monotonically with |w_J| (0.6 .. 10)", F[k]);
-    check_true(name, monotone(s[k]->eps, 0, n - 1, -1), "eps %.4f .. %.4f", s[k]->eps[0], s[k]->eps[n - 1]);
+    check_true(name, monotone(s[k]->q[VEHL_Q_EPS], 0, n - 1, -1), "eps %.4f .. %.4f", s[k]->q[VEHL_Q_EPS][0], s[k]->q[VEHL_Q_EPS][n - 1]);
     snprintf(name, sizeof name, "F = %g: chi_J rises with |w_J| (0.6 .. 10)", F[k]);
-    check_true(name, monotone(s[k]->chi_J, 0, n - 1, +1), "chi_J %.3e .. %.3e", s[k]->chi_J[0], s[k]->chi_J[n - 1]);
+    check_true(name, monotone(s[k]->q[VEHL_Q_CHI_J], 0, n - 1, +1), "chi_J %.3e .. %.3e", s[k]->q[VEHL_Q_CHI_J][0], s[k]->q[VEHL_Q_CHI_J][n - 1]);
     snprintf(name, sizeof name, "F = %g: chi_B rises with |w_J| (1.6 .. 10)", F[k]);
-    check_true(name, monotone(s[k]->chi_B, 2, n - 1, +1), "chi_B %.3e .. %.3e", s[k]->chi_B[2], s[k]->chi_B[n - 1]);
+    check_true(name, monotone(s[k]->q[VEHL_Q_CHI_B], 2, n - 1, +1), "chi_B %.3e .. %.3e", s[k]->q[VEHL_Q_CHI_B][2], s[k]->q[VEHL_Q_CHI_B][n - 1]);
     snprintf(name, sizeof name, "F = %g: chi_vB/chi_B falls with |w_J| (1.6 .. 10)", F[k]);
     check_true(name, monotone(ratio, 2, n - 1, -1), "%.1f %% .. %.1f %%", 100 * ratio[2], 100 * ratio[n - 1]);
   }
   /* at fixed speed: the hysteretic fraction grows with the load, chi_J falls (Stribeck) */
   for (size_t i = 0; i < n; i += 3) {
-    double r0 = s[0]->chi_vB[i] / s[0]->chi_B[i], r1 = s[1]->chi_vB[i] / s[1]->chi_B[i],
-           r2 = s[2]->chi_vB[i] / s[2]->chi_B[i];
+    double r0 = s[0]->q[VEHL_Q_CHI_VB][i] / s[0]->q[VEHL_Q_CHI_B][i], r1 = s[1]->q[VEHL_Q_CHI_VB][i] / s[1]->q[VEHL_Q_CHI_B][i],
+           r2 = s[2]->q[VEHL_Q_CHI_VB][i] / s[2]->q[VEHL_Q_CHI_B][i];
     char name[160];
     snprintf(name, sizeof name, "|w_J| = %.1f: chi_vB/chi_B grows with the load", -wJ[i]);
     check_true(name, r0 < r1 && r1 < r2, "%.1f %% < %.1f %% < %.1f %%", 100 * r0, 100 * r1, 100 * r2);
     snprintf(name, sizeof name, "|w_J| = %.1f: chi_J falls with the load", -wJ[i]);
-    check_true(name, s[0]->chi_J[i] > s[1]->chi_J[i] && s[1]->chi_J[i] > s[2]->chi_J[i],
-               "%.3e > %.3e > %.3e", s[0]->chi_J[i], s[1]->chi_J[i], s[2]->chi_J[i]);
+    check_true(name, s[0]->q[VEHL_Q_CHI_J][i] > s[1]->q[VEHL_Q_CHI_J][i] && s[1]->q[VEHL_Q_CHI_J][i] > s[2]->q[VEHL_Q_CHI_J][i],
+               "%.3e > %.3e > %.3e", s[0]->q[VEHL_Q_CHI_J][i], s[1]->q[VEHL_Q_CHI_J][i], s[2]->q[VEHL_Q_CHI_J][i]);
   }
   for (int k = 0; k < 3; k++) vehl_sweep_free(s[k]);
   vehl_workspace_free(w);
@@ -166,9 +166,9 @@ static void test_zero_entrainment_sweep(void)
   vehl_params base = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, wJ[0], N);
   int nf = vehl_sweep_run(w, &base, vehl_sweep_set_wJ, wJ, 4, &o, s, NULL, NULL);
   check_true("sweep across zero entrainment: the point at u_bar ~ 0 is marked with a status",
-             s->status[0] == 0 && s->status[2] != 0 && isnan(s->eps[2]) && nf >= 1,
+             s->status[0] == 0 && s->status[2] != 0 && isnan(s->q[VEHL_Q_EPS][2]) && nf >= 1,
              "statuses %d %d %d %d; eps at w_J=-0.2015: %g", s->status[0], s->status[1],
-             s->status[2], s->status[3], s->eps[2]);
+             s->status[2], s->status[3], s->q[VEHL_Q_EPS][2]);
   vehl_sweep_free(s);
   vehl_workspace_free(w);
 }

@@ -6,7 +6,7 @@
 Solves one operating point, or a sweep when the configuration has a `[sweep]` section, from an
 INI file and/or flags (a flag overrides the file). Everything is validated before any work
 (vehl_config.c); the summary goes to stdout, progress of a sweep to stderr, the full result to
-HDF5 with `-o` (written under a temporary name and renamed, so a failed or interrupted run
+HDF5 with `-o` (written under a unique temporary name and renamed, so a failed or interrupted run
 leaves no file).
 
 Exit codes: 0 success; 1 the solve stopped (not converged, film collapse, out of the model; for
@@ -33,7 +33,8 @@ static void usage(FILE *out)
           "Solve a journal bearing operating point, or a sweep ([sweep] section), of the vehl\n"
           "model (viscoelastohydrodynamic lubrication, paper Eqs. 14-19).\n\n"
           "Options:\n"
-          "  -o, --output FILE   write the full result to FILE (HDF5; via FILE.tmp)\n"
+          "  -o, --output FILE   write the full result to FILE (HDF5; via a unique\n"
+          "                      temporary FILE.tmp-XXXXXX renamed at the end)\n"
           "  -q, --quiet         no progress lines on stderr\n"
           "      --check         validate the configuration, print it and exit\n"
           "  -h, --help          this help (every key with its unit, default and range)\n"
@@ -79,54 +80,71 @@ static int check_output(const char *path)
   return 0;
 }
 
+/* a quantity as printed: angles in degrees */
+static double shown(int q, double v)
+{
+  return strcmp(vehl_quantities[q].unit, "rad") ? v : v * 180 / M_PI;
+}
+
+/* the summary of a single solve: the VEHL_QF_SUMMARY quantities of vehl_quantity.h */
 static void summary(const vehl_params *p, const vehl_result *r)
 {
-  const double d = 180 / M_PI;
   printf("status = 0 (%s)\n", vehl_strerror(0));
-  printf("eps = %.10g\n", r->eps);
-  printf("attitude = %.10g deg\n", r->attitude * d);
-  printf("h_min = %.10g m\n", r->h_min);
-  printf("h_min/c = %.10g\n", r->h_min / p->c);
-  printf("theta_h_min = %.10g deg\n", r->theta_h_min * d);
-  printf("p_max = %.10g Pa\n", r->p_max);
-  printf("theta_p_max = %.10g deg\n", r->theta_p_max * d);
-  printf("chi_B = %.10g\n", r->chi_B);
-  printf("chi_J = %.10g\n", r->chi_J);
-  printf("chi_vB = %.10g\n", r->chi_vB);
-  printf("chi_vB_no_n1 = %.10g\n", r->chi_vB_no_n1);
-  printf("chi_vJ = %.10g\n", r->chi_vJ);
-  printf("chi_vJ_no_n1 = %.10g\n", r->chi_vJ_no_n1);
+  for (int q = 0; q < VEHL_NQ; q++) {
+    const vehl_quantity *Q = &vehl_quantities[q];
+    if (!(Q->flags & VEHL_QF_SUMMARY)) continue;
+    const char *u = !strcmp(Q->unit, "rad") ? "deg" : strcmp(Q->unit, "1") ? Q->unit : "";
+    printf("%s = %.10g%s%s\n", Q->name, shown(q, vehl_quantity_get(r, q)), *u ? " " : "", u);
+    if (q == VEHL_Q_H_MIN) printf("h_min/c = %.10g\n", r->h_min / p->c);
+  }
   printf("iterations = %zu\n", r->stats.iterations);
   printf("residual = %.3g\n", r->stats.residual);
 }
 
-static void sweep_row(const vehl_sweep *s, size_t i)
+/* the sweep table: x, status and the VEHL_QF_ROW quantities */
+static void sweep_header(const vehl_run *run)
 {
-  printf("%-14.8g %6d %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n", s->x[i],
-         s->status[i], s->eps[i], s->attitude[i] * 180 / M_PI, s->h_min[i], s->p_max[i],
-         s->chi_B[i], s->chi_J[i], s->chi_vB[i], s->chi_vB_no_n1[i]);
+  printf("# sweep of %s [%s], %zu points\n# %-12s %6s", run->sweep_key, run->sweep_unit, run->n,
+         "x", "status");
+  for (int q = 0; q < VEHL_NQ; q++)
+    if (vehl_quantities[q].flags & VEHL_QF_ROW) printf(" %12s", vehl_quantities[q].name);
+  printf("\n");
 }
 
-static void sweep_store(vehl_sweep *s, size_t i, double x, int st, const vehl_result *r)
+static void sweep_row(const vehl_sweep *s, size_t i)
 {
-  s->x[i] = x;
-  s->status[i] = st;
-  s->iterations[i] = (double)r->stats.iterations;
-  s->residual[i] = r->stats.residual;
-  const double nan = NAN;
-  int ok = st == 0;
-  s->eps[i] = ok ? r->eps : nan;
-  s->attitude[i] = ok ? r->attitude : nan;
-  s->h_min[i] = ok ? r->h_min : nan;
-  s->p_max[i] = ok ? r->p_max : nan;
-  s->theta_p_max[i] = ok ? r->theta_p_max : nan;
-  s->theta_h_min[i] = ok ? r->theta_h_min : nan;
-  s->chi_B[i] = ok ? r->chi_B : nan;
-  s->chi_J[i] = ok ? r->chi_J : nan;
-  s->chi_vB[i] = ok ? r->chi_vB : nan;
-  s->chi_vJ[i] = ok ? r->chi_vJ : nan;
-  s->chi_vB_no_n1[i] = ok ? r->chi_vB_no_n1 : nan;
-  s->hersey[i] = ok ? r->hersey : nan;
+  printf("%-14.8g %6d", s->x[i], s->status[i]);
+  for (int q = 0; q < VEHL_NQ; q++)
+    if (vehl_quantities[q].flags & VEHL_QF_ROW) printf(" %12.6g", shown(q, s->q[q][i]));
+  printf("\n");
+}
+
+/* after each sweep point: its table row on stdout, progress on stderr */
+typedef struct {
+  const vehl_run *run;
+  const vehl_sweep *sw;
+  int quiet, tty;
+} progress_ctx;
+
+static void progress(size_t i, size_t n, double x, int st, void *ctx)
+{
+  const progress_ctx *c = ctx;
+  sweep_row(c->sw, i);
+  if (!c->quiet) {
+    fprintf(stderr, "%svehl: point %zu/%zu %s = %g: %s (%.0f iterations)%s", c->tty ? "\r" : "",
+            i + 1, n, c->run->sweep_key, x, vehl_strerror(st), c->sw->iterations[i],
+            c->tty ? "\033[K" : "\n");
+    if (st && c->tty) fputc('\n', stderr); /* keep the stopped points on the terminal */
+  }
+  vehl_clear_error();
+}
+
+/* -o must not name the configuration file itself (it would be replaced by the result) */
+static int same_file(const char *a, const char *b)
+{
+  struct stat sa, sb;
+  return a && b && stat(a, &sa) == 0 && stat(b, &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
 }
 
 int main(int argc, char **argv)
@@ -191,9 +209,15 @@ int main(int argc, char **argv)
   if (rc == EXIT_OK && vehl_config_resolve(cfg, &run)) rc = EXIT_USAGE;
   if (rc == EXIT_USAGE && vehl_config_error(cfg)[0])
     fprintf(stderr, "vehl: %s\n", vehl_config_error(cfg));
+  if (rc == EXIT_OK && output && same_file(output, config))
+    rc = bad("output = %s is the configuration file %s: refused (it would be overwritten)",
+             output, config);
   if (rc == EXIT_OK && output) rc = check_output(output);
-  char dump[16384];
-  vehl_config_dump(cfg, dump, sizeof dump);
+  /* the configuration as read, whatever its length (stored in the file's "config" attribute) */
+  size_t dlen = vehl_config_dump(cfg, NULL, 0);
+  char *dump = malloc(dlen + 1);
+  if (!dump) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
+  vehl_config_dump(cfg, dump, dlen + 1);
   if (rc == EXIT_OK && check_only) {
     fputs(dump, stdout);
     printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
@@ -205,7 +229,7 @@ int main(int argc, char **argv)
   free(fkey);
   free(fval);
   vehl_config_free(cfg);
-  if (rc != EXIT_OK) { vehl_run_free(&run); return rc < 0 ? EXIT_OK : rc; }
+  if (rc != EXIT_OK) { free(dump); vehl_run_free(&run); return rc < 0 ? EXIT_OK : rc; }
 
   /* ------------------------------------------------------------------ the work */
   const size_t N = run.par.N;
@@ -214,19 +238,21 @@ int main(int argc, char **argv)
   vehl_sweep *sw = run.n ? vehl_sweep_alloc(run.n) : NULL;
   if (!ws || !res || (run.n && !sw)) {
     fprintf(stderr, "vehl: out of memory (N = %zu)\n", N);
+    free(dump);
     vehl_run_free(&run);
     return EXIT_STOPPED;
   }
   vehl_file *f = NULL;
   if (output) {
-    snprintf(tmp_path, sizeof tmp_path, "%s.tmp", output);
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
-    signal(SIGHUP, on_signal);
     f = vehl_io_create(output, "vehl");
-    if (!f) {
-      tmp_path[0] = '\0';
+    if (f) {
+      snprintf(tmp_path, sizeof tmp_path, "%s", vehl_io_tmp_path(f));
+      signal(SIGINT, on_signal);
+      signal(SIGTERM, on_signal);
+      signal(SIGHUP, on_signal);
+    } else {
       fprintf(stderr, "vehl: %s\n", vehl_last_error());
+      free(dump);
       vehl_run_free(&run);
       vehl_result_free(res);
       vehl_workspace_free(ws);
@@ -249,27 +275,16 @@ int main(int argc, char **argv)
       if (f) io |= vehl_io_write_solution(f, "/solution", &run.par, res);
     }
   } else {
-    int tty = isatty(2);
-    printf("# sweep of %s [%s], %zu points\n# %-12s %6s %12s %12s %12s %12s %12s %12s %12s %12s\n",
-           run.sweep_key, run.sweep_unit, run.n, "x", "status", "eps", "attitude", "h_min",
-           "p_max", "chi_B", "chi_J", "chi_vB", "chi_vB_no_n1");
-    int warm = 0;
-    for (size_t i = 0; i < run.n; i++) {
-      vehl_clear_error();
-      /* warm start from the previous converged point; after a stop start afresh */
-      int st = warm ? vehl_solve_warm(ws, &run.points[i], &run.opt, res)
-                    : vehl_solve(ws, &run.points[i], &run.opt, res);
-      warm = st == 0;
-      stopped += st != 0;
-      sweep_store(sw, i, run.x[i], st, res);
-      sweep_row(sw, i);
-      if (!quiet) {
-        fprintf(stderr, "%svehl: point %zu/%zu %s = %g: %s (%zu iterations)%s", tty ? "\r" : "",
-                i + 1, run.n, run.sweep_key, run.x[i], vehl_strerror(st), res->stats.iterations,
-                tty ? "\033[K" : "\n");
-        if (st && tty) fputc('\n', stderr); /* keep the stopped points on the terminal */
-      }
-    }
+    progress_ctx pc = {&run, sw, quiet, isatty(2)};
+    sweep_header(&run);
+    vehl_clear_error();
+    /* warm start from the previous converged point; after a stop start afresh */
+    int nf = vehl_sweep_run_points(ws, run.points, run.x, run.n, &run.opt, sw, progress, &pc);
+    if (nf < 0) { /* the points were validated by vehl_config: not expected */
+      fprintf(stderr, "vehl: sweep refused: %s\n", vehl_last_error());
+      stopped = (int)run.n;
+    } else stopped = nf;
+    int tty = pc.tty;
     if (!quiet && tty) fputc('\n', stderr);
     if (stopped) fprintf(stderr, "vehl: %d of %zu points stopped (status recorded)\n", stopped, run.n);
     if (f) {
@@ -291,6 +306,7 @@ int main(int argc, char **argv)
       code = EXIT_IO;
     }
   }
+  free(dump);
   vehl_sweep_free(sw);
   vehl_result_free(res);
   vehl_workspace_free(ws);

@@ -11,8 +11,8 @@ range in x and in y, deterministic seed). The tolerance written in each file is 
 plotted y range, a usual accuracy for curves read off a journal figure. The output states all
 this in its provenance header; these files compare our data with itself plus noise, nothing more.
 */
-#include <hdf5.h>
-#include <hdf5_hl.h>
+#include "vehl_error.h"
+#include "vehl_h5read.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -47,30 +47,22 @@ typedef struct {
   int n;
 } curve;
 
-static double *rd(hid_t f, const char *g, const char *d, size_t *n)
+static double *rd(vehl_h5 *f, const char *g, const char *d, size_t *n)
 {
-  char p[128];
-  SNPRINTF(p, sizeof p, "%s/%s", g, d);
-  hsize_t dims[1];
-  H5T_class_t c;
-  size_t sz;
-  if (H5LTget_dataset_info(f, p, dims, &c, &sz) < 0) return NULL;
-  double *v = malloc(dims[0] * sizeof *v);
-  H5LTread_dataset_double(f, p, v);
-  *n = dims[0];
-  return v;
+  return vehl_h5_array(f, g, d, n);
 }
 
 static int digitise(const curve *c)
 {
-  hid_t f = H5Fopen(c->h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) { fprintf(stderr, "vehl_digitise: cannot open %s\n", c->h5); return 1; }
-  char rev[128] = "?";
-  H5LTget_attribute_string(f, "/", "revision", rev);
+  vehl_h5 *f = vehl_h5_open(c->h5);
+  if (!f) { fprintf(stderr, "vehl_digitise: %s\n", vehl_last_error()); return 1; }
+  char rev[128] = "?", *rs = vehl_h5_string(f, "/", "revision");
+  if (rs) SNPRINTF(rev, sizeof rev, "%s", rs);
+  free(rs);
   size_t n, m = 0;
   double *X = rd(f, c->group, c->x, &n), *Y = rd(f, c->group, c->y, &n);
   double *O = c->y_over ? rd(f, c->group, c->y_over, &m) : NULL;
-  H5Fclose(f);
+  vehl_h5_close(f);
   if (!X || !Y || (c->y_over && !O)) { fprintf(stderr, "vehl_digitise: %s: datasets missing\n", c->out); return 1; }
   /* plotted curve, sorted by x, finite points only */
   double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
@@ -125,7 +117,6 @@ static int digitise(const curve *c)
 
 int main(void)
 {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   const curve cs[] = {
     {"data/digitised/fig3_HS_pressure.csv", "data/fig3.h5", "/HS", "theta", "p", NULL, "linear",
      "Fig. 3 HS pressure plot (figures/fig3.pdf, right panel)", "theta [deg]", "p/E0 [-]",

@@ -10,9 +10,11 @@ moved; it says nothing about whether either value is right (that is what the oth
 
 What is frozen, from every top-level group of the file:
 
-- a solution group (it has a `theta` dataset): the scalars of `SCALARS` (attributes), and every
+- a solution group (it has a `theta` dataset): the quantities of vehl_quantity.h flagged
+  VEHL_QF_REG (attributes), and every
   `STRIDE`-th sample of the curves p, h, uB, uJ;
-- a sweep group (it has an `x` dataset): every point of the sweep arrays of `SWEEP`; at check time
+- a sweep group (it has an `x` dataset): every point of x, status and the VEHL_QF_REGSWEEP
+  quantities; at check time
   a point is matched by its swept value `x` (relative 1e-12), not by its position, so a sweep run
   in another order compares point by point; a frozen `x` that is no longer swept fails.
 
@@ -28,8 +30,9 @@ summation-order differences between BLAS/FFTW builds, and still catches any chan
 discretisation, kernel or post-processing (those move results by 1e-4 and more). NaN (a sweep
 point without a result) matches only NaN.
 */
-#include <hdf5.h>
-#include <hdf5_hl.h>
+#include "vehl_error.h"
+#include "vehl_h5read.h"
+#include "vehl_quantity.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,53 +45,36 @@ point without a result) matches only NaN.
 #define VEHL_REVISION "unknown"
 #endif
 
-static const char *SCALARS[] = {"eps", "attitude", "h_min", "theta_h_min", "p_max", "theta_p_max",
-                                "chi_B", "chi_J", "chi_vB", "chi_vJ", "chi_vB_no_n1", "P_in",
-                                "D_film", "P_vd_B", "P_vd_J", 0};
+/* what is frozen: the quantities of vehl_quantity.h flagged VEHL_QF_REG (solution groups) and
+   VEHL_QF_REGSWEEP (sweep groups, after x and status), and these curves */
 static const char *CURVES[] = {"p", "h", "uB", "uJ", 0};
-static const char *SWEEP[] = {"x", "status", "eps", "attitude", "h_min", "p_max", "chi_B", "chi_J",
-                              "chi_vB", "chi_vB_no_n1", "chi_vJ", 0};
 
-static int has_dset(hid_t f, const char *g, const char *d)
+static int has_dset(vehl_h5 *f, const char *g, const char *d) { return vehl_h5_exists(f, g, d); }
+
+static double *read_dset(vehl_h5 *f, const char *g, const char *d, size_t *n)
 {
-  char path[512];
-  if (snprintf(path, sizeof path, "%s/%s", g, d) >= (int)sizeof path) return 0;
-  return H5Lexists(f, path, H5P_DEFAULT) > 0;
+  return vehl_h5_array(f, g, d, n);
 }
 
-static double *read_dset(hid_t f, const char *g, const char *d, size_t *n)
+static int get_attr(vehl_h5 *f, const char *g, const char *name, double *v)
 {
-  char path[512];
-  if (snprintf(path, sizeof path, "%s/%s", g, d) >= (int)sizeof path) return NULL;
-  hsize_t dims[2] = {0, 0};
-  H5T_class_t cls;
-  size_t sz;
-  if (H5LTget_dataset_info(f, path, dims, &cls, &sz) < 0) return NULL;
-  double *v = malloc((dims[0] ? dims[0] : 1) * sizeof *v);
-  if (!v || H5LTread_dataset_double(f, path, v) < 0) { free(v); return NULL; }
-  *n = dims[0];
-  return v;
+  return vehl_h5_scalar(f, g, name, v) ? -1 : 0;
 }
 
-static int get_attr(hid_t f, const char *g, const char *name, double *v)
-{
-  if (H5Aexists_by_name(f, g, name, H5P_DEFAULT) <= 0) return -1;
-  return H5LTget_attribute_double(f, g, name, v) < 0 ? -1 : 0;
-}
-
-/* the absolute-tolerance scale of a quantity (see the header) */
-static double scalar_scale(hid_t f, const char *g, const char *name)
+/* the absolute-tolerance scale of a quantity (see the header and vehl_qscale) */
+static double scalar_scale(vehl_h5 *f, const char *g, int q)
 {
   double c = 1, a = 0, b = 0;
-  if (!strcmp(name, "h_min")) { get_attr(f, g, "c", &c); return c; }
-  if (!strcmp(name, "p_max")) { get_attr(f, g, "p_max", &a); return fabs(a); }
-  if (!strncmp(name, "chi", 3)) {
+  switch (vehl_quantities[q].scale) {
+  case VEHL_QS_CLEARANCE: get_attr(f, g, "c", &c); return c;
+  case VEHL_QS_MAGNITUDE: get_attr(f, g, vehl_quantities[q].name, &a); return fabs(a);
+  case VEHL_QS_TORQUE:
     get_attr(f, g, "chi_B", &a);
     get_attr(f, g, "chi_J", &b);
     return fmax(fabs(a), fabs(b));
+  case VEHL_QS_POWER: get_attr(f, g, "P_in", &a); return fabs(a);
+  default: return 1; /* eps [-], angles [rad] */
   }
-  if (name[0] == 'P' || name[0] == 'D') { get_attr(f, g, "P_in", &a); return fabs(a); }
-  return 1; /* eps [-], angles [rad] */
 }
 
 static double maxabs(const double *v, size_t n)
@@ -99,40 +85,20 @@ static double maxabs(const double *v, size_t n)
   return m;
 }
 
-static int top_groups(hid_t f, char names[][64], int cap)
-{
-  H5G_info_t info;
-  if (H5Gget_info(f, &info) < 0) return -1;
-  int n = 0;
-  for (hsize_t i = 0; i < info.nlinks && n < cap; i++) {
-    char nm[64];
-    if (H5Lget_name_by_idx(f, "/", H5_INDEX_NAME, H5_ITER_INC, i, nm, sizeof nm, H5P_DEFAULT) < 0)
-      continue;
-    char path[70];
-    snprintf(path, sizeof path, "/%s", nm);
-    hid_t g = H5Gopen2(f, path, H5P_DEFAULT); /* portable across HDF5 1.10 / 1.12 */
-    if (g < 0) continue;
-    H5Gclose(g);
-    if (snprintf(names[n], 64, "%s", path) < 64) n++;
-  }
-  return n;
-}
-
 static int bless(const char *h5, const char *out, const char *what)
 {
-  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) { fprintf(stderr, "vehl_regress: cannot open %s\n", h5); return 2; }
+  vehl_h5 *f = vehl_h5_open(h5);
+  if (!f) { fprintf(stderr, "vehl_regress: %s\n", vehl_last_error()); return 2; }
   char tmp[1024];
   snprintf(tmp, sizeof tmp, "%s.tmp", out);
   FILE *o = fopen(tmp, "w");
-  if (!o) { fprintf(stderr, "vehl_regress: cannot write %s\n", tmp); return 2; }
-  char rev[256] = "unknown", drv[64] = "unknown";
-  H5LTget_attribute_string(f, "/", "revision", rev);
-  H5LTget_attribute_string(f, "/", "driver", drv);
-  char groups[64][64];
-  int ng = top_groups(f, groups, 64);
+  if (!o) { fprintf(stderr, "vehl_regress: cannot write %s\n", tmp); vehl_h5_close(f); return 2; }
+  char *rs = vehl_h5_string(f, "/", "revision"), *ds = vehl_h5_string(f, "/", "driver");
+  const char *rev = rs ? rs : "unknown", *drv = ds ? ds : "unknown";
+  size_t ng = 0;
+  char **groups = vehl_h5_groups(f, "/", &ng);
   double N = 0;
-  for (int k = 0; k < ng && !N; k++) get_attr(f, groups[k], "N", &N);
+  for (size_t k = 0; k < ng && !N; k++) get_attr(f, groups[k], "N", &N);
   time_t now = time(NULL);
   char date[32];
   strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&now));
@@ -148,13 +114,14 @@ static int bless(const char *h5, const char *out, const char *what)
   fprintf(o, "# samples: every %d-th arc of each curve; index -1 = scalar attribute of the group\n", STRIDE);
   fprintf(o, "group,name,index,value,rtol,atol\n");
   size_t rows = 0;
-  for (int k = 0; k < ng; k++) {
+  for (size_t k = 0; k < ng; k++) {
     const char *g = groups[k];
     if (has_dset(f, g, "theta")) {
-      for (const char **s = SCALARS; *s; s++) {
+      for (int q = 0; q < VEHL_NQ; q++) {
         double v;
-        if (get_attr(f, g, *s, &v)) continue;
-        fprintf(o, "%s,%s,-1,%.17g,%g,%.3g\n", g, *s, v, REG_RTOL, REG_RTOL * scalar_scale(f, g, *s));
+        const char *s = vehl_quantities[q].name;
+        if (!(vehl_quantities[q].flags & VEHL_QF_REG) || get_attr(f, g, s, &v)) continue;
+        fprintf(o, "%s,%s,-1,%.17g,%g,%.3g\n", g, s, v, REG_RTOL, REG_RTOL * scalar_scale(f, g, q));
         rows++;
       }
       double c = 1;
@@ -169,21 +136,27 @@ static int bless(const char *h5, const char *out, const char *what)
         free(v);
       }
     } else if (has_dset(f, g, "x")) {
-      for (const char **s = SWEEP; *s; s++) {
+      /* x and status first (check matches points by x), then the VEHL_QF_REGSWEEP quantities */
+      for (int q = -2; q < VEHL_NQ; q++) {
+        if (q >= 0 && !(vehl_quantities[q].flags & VEHL_QF_REGSWEEP)) continue;
+        const char *s = q == -2 ? "x" : q == -1 ? "status" : vehl_quantities[q].name;
         size_t n;
-        double *v = read_dset(f, g, *s, &n);
+        double *v = read_dset(f, g, s, &n);
         if (!v) continue;
-        int exact = !strcmp(*s, "status"), isx = !strcmp(*s, "x");
-        double sc = maxabs(v, n);
+        int exact = q == -1, isx = q == -2;
+        /* in a sweep every scaled quantity is scaled by its largest |value| over the sweep */
+        double sc = q >= 0 && vehl_quantities[q].scale != VEHL_QS_ONE ? maxabs(v, n) : 1;
         for (size_t i = 0; i < n; i++, rows++)
-          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, *s, i, v[i], exact ? 0 : isx ? 1e-12 : REG_RTOL,
-                  exact || isx ? 0 : REG_RTOL * (!strncmp(*s, "chi", 3) || !strcmp(*s, "p_max") ||
-                                                  !strcmp(*s, "h_min") ? sc : 1));
+          fprintf(o, "%s,%s,%zu,%.17g,%g,%.3g\n", g, s, i, v[i], exact ? 0 : isx ? 1e-12 : REG_RTOL,
+                  exact || isx ? 0 : REG_RTOL * sc);
         free(v);
       }
     }
   }
-  H5Fclose(f);
+  vehl_h5_free_list(groups, ng);
+  free(rs);
+  free(ds);
+  vehl_h5_close(f);
   if (fclose(o) || rows == 0 || rename(tmp, out)) {
     fprintf(stderr, "vehl_regress: nothing frozen from %s (or cannot rename)\n", h5);
     remove(tmp);
@@ -195,10 +168,10 @@ static int bless(const char *h5, const char *out, const char *what)
 
 static int check(const char *h5, const char *ref)
 {
-  hid_t f = H5Fopen(h5, H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) { printf("FAIL %s: cannot open (run make data)\n", h5); return 1; }
+  vehl_h5 *f = vehl_h5_open(h5);
+  if (!f) { printf("FAIL %s: cannot open (run make data)\n", h5); return 1; }
   FILE *in = fopen(ref, "r");
-  if (!in) { printf("FAIL %s: cannot read\n", ref); H5Fclose(f); return 1; }
+  if (!in) { printf("FAIL %s: cannot read\n", ref); vehl_h5_close(f); return 1; }
   char line[1024], cur[160] = "", curg[64] = "";
   double worst = 0, worst_err = 0, worst_ref = 0;
   size_t nrow = 0, nitem = 0, fails = 0, nsum = 0;
@@ -265,7 +238,7 @@ static int check(const char *h5, const char *ref)
   FLUSH();
   free(v);
   fclose(in);
-  H5Fclose(f);
+  vehl_h5_close(f);
   if (nrow == 0) { printf("FAIL %s: no reference rows\n", ref); return 1; }
   printf("%s %s vs %s: %zu curve(s)/scalar(s), %zu value(s), %zu failed\n",
          fails ? "FAIL" : "ok  ", h5, ref, nsum, nrow, fails);
@@ -274,7 +247,6 @@ static int check(const char *h5, const char *ref)
 
 int main(int argc, char **argv)
 {
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   if (argc == 5 && !strcmp(argv[1], "bless")) return bless(argv[2], argv[3], argv[4]);
   if (argc == 4 && !strcmp(argv[1], "check")) return check(argv[2], argv[3]);
   fprintf(stderr, "usage: vehl_regress bless FILE.h5 OUT.csv WHAT | vehl_regress check FILE.h5 REF.csv\n");
