@@ -8,6 +8,7 @@ void test_methods(void);
 void test_operator(void);
 void test_digitised(void);
 void test_regression(void);
+void test_io(void);
 void test_cli(void), test_install(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
@@ -18,6 +19,7 @@ const test_entry vehl_tests[] = {
   {"methods", test_methods},
   {"digitised", test_digitised},
   {"regression", test_regression},
+  {"io", test_io},
   {"cli", test_cli},
   {"install", test_install},
   {0, 0}
