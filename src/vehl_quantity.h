@@ -41,73 +41,81 @@ enum {
 };
 
 /* X(ID, name, member, unit, scale, flags, macro key, display, digits, meaning) */
-#define VEHL_QUANTITIES(X)                                                                                                   \
-  X(EX, "ex", ex, "m", VEHL_QS_ONE, 0, NULL, 0, 0, "journal centre O', x [m]")                     \
-  X(EY, "ey", ey, "m", VEHL_QS_ONE, 0, NULL, 0, 0, "journal centre O', y [m]")                     \
-  X(EPS, "eps", eps, "1", VEHL_QS_ONE, VEHL_QF_EVERYWHERE, "eps", VEHL_QD_AS_IS, 3,                \
-    "eccentricity ratio |e|/c")                                                                    \
-  X(ATTITUDE, "attitude", attitude, "rad", VEHL_QS_ONE, VEHL_QF_EVERYWHERE, "attitude", VEHL_QD_DEG, 3, \
-    "attitude angle, load line to line of centres, CCW")                                           \
-  X(H_MIN, "h_min", h_min, "m", VEHL_QS_CLEARANCE, VEHL_QF_EVERYWHERE, "hmin", VEHL_QD_PER_C, 3,   \
-    "minimum film thickness (gap in dry mode)")                                                    \
-  X(THETA_H_MIN, "theta_h_min", theta_h_min, "rad", VEHL_QS_ONE, VEHL_QF_SUMMARY | VEHL_QF_REG, "thetahmin", VEHL_QD_DEG, \
-    4, "angle of the minimum film")                                                                \
-  X(P_MAX, "p_max", p_max, "Pa", VEHL_QS_MAGNITUDE, VEHL_QF_EVERYWHERE, "pmax", VEHL_QD_PER_E0, 3, \
-    "maximum pressure")                                                                            \
-  X(THETA_P_MAX, "theta_p_max", theta_p_max, "rad", VEHL_QS_ONE, VEHL_QF_SUMMARY | VEHL_QF_REG, "thetapmax", VEHL_QD_DEG, \
-    4, "angle of the maximum pressure")                                                            \
-  X(U_BAR, "u_bar", u_bar, "m/s", VEHL_QS_ONE, 0, NULL, 0, 0,                                      \
-    "entrainment speed (U_B + U_J)/2")                                                             \
-  X(HERSEY, "hersey", hersey, "1", VEHL_QS_ONE, 0, "hersey", VEHL_QD_AS_IS, 2,                     \
-    "Hersey number eta u_bar R_B / W")                                                             \
-  X(FP_X, "Fp_x", Fp[0], "N/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                        \
-    "pressure force of the film on the journal, x (Eq. 16)")                                       \
-  X(FP_Y, "Fp_y", Fp[1], "N/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                        \
-    "pressure force of the film on the journal, y (Eq. 16)")                                       \
-  X(FT_X, "Ft_x", Ft[0], "N/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                        \
-    "shear force of the film on the journal, x (Eq. 16)")                                          \
-  X(FT_Y, "Ft_y", Ft[1], "N/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                        \
-    "shear force of the film on the journal, y (Eq. 16)")                                          \
-  X(T_B, "T_B", T_B, "N m/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                          \
-    "torque of the film on the bearing about O, CCW (Eq. 17)")                                     \
-  X(T_J, "T_J", T_J, "N m/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                          \
-    "torque of the film on the journal about its centre O'")                                       \
-  X(T_J_O, "T_J_O", T_J_O, "N m/m", VEHL_QS_ONE, 0, NULL, 0, 0,                                    \
-    "torque of the film on the journal about O (Eq. 17 as printed)")                               \
-  X(CHI_B, "chi_B", chi_B, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE, "chiB", VEHL_QD_AS_IS, 3,      \
-    "resisting torque parameter of the bearing T_B/(W R_B)")                                       \
-  X(CHI_J, "chi_J", chi_J, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE, "chiJ", VEHL_QD_AS_IS, 3,      \
-    "resisting torque parameter of the journal T_J/(W R_B), about O'")                             \
-  X(CHI_VB, "chi_vB", chi_vB, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE, "chivB", VEHL_QD_AS_IS, 3,  \
-    "hysteretic torque parameter of the bearing P_vd_B/(|omega_B| W R_B) (Eq. 19)")                \
-  X(CHI_VB_NO_N1, "chi_vB_no_n1", chi_vB_no_n1, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE, "chivBnoone", \
-    VEHL_QD_AS_IS, 3, "chi_vB without the n = 1 part (MODEL.md s. 3)")                             \
-  X(CHI_VJ, "chi_vJ", chi_vJ, "1", VEHL_QS_TORQUE, VEHL_QF_SUMMARY | VEHL_QF_REG | VEHL_QF_REGSWEEP, "chivJ", VEHL_QD_AS_IS, 3, \
-    "hysteretic torque parameter of the journal P_vd_J/(|omega_J| W R_B) (Eq. 19)")                \
-  X(CHI_VJ_NO_N1, "chi_vJ_no_n1", chi_vJ_no_n1, "1", VEHL_QS_TORQUE, VEHL_QF_SUMMARY, NULL, 0, 0,  \
-    "chi_vJ without the n = 1 part (MODEL.md s. 3)")                                               \
-  X(P_VD_B, "P_vd_B", P_vd_B, "W/m", VEHL_QS_POWER, VEHL_QF_REG, NULL, 0, 0,                       \
-    "viscoelastic dissipation in the bearing (Eq. 19)")                                            \
-  X(P_VD_J, "P_vd_J", P_vd_J, "W/m", VEHL_QS_POWER, VEHL_QF_REG, NULL, 0, 0,                       \
-    "viscoelastic dissipation in the journal (Eq. 19)")                                            \
-  X(P_VD_B_N1, "P_vd_B_n1", P_vd_B_n1, "W/m", VEHL_QS_POWER, 0, NULL, 0, 0,                        \
-    "the n = 1 part of P_vd_B")                                                                    \
-  X(P_VD_J_N1, "P_vd_J_n1", P_vd_J_n1, "W/m", VEHL_QS_POWER, 0, NULL, 0, 0,                        \
-    "the n = 1 part of P_vd_J")                                                                    \
-  X(P_IN, "P_in", P_in, "W/m", VEHL_QS_POWER, VEHL_QF_REG, NULL, 0, 0, "power put in by the two drives") \
-  X(D_FILM, "D_film", D_film, "W/m", VEHL_QS_POWER, VEHL_QF_REG, NULL, 0, 0,                       \
-    "viscous dissipation in the film")                                                             \
-  X(THETA_APP, "theta_app", theta_app, "rad", VEHL_QS_ONE, 0, NULL, 0, 0,                          \
-    "angle of the pressure resultant on the bearing")                                              \
-  X(ARM, "arm", arm, "m", VEHL_QS_ONE, 0, NULL, 0, 0, "moment arm of that resultant about O")      \
-  X(Q_FILM, "q_film", q_film, "m^2/s", VEHL_QS_ONE, 0, NULL, 0, 0,                                 \
-    "mass flux per unit length in the full-film zone, mean")                                       \
-  X(Q_DEV, "q_dev", q_dev, "m^2/s", VEHL_QS_ONE, 0, NULL, 0, 0,                                    \
-    "largest deviation of the flux over the full-film arc ends")                                   \
-  X(THETA_FILM_END, "theta_film_end", theta_film_end, "rad", VEHL_QS_ONE, 0, NULL, 0, 0,           \
-    "angle where the full film ends (NaN without cavitation)")                                     \
-  X(CONTACT_HALF_ANGLE, "contact_half_angle", contact_half_angle, "rad", VEHL_QS_ONE, VEHL_QF_DRY, NULL, \
-    0, 0, "dry mode: half-angle of the contact arc")
+#define VEHL_QUANTITIES(X)                                                                        \
+  X(EX, "ex", ex, "m", VEHL_QS_ONE, 0,                                                            \
+    NULL, 0, 0, "journal centre O', x [m]")                                                       \
+  X(EY, "ey", ey, "m", VEHL_QS_ONE, 0,                                                            \
+    NULL, 0, 0, "journal centre O', y [m]")                                                       \
+  X(EPS, "eps", eps, "1", VEHL_QS_ONE, VEHL_QF_EVERYWHERE,                                        \
+    "eps", VEHL_QD_AS_IS, 3, "eccentricity ratio |e|/c")                                          \
+  X(ATTITUDE, "attitude", attitude, "rad", VEHL_QS_ONE, VEHL_QF_EVERYWHERE,                       \
+    "attitude", VEHL_QD_DEG, 3, "attitude angle, load line to line of centres, CCW")              \
+  X(H_MIN, "h_min", h_min, "m", VEHL_QS_CLEARANCE, VEHL_QF_EVERYWHERE,                            \
+    "hmin", VEHL_QD_PER_C, 3, "minimum film thickness (gap in dry mode)")                         \
+  X(THETA_H_MIN, "theta_h_min", theta_h_min, "rad", VEHL_QS_ONE, VEHL_QF_SUMMARY | VEHL_QF_REG,   \
+    "thetahmin", VEHL_QD_DEG, 4, "angle of the minimum film")                                     \
+  X(P_MAX, "p_max", p_max, "Pa", VEHL_QS_MAGNITUDE, VEHL_QF_EVERYWHERE,                           \
+    "pmax", VEHL_QD_PER_E0, 3, "maximum pressure")                                                \
+  X(THETA_P_MAX, "theta_p_max", theta_p_max, "rad", VEHL_QS_ONE, VEHL_QF_SUMMARY | VEHL_QF_REG,   \
+    "thetapmax", VEHL_QD_DEG, 4, "angle of the maximum pressure")                                 \
+  X(U_BAR, "u_bar", u_bar, "m/s", VEHL_QS_ONE, 0,                                                 \
+    NULL, 0, 0, "entrainment speed (U_B + U_J)/2")                                                \
+  X(HERSEY, "hersey", hersey, "1", VEHL_QS_ONE, 0,                                                \
+    "hersey", VEHL_QD_AS_IS, 2, "Hersey number eta u_bar R_B / W")                                \
+  X(FP_X, "Fp_x", Fp[0], "N/m", VEHL_QS_ONE, 0,                                                   \
+    NULL, 0, 0, "pressure force of the film on the journal, x (Eq. 16)")                          \
+  X(FP_Y, "Fp_y", Fp[1], "N/m", VEHL_QS_ONE, 0,                                                   \
+    NULL, 0, 0, "pressure force of the film on the journal, y (Eq. 16)")                          \
+  X(FT_X, "Ft_x", Ft[0], "N/m", VEHL_QS_ONE, 0,                                                   \
+    NULL, 0, 0, "shear force of the film on the journal, x (Eq. 16)")                             \
+  X(FT_Y, "Ft_y", Ft[1], "N/m", VEHL_QS_ONE, 0,                                                   \
+    NULL, 0, 0, "shear force of the film on the journal, y (Eq. 16)")                             \
+  X(T_B, "T_B", T_B, "N m/m", VEHL_QS_ONE, 0,                                                     \
+    NULL, 0, 0, "torque of the film on the bearing about O, CCW (Eq. 17)")                        \
+  X(T_J, "T_J", T_J, "N m/m", VEHL_QS_ONE, 0,                                                     \
+    NULL, 0, 0, "torque of the film on the journal about its centre O'")                          \
+  X(T_J_O, "T_J_O", T_J_O, "N m/m", VEHL_QS_ONE, 0,                                               \
+    NULL, 0, 0, "torque of the film on the journal about O (Eq. 17 as printed)")                  \
+  X(CHI_B, "chi_B", chi_B, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE,                               \
+    "chiB", VEHL_QD_AS_IS, 3, "resisting torque parameter of the bearing T_B/(W R_B)")            \
+  X(CHI_J, "chi_J", chi_J, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE,                               \
+    "chiJ", VEHL_QD_AS_IS, 3, "resisting torque parameter of the journal T_J/(W R_B), about O'")  \
+  X(CHI_VB, "chi_vB", chi_vB, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE,                            \
+    "chivB", VEHL_QD_AS_IS, 3,                                                                    \
+    "hysteretic torque parameter of the bearing P_vd_B/(|omega_B| W R_B) (Eq. 19)")               \
+  X(CHI_VB_NO_N1, "chi_vB_no_n1", chi_vB_no_n1, "1", VEHL_QS_TORQUE, VEHL_QF_EVERYWHERE,          \
+    "chivBnoone", VEHL_QD_AS_IS, 3, "chi_vB without the n = 1 part (MODEL.md s. 3)")              \
+  X(CHI_VJ, "chi_vJ", chi_vJ, "1", VEHL_QS_TORQUE,                                                \
+    VEHL_QF_SUMMARY | VEHL_QF_REG | VEHL_QF_REGSWEEP,                                             \
+    "chivJ", VEHL_QD_AS_IS, 3,                                                                    \
+    "hysteretic torque parameter of the journal P_vd_J/(|omega_J| W R_B) (Eq. 19)")               \
+  X(CHI_VJ_NO_N1, "chi_vJ_no_n1", chi_vJ_no_n1, "1", VEHL_QS_TORQUE, VEHL_QF_SUMMARY,             \
+    NULL, 0, 0, "chi_vJ without the n = 1 part (MODEL.md s. 3)")                                  \
+  X(P_VD_B, "P_vd_B", P_vd_B, "W/m", VEHL_QS_POWER, VEHL_QF_REG,                                  \
+    NULL, 0, 0, "viscoelastic dissipation in the bearing (Eq. 19)")                               \
+  X(P_VD_J, "P_vd_J", P_vd_J, "W/m", VEHL_QS_POWER, VEHL_QF_REG,                                  \
+    NULL, 0, 0, "viscoelastic dissipation in the journal (Eq. 19)")                               \
+  X(P_VD_B_N1, "P_vd_B_n1", P_vd_B_n1, "W/m", VEHL_QS_POWER, 0,                                   \
+    NULL, 0, 0, "the n = 1 part of P_vd_B")                                                       \
+  X(P_VD_J_N1, "P_vd_J_n1", P_vd_J_n1, "W/m", VEHL_QS_POWER, 0,                                   \
+    NULL, 0, 0, "the n = 1 part of P_vd_J")                                                       \
+  X(P_IN, "P_in", P_in, "W/m", VEHL_QS_POWER, VEHL_QF_REG,                                        \
+    NULL, 0, 0, "power put in by the two drives")                                                 \
+  X(D_FILM, "D_film", D_film, "W/m", VEHL_QS_POWER, VEHL_QF_REG,                                  \
+    NULL, 0, 0, "viscous dissipation in the film")                                                \
+  X(THETA_APP, "theta_app", theta_app, "rad", VEHL_QS_ONE, 0,                                     \
+    NULL, 0, 0, "angle of the pressure resultant on the bearing")                                 \
+  X(ARM, "arm", arm, "m", VEHL_QS_ONE, 0,                                                         \
+    NULL, 0, 0, "moment arm of that resultant about O")                                           \
+  X(Q_FILM, "q_film", q_film, "m^2/s", VEHL_QS_ONE, 0,                                            \
+    NULL, 0, 0, "mass flux per unit length in the full-film zone, mean")                          \
+  X(Q_DEV, "q_dev", q_dev, "m^2/s", VEHL_QS_ONE, 0,                                               \
+    NULL, 0, 0, "largest deviation of the flux over the full-film arc ends")                      \
+  X(THETA_FILM_END, "theta_film_end", theta_film_end, "rad", VEHL_QS_ONE, 0,                      \
+    NULL, 0, 0, "angle where the full film ends (NaN without cavitation)")                        \
+  X(CONTACT_HALF_ANGLE, "contact_half_angle", contact_half_angle, "rad", VEHL_QS_ONE,             \
+    VEHL_QF_DRY,                                                                                  \
+    NULL, 0, 0, "dry mode: half-angle of the contact arc")
 
 #define VEHL_Q_ENUM_(ID, name, member, unit, scale, flags, key, disp, sig, meaning) VEHL_Q_##ID,
 enum { VEHL_QUANTITIES(VEHL_Q_ENUM_) VEHL_NQ };
