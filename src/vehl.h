@@ -29,6 +29,8 @@ MODEL.md. Modules, from the floor up (no arrows back):
 #include "vehl_solver.h"
 #include "vehl_baseline.h"
 #include "vehl_io.h"
+#include "vehl_quantity.h"
+#include "vehl_h5read.h"
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"

@@ -9,6 +9,7 @@ void test_operator(void);
 void test_reynolds(void);
 void test_digitised(void);
 void test_regression(void);
+void test_io(void);
 void test_cli(void), test_install(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
@@ -20,6 +21,7 @@ const test_entry vehl_tests[] = {
   {"methods", test_methods},
   {"digitised", test_digitised},
   {"regression", test_regression},
+  {"io", test_io},
   {"cli", test_cli},
   {"install", test_install},
   {0, 0}
