@@ -1,13 +1,26 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # vehl: make is the single source of truth (parameters -> data -> figures -> checks -> paper)
+#
+# One make, no recursion: this file and the fragments it includes, in the order written at the
+# bottom, form one dependency graph. Every rule with several outputs is a grouped target (`&:`,
+# GNU make 4.3), so its recipe runs once, also under -j.
+ifeq ($(filter grouped-target,$(.FEATURES)),)
+$(error vehl needs GNU make >= 4.3 (grouped targets '&:'); this is $(MAKE_VERSION))
+endif
 .DELETE_ON_ERROR:
 .SUFFIXES:
 
 CC ?= cc
 OPT ?= -O2
 SAN ?=
+# The source revision is given to the programs at RUN time (vehl_revision() reads the
+# environment; HDF5 files record it): it is in no flag and no prerequisite, so an edit of the
+# documentation rebuilds and re-solves nothing.
 REV := $(shell git describe --always --dirty 2>/dev/null || echo unknown)
+export VEHL_REVISION := $(REV)
+# the library objects are position-independent: the same objects make libvehl.a and libvehl.so
 CFLAGS = -std=c11 -D_GNU_SOURCE $(OPT) -g -Wall -Wextra -Werror $(SAN) \
-  $(shell pkg-config --cflags gsl fftw3 hdf5 lapacke 2>/dev/null) -Isrc -DVEHL_REVISION='"$(REV)"'
+  $(shell pkg-config --cflags gsl fftw3 hdf5 lapacke 2>/dev/null) -Isrc
 LDLIBS = $(shell pkg-config --libs gsl fftw3 hdf5 lapacke 2>/dev/null) -lopenblas -lhdf5_hl -lm
 LDFLAGS = $(SAN)
 # one BLAS thread: LU pivoting sums in a fixed order, so reruns are bit-identical
@@ -24,38 +37,51 @@ TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 FIGS = fig2 fig3 fig4 fig5 fig6
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
+# Parallelism. The figures are independent (five drivers, five plots), so `make figures` uses
+# both cores without being asked: MAKEFLAGS += -j2 when `figures` is a goal (GNU make >= 4.3
+# applies a -j set here to this same run; no sub-make). The README's set-up command
+# `make deps figures` must install the packages before anything is compiled: when `deps` is a
+# goal, every build rule waits for it (all of them have `| $(B)/.dir` or `| paper/gen/.dir`, and
+# those wait for deps), so the -j2 is safe in that invocation too.
+ifneq ($(filter figures,$(MAKECMDGOALS)),)
+MAKEFLAGS += -j2
+endif
+ifneq ($(filter deps,$(MAKECMDGOALS)),)
+$(B)/.dir: | deps
+endif
+
 all: $(LIB) $(B)/run_tests $(B)/h5cols $(DRIVERS)
 
 $(B)/h5cols: src/tools/h5cols.c | $(B)/.dir
 	$(CC) $(CFLAGS) $< $(LDLIBS) -o $@
-$(B)/figures/%: figures/%.c $(LIB) | $(B)/.dir
-	$(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
 
-# data: each driver writes its HDF5 file through a temporary name (vehl_io)
-data/%.h5: $(B)/figures/%
-	$< $@
+# the figure drivers read their parameters from figures/figN.ini through the command line's
+# configuration reader (src/tools/vehl_config.c, libinih; fragment mk/cli.mk)
+FIGCFG_SRC = src/tools/vehl_figini.c src/tools/vehl_config.c
+FIGCFG_HDR = src/tools/vehl_figini.h src/tools/vehl_config.h
+$(B)/figures/%: figures/%.c $(FIGCFG_SRC) $(FIGCFG_HDR) $(LIB) | $(B)/.dir
+	$(CC) $(CFLAGS) -Isrc/tools $(INIH_CFLAGS) $< $(FIGCFG_SRC) $(LIB) $(LDFLAGS) $(LDLIBS) \
+	  $(INIH_LIBS) -o $@
+
+# data: each driver reads its parameters (figures/figN.ini, a prerequisite: a changed value
+# re-solves that figure only) and writes its HDF5 file through a temporary name (vehl_io)
+data/%.h5: $(B)/figures/% figures/%.ini
+	$< figures/$*.ini $@
 # figures: gnuplot reads the data; re-plotting never re-solves
-figures/%.pdf figures/%.png: figures/%.gp data/%.h5 $(B)/h5cols
+figures/%.pdf figures/%.png &: figures/%.gp data/%.h5 $(B)/h5cols
 	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='$(B)/h5cols'" $<
 
 data: $(FIGS:%=data/%.h5)
-# the figures are independent: both cores (the sub-make keeps `make deps figures` in order)
-figures:
-	$(MAKE) -j2 figures-all
-figures-all: $(FIGS:%=figures/%.pdf)
+figures: $(FIGS:%=figures/%.pdf)
 
 $(B)/%.o: src/%.c $(wildcard src/*.h) | $(B)/.dir
-	$(CC) $(CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) -fPIC -c $< -o $@
 $(B)/tests/%.o: tests/%.c $(wildcard src/*.h) tests/check.h | $(B)/.dir
 	$(CC) $(CFLAGS) -Itests -c $< -o $@
 $(LIB): $(LIBOBJ)
 	rm -f $@ && ar rcs $@ $^
 $(B)/run_tests: $(TESTOBJ) $(LIB)
 	$(CC) $(LDFLAGS) $(TESTOBJ) $(LIB) $(LDLIBS) -o $@
-# the revision compiled into vehl_io (HDF5 provenance): rebuilt whenever `git describe` changes
-$(B)/revision.stamp: FORCE | $(B)/.dir
-	@echo "$(REV)" | cmp -s - $@ || echo "$(REV)" > $@
-$(B)/vehl_io.o: $(B)/revision.stamp
 FORCE:
 .PHONY: FORCE
 
@@ -71,7 +97,14 @@ check: $(B)/run_tests
 clean:
 	rm -rf build build-*
 
-.PHONY: all check clean data figures figures-all deps
+.PHONY: all check clean data figures deps
 
-# feature fragments (command line, paper, benchmarks ...): mk/*.mk
--include $(wildcard mk/*.mk)
+# feature fragments, in this order (each names what it needs from the ones before it):
+#   cli      the `vehl` program, its fuzzer and valgrind runs (INIH_* used above)
+#   install  libvehl.so, the man page, install / uninstall / check-install
+#   study    full tier: convergence, benchmark, stability map (on request, never implied)
+#   paper    paper/vehl.pdf, frozen regression references, gallery
+include mk/cli.mk
+include mk/install.mk
+include mk/study.mk
+include mk/paper.mk

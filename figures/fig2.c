@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Fig. 2: elastic EHL of the journal bearing, ring Green's function against the half-plane
 
@@ -12,35 +13,53 @@ The figure asks for an accuracy (TARGET, relative error of eps, h_min, p_max, ch
 not a grid: each kernel's solve picks the smallest N that meets it (vehl_solve_adaptive); the
 chosen N and the estimate are stored. A fixed N on the command line overrides it.
 
+Every parameter (load, speeds, materials, kernels, target) is in figures/fig2.ini.
 Output: the HDF5 file named on the command line, groups /ring and /halfplane.
-Usage: fig2 OUT.h5 [N]
+Usage: fig2 fig2.ini OUT.h5 [N]
 */
 #include "vehl.h"
+#include "vehl_figini.h"
 #include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 int main(int argc, char **argv)
 {
-  if (argc < 2) { fprintf(stderr, "usage: fig2 OUT.h5 [N]\n"); return 2; }
-  const double E0 = 1e6, F = 2.2e-3, tau = 1.0;
-  vehl_params par = vehl_params_default();        /* R_B = 0.1 m, c = 0.5 mm, eta = 1 mPa s */
-  const double TARGET = 1e-3;
-  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
-  par.N = Nfix ? Nfix : 1024;
-  par.bearing = vehl_material_elastic(E0, 0.5);
-  par.journal = vehl_material_rigid();
-  par.omega_B = 0.2 / tau;
-  par.omega_J = -0.4 / tau;
-  par.W = F * E0 * par.R_B;
+  if (argc < 3) { fprintf(stderr, "usage: fig2 fig2.ini OUT.h5 [N]\n"); return 2; }
+  /* the parameters: figures/fig2.ini (R_B, c, eta: the defaults of vehl --help) */
+  vehl_run run;
+  vehl_figini *ini = vehl_figini_read("fig2", argv[1], "target kernels", &run);
+  if (!ini) return 2;
+  vehl_params par = run.par;
+  const double E0 = run.E_ref, F = strtod(vehl_figini_text(ini, "case.F"), NULL);
+  double TARGET;
+  char kname[2][32];
+  size_t nk;
+  if (vehl_figini_num(ini, "target", &TARGET) ||
+      vehl_figini_list(ini, "kernels", NULL, kname, 2, &nk))
+    return 2;
+  const size_t Nfix = argc > 3 ? (size_t)atol(argv[3]) : 0;
+  if (Nfix) par.N = Nfix;
+  vehl_kernel kernel[2];
+  const char *group[2];
+  for (size_t k = 0; k < nk; k++) {
+    int ring = !strcmp(kname[k], "ring"), hp = !strcmp(kname[k], "half-plane");
+    if (!ring && !hp) {
+      fprintf(stderr, "fig2: %s: kernels = %s: must be ring | half-plane\n", argv[1], kname[k]);
+      return 2;
+    }
+    kernel[k] = ring ? VEHL_KERNEL_BEARING : VEHL_KERNEL_HALFPLANE;
+    group[k] = ring ? "/ring" : "/halfplane";
+  }
+  vehl_solver_opts opt = run.opt;
+  vehl_run_free(&run);
+  vehl_figini_free(ini);
 
-  vehl_solver_opts opt = vehl_solver_opts_default();
-  vehl_file *f = vehl_io_create(argv[1], "fig2");
+  vehl_file *f = vehl_io_create(argv[2], "fig2");
   if (!f) { fprintf(stderr, "fig2: %s\n", vehl_last_error()); return 1; }
-  const char *group[2] = {"/ring", "/halfplane"};
-  const vehl_kernel kernel[2] = {VEHL_KERNEL_BEARING, VEHL_KERNEL_HALFPLANE};
   int st = 0;
-  for (int k = 0; k < 2 && !st; k++) {
+  for (size_t k = 0; k < nk && !st; k++) {
     par.bearing_kernel = kernel[k];
     vehl_result *r = NULL;
     vehl_adapt_info info;

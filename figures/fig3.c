@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Fig. 3: HS, SH and SS at the paper's operating point
 
@@ -12,28 +13,50 @@ estimated relative error of eps, h_min, p_max, chi_B, chi_J, chi_v is below TARG
 (vehl_solve_adaptive; the chosen N and the estimate are stored). A fixed N on the command line
 overrides it.
 
-Usage: fig3 OUT.h5 [N]
+Every parameter (load, speeds, the soft solid, pairings, target) is in figures/fig3.ini.
+Usage: fig3 fig3.ini OUT.h5 [N]
 */
 #include "vehl.h"
+#include "vehl_figini.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int main(int argc, char **argv)
 {
-  if (argc < 2) { fprintf(stderr, "usage: fig3 OUT.h5 [N]\n"); return 2; }
-  const double F = 2.2e-3, wB = 0.2, wJ = -0.4;
-  const double TARGET = 1e-3; /* relative error of the reported quantities */
-  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
-  const vehl_pairing pair[3] = {VEHL_PAIR_HS, VEHL_PAIR_SH, VEHL_PAIR_SS};
-  const char *group[3] = {"/HS", "/SH", "/SS"};
+  if (argc < 3) { fprintf(stderr, "usage: fig3 fig3.ini OUT.h5 [N]\n"); return 2; }
+  /* the parameters: figures/fig3.ini; its [bearing] and [journal] are the soft solid S */
+  vehl_run run;
+  vehl_figini *ini = vehl_figini_read("fig3", argv[1], "target pairings", &run);
+  if (!ini) return 2;
+  double TARGET; /* relative error of the reported quantities */
+  char pname[3][32], group[3][34];
+  size_t npair;
+  if (vehl_figini_num(ini, "target", &TARGET) ||
+      vehl_figini_list(ini, "pairings", NULL, pname, 3, &npair))
+    return 2;
+  vehl_figini_free(ini);
+  for (size_t k = 0; k < npair; k++) {
+    if (strlen(pname[k]) != 2 || !strchr("HS", pname[k][0]) || !strchr("HS", pname[k][1]) ||
+        !strcmp(pname[k], "HH")) {
+      fprintf(stderr, "fig3: %s: pairings: '%s' must be HS, SH or SS\n", argv[1], pname[k]);
+      return 2;
+    }
+    snprintf(group[k], sizeof group[k], "/%s", pname[k]);
+  }
+  const size_t Nfix = argc > 3 ? (size_t)atol(argv[3]) : 0;
 
-  vehl_solver_opts opt = vehl_solver_opts_default();
-  vehl_file *f = vehl_io_create(argv[1], "fig3");
+  vehl_solver_opts opt = run.opt;
+  vehl_file *f = vehl_io_create(argv[2], "fig3");
   if (!f) { fprintf(stderr, "fig3: %s\n", vehl_last_error()); return 1; }
   int st = 0;
-  for (int k = 0; k < 3 && !st; k++) {
-    vehl_params par = vehl_params_paper(pair[k], F, wB, wJ, Nfix ? Nfix : 1024);
+  for (size_t k = 0; k < npair && !st; k++) {
+    /* first letter the journal, second the bearing: H rigid, S the file's soft solid */
+    vehl_params par = run.par;
+    if (pname[k][0] == 'H') par.journal = vehl_material_rigid();
+    if (pname[k][1] == 'H') par.bearing = vehl_material_rigid();
+    if (Nfix) par.N = Nfix;
     vehl_result *r = NULL;
     vehl_adapt_info info;
     st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
@@ -47,14 +70,15 @@ int main(int argc, char **argv)
     if (st) break;
     printf("fig3 %s: eps = %.4f attitude = %6.2f deg h_min/c = %.4f p_max/E0 = %.4e at %.1f deg "
            "chi_B = %.4e chi_J = %.4e chi_vB = %.4e (%.4e without n=1) chi_vJ = %.4e\n",
-           group[k] + 1, r->eps, r->attitude * 180 / M_PI, r->h_min / par.c, r->p_max / 1e6,
+           group[k] + 1, r->eps, r->attitude * 180 / M_PI, r->h_min / par.c, r->p_max / run.E_ref,
            r->theta_p_max * 180 / M_PI, r->chi_B, r->chi_J, r->chi_vB, r->chi_vB_no_n1, r->chi_vJ);
     printf("fig3 %s: N = %zu (estimated relative error %.1e, target %.0e)\n", group[k] + 1, par.N,
            Nfix ? NAN : info.est_error, TARGET);
     vehl_result_free(r);
   }
-  vehl_io_attr_double(f, "/", "E0", 1e6, "Pa");
+  vehl_io_attr_double(f, "/", "E0", run.E_ref, "Pa");
   if (st) fprintf(stderr, "fig3: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
+  vehl_run_free(&run);
   return st || cs ? 1 : 0;
 }

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Fig. 4: SS, undeformed and deformed contours of journal and bearing (magnification K = 50)
 
@@ -10,23 +11,35 @@ stores the four edge angles and the displacement there, so the plot and the chec
 
 The grid is chosen for a target accuracy (TARGET, vehl_solve_adaptive) unless N is given.
 
-Usage: fig4 OUT.h5 [N]
+Every parameter (load, speeds, materials, target, contact threshold, K) is in figures/fig4.ini.
+Usage: fig4 fig4.ini OUT.h5 [N]
 */
 #include "vehl.h"
+#include "vehl_figini.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 int main(int argc, char **argv)
 {
-  if (argc < 2) { fprintf(stderr, "usage: fig4 OUT.h5 [N]\n"); return 2; }
-  const double TARGET = 1e-3;
-  const size_t Nfix = argc > 2 ? (size_t)atol(argv[2]) : 0;
-  vehl_params par = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, Nfix ? Nfix : 1024);
-  vehl_solver_opts opt = vehl_solver_opts_default();
+  if (argc < 3) { fprintf(stderr, "usage: fig4 fig4.ini OUT.h5 [N]\n"); return 2; }
+  /* the parameters: figures/fig4.ini */
+  vehl_run run;
+  vehl_figini *ini = vehl_figini_read("fig4", argv[1], "target contact_fraction K", &run);
+  if (!ini) return 2;
+  double TARGET, FRAC, K;
+  if (vehl_figini_num(ini, "target", &TARGET) || vehl_figini_num(ini, "contact_fraction", &FRAC) ||
+      vehl_figini_num(ini, "K", &K))
+    return 2;
+  vehl_figini_free(ini);
+  const size_t Nfix = argc > 3 ? (size_t)atol(argv[3]) : 0;
+  vehl_params par = run.par;
+  if (Nfix) par.N = Nfix;
+  vehl_solver_opts opt = run.opt;
+  vehl_run_free(&run);
   vehl_result *r = NULL;
   vehl_adapt_info info;
-  vehl_file *f = vehl_io_create(argv[1], "fig4");
+  vehl_file *f = vehl_io_create(argv[2], "fig4");
   if (!f) { fprintf(stderr, "fig4: %s\n", vehl_last_error()); return 1; }
   int st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
   const size_t N = info.N;
@@ -37,12 +50,12 @@ int main(int argc, char **argv)
     vehl_io_attr_double(f, "/SS", "estimated_rel_error", info.est_error, "1");
   }
   if (!st) {
-    /* contact arc: contiguous p > 0.1 p_max around the peak */
+    /* contact arc: contiguous p > FRAC p_max around the peak */
     size_t im = 0;
     for (size_t i = 1; i < N; i++) if (r->p[i] > r->p[im]) im = i;
     size_t lo = im, hi = im;
-    while (r->p[(lo + N - 1) % N] > 0.10 * r->p_max) lo = (lo + N - 1) % N;
-    while (r->p[(hi + 1) % N] > 0.10 * r->p_max) hi = (hi + 1) % N;
+    while (r->p[(lo + N - 1) % N] > FRAC * r->p_max) lo = (lo + N - 1) % N;
+    while (r->p[(hi + 1) % N] > FRAC * r->p_max) hi = (hi + 1) % N;
     const double tlo = r->theta[lo], thi = r->theta[hi];
     /* leading edge: upstream end in the body's material motion */
     double bLE = par.omega_B > 0 ? tlo : thi, bTE = par.omega_B > 0 ? thi : tlo;
@@ -51,7 +64,7 @@ int main(int argc, char **argv)
     vehl_io_attr_double(f, "/SS", "bearing_TE", bTE, "rad");
     vehl_io_attr_double(f, "/SS", "journal_LE", jLE, "rad");
     vehl_io_attr_double(f, "/SS", "journal_TE", jTE, "rad");
-    vehl_io_attr_double(f, "/SS", "K", 50.0, "1");
+    vehl_io_attr_double(f, "/SS", "K", K, "1");
     printf("fig4 SS: contact %.1f..%.1f deg; bearing L.E. %.1f (u = %.3g m) T.E. %.1f (u = %.3g m); "
            "journal L.E. %.1f (u = %.3g m) T.E. %.1f (u = %.3g m)\n", tlo * 180 / M_PI,
            thi * 180 / M_PI, bLE * 180 / M_PI, r->uB[par.omega_B > 0 ? lo : hi],

@@ -1,5 +1,6 @@
-# mk/cli.mk: the `vehl` command line, its configuration fuzzer, valgrind run and `make install`
-# (issue 5). The configuration parser (src/tools/vehl_config.c) is its own unit: the fuzzer
+# SPDX-License-Identifier: GPL-3.0-or-later
+# mk/cli.mk: the `vehl` command line, its configuration fuzzer and valgrind run (issue 5;
+# `make install` is in mk/install.mk). The configuration parser (src/tools/vehl_config.c) is its own unit: the fuzzer
 # links it without main. libinih is needed by the command line only, not by libvehl.a.
 
 INIH_CFLAGS := $(shell pkg-config --cflags inih 2>/dev/null)
@@ -11,16 +12,11 @@ $(B)/vehl: $(CLI_SRC) $(CLI_HDR) $(LIB) | $(B)/.dir
 	$(CC) $(CFLAGS) -Isrc/tools $(INIH_CFLAGS) $(CLI_SRC) $(LIB) $(LDFLAGS) $(LDLIBS) $(INIH_LIBS) -o $@
 
 all: $(B)/vehl
-# the CLI tests run the binary of this build directory (tests/test_cli.c); the install test
-# re-runs `make install` with the same build settings. Every target that runs the whole test
-# runner needs them (the paper's verification table too).
+# the CLI tests run the binary of this build directory (tests/test_cli.c). Every target that
+# runs the whole test runner needs it (the paper's verification table too).
 CLI_TEST_RUNS = check paper/gen/checks.txt
 $(CLI_TEST_RUNS): $(B)/vehl
 $(CLI_TEST_RUNS): export VEHL_BIN = $(B)/vehl
-$(CLI_TEST_RUNS): export VEHL_B = $(B)
-$(CLI_TEST_RUNS): export VEHL_SAN = $(SAN)
-$(CLI_TEST_RUNS): export VEHL_OPT = $(OPT)
-$(CLI_TEST_RUNS): export VEHL_CC = $(CC)
 
 # ---- fuzzing the configuration parser (libFuzzer; clang)
 FUZZ_CC ?= clang
@@ -62,19 +58,4 @@ valgrind: $(B)/run_tests $(B)/vehl
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --max_iter=1 -o $(B)/valgrind.h5 \
 	  > /dev/null 2>&1; test $$? -eq 1
 
-# ---- install: library, headers, program, pkg-config file
-PREFIX ?= /usr/local
-VEHL_VERSION := $(shell sed -n 's/^\#define VEHL_VERSION "\(.*\)"/\1/p' src/vehl.h)
-install: $(LIB) $(B)/vehl
-	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/vehl \
-	  $(DESTDIR)$(PREFIX)/bin
-	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libvehl.a
-	install -m 644 $(wildcard src/*.h) $(DESTDIR)$(PREFIX)/include/vehl/
-	install -m 755 $(B)/vehl $(DESTDIR)$(PREFIX)/bin/vehl
-	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' 'includedir=$${prefix}/include' '' \
-	  'Name: vehl' 'Description: viscoelastohydrodynamic lubrication of polymer journal bearings' \
-	  'Version: $(VEHL_VERSION)' 'Requires: gsl fftw3 hdf5 lapacke' \
-	  'Cflags: -I$${includedir}' 'Libs: -L$${libdir} -lvehl -lhdf5_hl -lopenblas -lm' \
-	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vehl.pc
-
-.PHONY: fuzz valgrind install
+.PHONY: fuzz valgrind

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # mk/paper.mk: the paper (paper/vehl.pdf), frozen regression references, digitised-curve checks,
 # the README gallery. Data -> macros/tables -> LaTeX; nothing in the paper is typed by hand.
 #
@@ -9,10 +10,17 @@
 #
 # TeX is not part of the set-up command (`make deps figures`), so its packages are not in
 # .ci/deps.sh: the paper is an optional product; `make paper-deps` installs them.
-# Other fragments that make a figure for the paper add it as a prerequisite, order-free:
-#   paper/vehl.pdf: figures/workprecision.pdf
+# The full tier's outputs (mk/study.mk: figures/stability.pdf, figures/workprecision.pdf,
+# data/convergence.md) have no rule: the paper uses them when they exist and never runs a study.
+# `make paper` writes only untracked files (paper/gen/, paper/vehl.pdf, $(B)/paper/).
 PAPER_TEX_PKGS = texlive-latex-recommended texlive-fonts-recommended
 PAPER_OPTFIGS = $(wildcard figures/workprecision.pdf figures/stability.pdf figures/convergence.pdf)
+# pdflatex first: checked while the makefiles are read, before anything is built or solved
+ifneq ($(filter paper paper/vehl.pdf,$(MAKECMDGOALS)),)
+ifeq ($(shell command -v pdflatex 2>/dev/null),)
+$(error pdflatex missing: `make paper-deps` installs it ($(PAPER_TEX_PKGS)))
+endif
+endif
 REGRESS = $(FIGS:%=data/regression/%.csv)
 DIGITISED = $(wildcard data/digitised/*.csv)
 
@@ -38,7 +46,6 @@ paper/gen/digitised.txt: $(B)/run_tests $(FIGS:%=data/%.h5) $(DIGITISED) | paper
 paper/gen/tables.tex: paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt
 	awk -f paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt > $@.tmp && mv $@.tmp $@
 paper/vehl.pdf: paper/vehl.tex paper/gen/macros.tex paper/gen/tables.tex $(FIGS:%=figures/%.pdf) $(PAPER_OPTFIGS)
-	@command -v pdflatex >/dev/null || { echo "pdflatex missing: make paper-deps"; exit 1; }
 	mkdir -p $(B)/paper
 	for i in 1 2; do pdflatex -interaction=nonstopmode -halt-on-error -output-directory $(B)/paper paper/vehl.tex > $(B)/paper/pdflatex.log || { tail -30 $(B)/paper/pdflatex.log; exit 1; }; done
 	mv $(B)/paper/vehl.pdf $@
@@ -73,13 +80,10 @@ paper/gen/statements.tex: paper/statements.csv | paper/gen/.dir
 	awk -F, '!/^#/ && NR > 1 && $$1 != "key" { printf "\\vehldef{%s}{%s}\n", $$1, $$2 }' $< > $@.tmp && mv $@.tmp $@
 paper/vehl.pdf: paper/gen/statements.tex
 
-# the lead's convergence study (full tier, `make convergence`, mk/study.mk): used when
-# data/convergence.md exists. Never a prerequisite (that would start the study); the table is
-# re-derived on every `make paper` and replaced only when its content changes.
-paper/gen/convergence.tex: paper/convergence.awk FORCE | paper/gen/.dir
+# the convergence study (full tier, `make convergence`, mk/study.mk): used when
+# data/convergence.md exists (a file without a rule: it cannot start the study)
+paper/gen/convergence.tex: paper/convergence.awk $(wildcard data/convergence.md) | paper/gen/.dir
 	if [ -s data/convergence.md ]; then awk -f paper/convergence.awk data/convergence.md; \
-	else echo '\newcommand{\tableconvergence}{\par\emph{(No convergence study in data/: run make convergence.)}\par}'; fi > $@.new
-	if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
+	else echo '\newcommand{\tableconvergence}{\par\emph{(No convergence study in data/: run make convergence.)}\par}'; fi > $@.tmp
+	mv $@.tmp $@
 paper/vehl.pdf: paper/gen/convergence.tex
-FORCE:
-.PHONY: FORCE

@@ -14,9 +14,8 @@ same input writes the same bytes (tested by the `cli` group with cmp).
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef VEHL_REVISION
-#define VEHL_REVISION "unknown"
-#endif
+/* fallback when the environment does not name the revision */
+#define VEHL_REVISION_UNKNOWN "unknown"
 
 struct vehl_file {
   hid_t id;
@@ -24,7 +23,14 @@ struct vehl_file {
   char path[1024], tmp[1040];
 };
 
-const char *vehl_revision(void) { return VEHL_REVISION; }
+/* The source revision is read at run time from the environment (the Makefile exports
+   VEHL_REVISION = git describe to every recipe), not compiled in: a documentation edit then
+   rebuilds and re-solves nothing. */
+const char *vehl_revision(void)
+{
+  const char *r = getenv("VEHL_REVISION");
+  return r && *r ? r : VEHL_REVISION_UNKNOWN;
+}
 
 /* Reruns must give byte-identical files: HDF5 stamps every object header with its creation
    and modification times unless told not to, so every creation property list we use (file,

@@ -31,7 +31,7 @@ int vehl_io_attr_double(vehl_file *f, const char *group, const char *name, doubl
 int vehl_io_attr_string(vehl_file *f, const char *group, const char *name, const char *v);
 /* A sweep: arrays x, status, eps, attitude, h_min, p_max, chi_* ... in group `group`. */
 int vehl_io_write_sweep(vehl_file *f, const char *group, const void *sweep, const char *x_unit);
-/* The revision string compiled in (git describe). */
+/* The source revision: $VEHL_REVISION at run time (make sets git describe), else "unknown". */
 const char *vehl_revision(void);
 
 #endif

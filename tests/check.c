@@ -43,19 +43,22 @@ int check_summary(void)
 }
 
 /* the registry lives in tests/registry.c */
-extern const test_entry vehl_tests[];
+extern const test_entry vehl_tests[], vehl_tests_on_request[];
 
+/* no arguments: every group of vehl_tests; else the groups named (of either table) */
 int main(int argc, char **argv)
 {
   setvbuf(stdout, NULL, _IOLBF, 0);
-  for (const test_entry *t = vehl_tests; t->group; t++) {
-    int run = argc < 2;
-    for (int a = 1; a < argc; a++) run |= strcmp(argv[a], t->group) == 0;
-    if (!run) continue;
-    clock_t c0 = clock();
-    printf("# %s\n", t->group);
-    t->fn();
-    printf("# %s: %.2f s cpu\n", t->group, (double)(clock() - c0) / CLOCKS_PER_SEC);
-  }
+  const test_entry *table[2] = {vehl_tests, vehl_tests_on_request};
+  for (int k = 0; k < 2; k++)
+    for (const test_entry *t = table[k]; t->group; t++) {
+      int run = argc < 2 && k == 0;
+      for (int a = 1; a < argc; a++) run |= strcmp(argv[a], t->group) == 0;
+      if (!run) continue;
+      clock_t c0 = clock();
+      printf("# %s\n", t->group);
+      t->fn();
+      printf("# %s: %.2f s cpu\n", t->group, (double)(clock() - c0) / CLOCKS_PER_SEC);
+    }
   return check_summary() ? 1 : 0;
 }

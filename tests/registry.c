@@ -8,7 +8,7 @@ void test_methods(void);
 void test_operator(void);
 void test_digitised(void);
 void test_regression(void);
-void test_cli(void), test_install(void);
+void test_cli(void), test_install(void), test_uninstall(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
@@ -19,6 +19,11 @@ const test_entry vehl_tests[] = {
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"cli", test_cli},
+  {0, 0}
+};
+/* run only when named: they inspect an installation that `make check-install` has made */
+const test_entry vehl_tests_on_request[] = {
   {"install", test_install},
+  {"uninstall", test_uninstall},
   {0, 0}
 };

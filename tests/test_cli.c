@@ -13,8 +13,9 @@ repository), its stdout, stderr, exit code and HDF5 output inspected:
 - a catalogue of bad inputs, each asserting the message, the exit code and that neither the
   output nor its temporary file exists.
 
-Group `install`: `make install PREFIX=$tmp`, then examples/example.c is built against the
-installed library through pkg-config and run.
+Groups `install` and `uninstall` (on request: `make check-install` installs into a temporary
+DESTDIR first): examples/example.c is built against the staged installation through pkg-config,
+shared and static, and run; after `make uninstall` nothing may be left.
 */
 #include "check.h"
 #include "vehl.h"
@@ -24,6 +25,7 @@ installed library through pkg-config and run.
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <ctype.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -491,48 +493,127 @@ void test_cli(void)
   rmtmp();
 }
 
-/* make install PREFIX=$tmp; build examples/example.c against it with pkg-config; run it */
+/* Groups `install` and `uninstall` (run on request by `make check-install`, not by `make
+   check`): make has installed into $VEHL_DESTDIR with PREFIX $VEHL_PREFIX; check the files,
+   build examples/example.c against the staged installation through pkg-config, once against
+   the shared library and once against the static one, run both and the installed vehl. After
+   `make uninstall` into the same DESTDIR, nothing may be left. */
+static const char *inst_env(const char *name, const char *def)
+{
+  const char *v = getenv(name);
+  return v && *v ? v : def;
+}
+
 void test_install(void)
 {
+  const char *dest = inst_env("VEHL_DESTDIR", NULL), *prefix = inst_env("VEHL_PREFIX", "/usr/local"),
+             *soname = inst_env("VEHL_SONAME", "libvehl.so"), *cc = inst_env("VEHL_CC", "cc"),
+             *san = inst_env("VEHL_SAN", "");
+  check_true("install: VEHL_DESTDIR set (make check-install)", dest != NULL,
+             "run through make check-install");
+  if (!dest) return;
   mktmp();
-  const char *B = getenv("VEHL_B"), *san = getenv("VEHL_SAN"), *opt = getenv("VEHL_OPT"),
-             *cc = getenv("VEHL_CC");
-  B = B && *B ? B : "build";
-  san = san ? san : "";
-  opt = opt && *opt ? opt : "-O2";
-  cc = cc && *cc ? cc : "cc";
-  char cmd[4096];
-  snprintf(cmd, sizeof cmd, "make -s --no-print-directory install B='%s' SAN='%s' OPT='%s' "
-           "PREFIX='%s/usr'", B, san, opt, tmp);
-  int rc = sh(cmd);
-  check_true("install: make install PREFIX=...", rc == 0, "exit %d: %s", rc, oneline(err, 300));
-  const char *files[] = {"lib/libvehl.a", "include/vehl/vehl.h", "include/vehl/vehl_solver.h",
-                         "bin/vehl", "lib/pkgconfig/vehl.pc"};
-  for (size_t k = 0; k < 5; k++) {
-    char p[400], lab[128];
-    snprintf(p, sizeof p, "%s/usr/%s", tmp, files[k]);
+  char root[600], cmd[4096];
+  snprintf(root, sizeof root, "%s%s", dest, prefix);
+  const char *files[] = {"bin/vehl", "lib/libvehl.a", "lib/libvehl.so", "lib/pkgconfig/vehl.pc",
+                         "include/vehl/vehl.h", "include/vehl/vehl_solver.h",
+                         "share/man/man1/vehl.1"};
+  for (size_t k = 0; k < sizeof files / sizeof *files; k++) {
+    char p[800], lab[128];
+    snprintf(p, sizeof p, "%s/%s", root, files[k]);
     snprintf(lab, sizeof lab, "install: %s", files[k]);
     check_true(lab, exists(p), "%s", p);
   }
-  snprintf(cmd, sizeof cmd, "export PKG_CONFIG_PATH='%s/usr/lib/pkgconfig'; cd '%s' && "
-           "%s -std=c11 %s $(pkg-config --cflags vehl) '%s/examples/example.c' "
-           "$(pkg-config --libs vehl) %s -o example", tmp, tmp, cc, san,
-           getcwd((char[1024]){0}, 1024), san);
+  /* the shared library carries its soname, and lib/<soname> leads to it */
+  snprintf(cmd, sizeof cmd, "readelf -d '%s/lib/libvehl.so' | grep SONAME && test -e '%s/lib/%s'",
+           root, root, soname);
+  int rc = sh(cmd);
+  check_true("install: libvehl.so has the soname", rc == 0 && strstr(out, soname), "%s: %s",
+             soname, oneline(out, 200));
+  /* the man page is the key table: every key of the installed `vehl --help` is a .B line */
+  static char man[65536];
+  char mp[800];
+  snprintf(mp, sizeof mp, "%s/share/man/man1/vehl.1", root);
+  slurp(mp, man, sizeof man);
+  snprintf(cmd, sizeof cmd, "'%s/bin/vehl' --help", root);
   rc = sh(cmd);
-  check_true("install: examples/example.c builds through pkg-config", rc == 0, "exit %d: %s",
-             rc, oneline(err, 400));
-  snprintf(cmd, sizeof cmd, "'%s/example' 128", tmp);
-  rc = sh(cmd);
+  size_t nkeys = 0, nmiss = 0;
+  char missing[256] = "";
+  for (const char *l = out; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL) {
+    if (l[0] != ' ' || l[1] != ' ' || !isalpha((unsigned char)l[2])) continue;
+    char want[96] = "\n.B ";
+    size_t w = strlen(want);
+    for (const char *q = l + 2; *q && *q != ' ' && *q != '\n' && w < sizeof want - 3; q++) {
+      if (*q == '-') want[w++] = '\\';
+      want[w++] = *q;
+    }
+    want[w++] = '\n';
+    want[w] = '\0';
+    nkeys++;
+    if (!strstr(man, want)) {
+      nmiss++;
+      size_t m = strlen(missing);
+      snprintf(missing + m, sizeof missing - m, "%.*s ", (int)(w - 5), want + 4);
+    }
+  }
+  check_true("install: vehl.1 has every key of vehl --help", rc == 0 && nkeys > 40 && !nmiss,
+             "%zu keys, %zu missing: %s", nkeys, nmiss, missing);
+  snprintf(cmd, sizeof cmd, "MANWIDTH=80 man -l '%s/share/man/man1/vehl.1' | grep -q housing_radius",
+           root);
+  check_true("install: man -l renders vehl.1", sh(cmd) == 0, "%s", oneline(err, 200));
+
   vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 128);
   vehl_result *r = vehl_result_alloc(128);
   direct(&p, r);
-  check_true("install: the example runs", rc == 0, "exit %d: %s", rc, oneline(err, 200));
-  check_close("install: the example's eps", stdout_value("eps"), r->eps, 1e-8, 0,
+  char cwd[1024];
+  if (!getcwd(cwd, sizeof cwd)) cwd[0] = '\0';
+  const char *env = "PKG_CONFIG_SYSROOT_DIR='%s' PKG_CONFIG_PATH='%s/lib/pkgconfig'";
+  char pc[1800];
+  snprintf(pc, sizeof pc, env, dest, root);
+  /* shared: plain pkg-config; the program needs the staged lib/ at run time */
+  snprintf(cmd, sizeof cmd, "cd '%s' && %s -std=c11 %s $(%s pkg-config --cflags vehl) "
+           "'%s/examples/example.c' $(%s pkg-config --libs vehl) %s -o example-shared && "
+           "readelf -d example-shared | grep NEEDED", tmp, cc, san, pc, cwd, pc, san);
+  rc = sh(cmd);
+  check_true("install: example.c builds against libvehl.so through pkg-config",
+             rc == 0 && strstr(out, soname), "exit %d: %s", rc, oneline(rc ? err : out, 400));
+  snprintf(cmd, sizeof cmd, "LD_LIBRARY_PATH='%s/lib' '%s/example-shared' 128", root, tmp);
+  rc = sh(cmd);
+  check_true("install: the shared example runs", rc == 0, "exit %d: %s", rc, oneline(err, 200));
+  check_close("install: the shared example's eps", stdout_value("eps"), r->eps, 1e-8, 0,
+              "in-process vehl_solve, HS, N = 128");
+  /* static: pkg-config --static, with libvehl.a named so that the linker cannot take the .so */
+  snprintf(cmd, sizeof cmd, "cd '%s' && %s -std=c11 %s $(%s pkg-config --cflags vehl) "
+           "'%s/examples/example.c' $(%s pkg-config --static --libs vehl | sed 's/-lvehl /-l:libvehl.a /') "
+           "%s -o example-static && ! readelf -d example-static | grep -q libvehl", tmp, cc, san,
+           pc, cwd, pc, san);
+  rc = sh(cmd);
+  check_true("install: example.c builds against libvehl.a through pkg-config --static", rc == 0,
+             "exit %d: %s", rc, oneline(err, 400));
+  snprintf(cmd, sizeof cmd, "'%s/example-static' 128", tmp);
+  rc = sh(cmd);
+  check_true("install: the static example runs", rc == 0, "exit %d: %s", rc, oneline(err, 200));
+  check_close("install: the static example's eps", stdout_value("eps"), r->eps, 1e-8, 0,
               "in-process vehl_solve, HS, N = 128");
   vehl_result_free(r);
-  snprintf(cmd, sizeof cmd, "'%s/usr/bin/vehl' --version", tmp);
+  snprintf(cmd, sizeof cmd, "'%s/bin/vehl' --version", root);
   rc = sh(cmd);
   check_true("install: the installed vehl runs", rc == 0 && strstr(out, VEHL_VERSION), "exit %d",
              rc);
+  rmtmp();
+}
+
+void test_uninstall(void)
+{
+  const char *dest = inst_env("VEHL_DESTDIR", NULL);
+  check_true("uninstall: VEHL_DESTDIR set (make check-install)", dest != NULL,
+             "run through make check-install");
+  if (!dest) return;
+  mktmp();
+  char cmd[1024];
+  snprintf(cmd, sizeof cmd, "find '%s' ! -type d", dest);
+  int rc = sh(cmd);
+  check_true("uninstall: no file or link left in DESTDIR", rc == 0 && !*out, "left: %s",
+             oneline(out, 300));
   rmtmp();
 }

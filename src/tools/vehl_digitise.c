@@ -27,10 +27,6 @@ static void SNPRINTF(char *dst, size_t n, const char *fmt, ...)
   va_end(ap);
 }
 
-#ifndef VEHL_REVISION
-#define VEHL_REVISION "unknown"
-#endif
-
 static unsigned long long seed = 20240214ULL;
 static double unoise(void) /* uniform in (-0.5, 0.5) */
 {

@@ -38,9 +38,12 @@ point without a result) matches only NaN.
 
 #define REG_RTOL 1e-6
 #define STRIDE 16
-#ifndef VEHL_REVISION
-#define VEHL_REVISION "unknown"
-#endif
+/* the revision of the blessing build: $VEHL_REVISION (the Makefile exports git describe) */
+static const char *revision(void)
+{
+  const char *r = getenv("VEHL_REVISION");
+  return r && *r ? r : "unknown";
+}
 
 static const char *SCALARS[] = {"eps", "attitude", "h_min", "theta_h_min", "p_max", "theta_p_max",
                                 "chi_B", "chi_J", "chi_vB", "chi_vJ", "chi_vB_no_n1", "P_in",
@@ -141,7 +144,7 @@ static int bless(const char *h5, const char *out, const char *what)
   fprintf(o, "# source: %s, written by driver %s at revision %s\n", h5, drv, rev);
   if (N > 0) fprintf(o, "# N: %.0f\n", N);
   else fprintf(o, "# N: not recorded in this file's groups (the driver's default; see its usage line)\n");
-  fprintf(o, "# blessed: %s by vehl_regress at revision %s (make bless)\n", date, VEHL_REVISION);
+  fprintf(o, "# blessed: %s by vehl_regress at revision %s (make bless)\n", date, revision());
   fprintf(o, "# tolerance: |x - value| <= rtol |value| + atol per row; rtol = %g, atol = %g x scale "
              "(c for h, max|curve| for p/uB/uJ, max(chi_B, chi_J) for chi, P_in for powers, 1 for "
              "eps and angles [rad]); sweep status exact; NaN matches NaN only\n", REG_RTOL, REG_RTOL);
