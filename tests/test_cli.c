@@ -567,9 +567,15 @@ void test_install(void)
   direct(&p, r);
   char cwd[1024];
   if (!getcwd(cwd, sizeof cwd)) cwd[0] = '\0';
-  const char *env = "PKG_CONFIG_SYSROOT_DIR='%s' PKG_CONFIG_PATH='%s/lib/pkgconfig'";
-  char pc[1800];
-  snprintf(pc, sizeof pc, env, dest, root);
+  /* the installed vehl.pc names the final PREFIX; to build against the staged copy, pkg-config
+     reads it with only its prefix line pointed at DESTDIR (the rest as installed) */
+  snprintf(cmd, sizeof cmd, "mkdir -p '%s/pc' && grep -qx 'prefix=%s' '%s/lib/pkgconfig/vehl.pc' && "
+           "sed 's|^prefix=.*|prefix=%s|' '%s/lib/pkgconfig/vehl.pc' > '%s/pc/vehl.pc'", tmp, prefix,
+           root, root, root, tmp);
+  rc = sh(cmd);
+  check_true("install: vehl.pc has prefix=PREFIX", rc == 0, "%s", oneline(err, 200));
+  char pc[1200];
+  snprintf(pc, sizeof pc, "PKG_CONFIG_PATH='%s/pc'", tmp);
   /* shared: plain pkg-config; the program needs the staged lib/ at run time */
   snprintf(cmd, sizeof cmd, "cd '%s' && %s -std=c11 %s $(%s pkg-config --cflags vehl) "
            "'%s/examples/example.c' $(%s pkg-config --libs vehl) %s -o example-shared && "
