@@ -2,7 +2,7 @@
 # vehl_io: HDF5 output with provenance
 
 A file is opened under `path.tmp` and renamed to `path` only by `vehl_io_close(f, 1)`, so a
-failed or interrupted run never leaves a partial file (STYLE.md). Every solution group carries
+failed or interrupted run never leaves a partial file (paper/STYLE.md). Every solution group carries
 the parameters (with units), the solver status and statistics and the source revision as
 attributes; arrays are datasets.
 */

@@ -1,8 +1,9 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # check.h: a tolerance-based test harness
 
 Each check prints one line; `check_summary` prints the closing `N passed, N failed` line.
-A value passes when `|x - ref| <= rtol |ref| + atol` (STYLE.md); the tolerance and the
+A value passes when `|x - ref| <= rtol |ref| + atol` (paper/STYLE.md); the tolerance and the
 provenance of `ref` are printed with it.
 */
 #ifndef VEHL_CHECK_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* registry.c: the test groups of `make check` */
 #include "check.h"
 void test_rigid(void);

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_cli.c: the `vehl` command line, end to end
 

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # h5cols: print HDF5 datasets as columns (or one attribute) for gnuplot
 
     h5cols FILE GROUP DSET [DSET ...]     columns, one row per element
     h5cols --attr FILE GROUP NAME         one attribute (number or string)
 
-Re-plotting reads the data; it never re-solves (STYLE.md).
+Re-plotting reads the data; it never re-solves (paper/STYLE.md).
 */
 #include <hdf5.h>
 #include <hdf5_hl.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_digitise: the worked example of data/digitised/ -- curves "digitised" from OUR OWN plots
 

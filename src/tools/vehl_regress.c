@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_regress: frozen regression references of the figure data (bless / check)
 
