@@ -11,7 +11,12 @@
 #                                against it through pkg-config (shared and static), runs it and
 #                                the installed vehl, uninstalls and checks that nothing is left
 PREFIX ?= /usr/local
-VEHL_VERSION := $(shell sed -n 's/^\#define VEHL_VERSION "\(.*\)"/\1/p' src/vehl.h)
+VEHL_VERSION := $(shell sed -n 's/^\#define VEHL_VERSION "\([0-9][0-9.]*\)"$$/\1/p' src/vehl.h)
+# the version becomes part of file and target names: it must be one word of digits and dots
+# (a stray word there would name other files as targets, which .DELETE_ON_ERROR may remove)
+ifneq ($(words $(VEHL_VERSION))$(shell echo '$(VEHL_VERSION)' | grep -Ex '[0-9]+\.[0-9]+\.[0-9]+'),1$(VEHL_VERSION))
+$(error src/vehl.h: cannot read VEHL_VERSION as MAJOR.MINOR.PATCH (got '$(VEHL_VERSION)'))
+endif
 # soname: while the version is 0.y.z a minor release may change the ABI, so it carries 0.y
 VEHL_SOVERSION := $(shell echo $(VEHL_VERSION) | awk -F. '{ print ($$1 == 0 ? $$1 "." $$2 : $$1) }')
 SONAME = libvehl.so.$(VEHL_SOVERSION)

@@ -26,5 +26,6 @@ libvehl.so.MAJOR.MINOR while MAJOR is 0).
 #define VEHL_VERSION_MAJOR 0
 #define VEHL_VERSION_MINOR 1
 #define VEHL_VERSION_PATCH 0
-#define VEHL_VERSION "0.1.0" /* = MAJOR.MINOR.PATCH, the release of CHANGELOG.md */
+/* MAJOR.MINOR.PATCH, the release of CHANGELOG.md (mk/install.mk reads this line) */
+#define VEHL_VERSION "0.1.0"
 #endif
