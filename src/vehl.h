@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl.h: umbrella header of the vehl library
 
@@ -18,6 +19,9 @@ MODEL.md. Modules, from the floor up (no arrows back):
 | vehl_adapt | the smallest grid that meets a target accuracy |
 | vehl_sweep | parameter sweeps with warm starts |
 | vehl_io | HDF5 output with provenance |
+
+The version follows CHANGELOG.md (semantic versioning; the shared library's soname is
+libvehl.so.MAJOR.MINOR while MAJOR is 0).
 */
 #ifndef VEHL_H
 #define VEHL_H
@@ -34,5 +38,9 @@ MODEL.md. Modules, from the floor up (no arrows back):
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"
+#define VEHL_VERSION_MAJOR 0
+#define VEHL_VERSION_MINOR 1
+#define VEHL_VERSION_PATCH 0
+/* MAJOR.MINOR.PATCH, the release of CHANGELOG.md (mk/install.mk reads this line) */
 #define VEHL_VERSION "0.1.0"
 #endif

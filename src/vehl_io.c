@@ -21,9 +21,8 @@ and never surfaces later inside libhdf5.
 #include <sys/stat.h>
 #include <unistd.h>
 
-#ifndef VEHL_REVISION
-#define VEHL_REVISION "unknown"
-#endif
+/* fallback when the environment does not name the revision */
+#define VEHL_REVISION_UNKNOWN "unknown"
 
 struct vehl_file {
   hid_t id;
@@ -32,7 +31,14 @@ struct vehl_file {
   char path[1024], tmp[1040];
 };
 
-const char *vehl_revision(void) { return VEHL_REVISION; }
+/* The source revision is read at run time from the environment (the Makefile exports
+   VEHL_REVISION = git describe to every recipe), not compiled in: a documentation edit then
+   rebuilds and re-solves nothing. */
+const char *vehl_revision(void)
+{
+  const char *r = getenv("VEHL_REVISION");
+  return r && *r ? r : VEHL_REVISION_UNKNOWN;
+}
 const char *vehl_io_tmp_path(const vehl_file *f) { return f ? f->tmp : ""; }
 
 /* Reruns must give byte-identical files: HDF5 stamps every object header with its creation

@@ -4,7 +4,7 @@
 A file is built in memory (HDF5 core driver) and written by `vehl_io_close(f, 1)` to a unique
 temporary file in the target directory (`path.tmp-XXXXXX`, created by mkstemp: O_EXCL, never a
 fixed name, never through a planted symbolic link), flushed to disk (fsync) and renamed to
-`path`, so a failed or interrupted run never leaves a partial file (STYLE.md). A failed write
+`path`, so a failed or interrupted run never leaves a partial file (paper/STYLE.md). A failed write
 (full disk ...) returns VEHL_EIO with the system's reason and removes the temporary file.
 
 Layout (issue 17, read as-is by h5py / netCDF tools): numbers are scalar attributes (with a
@@ -51,7 +51,7 @@ int vehl_io_attr_string(vehl_file *f, const char *group, const char *name, const
    residual, iterations; the parameters: an attribute if equal at every point, else a dataset
    over x. */
 int vehl_io_write_sweep(vehl_file *f, const char *group, const void *sweep, const char *x_unit);
-/* The revision string compiled in (git describe). */
+/* The source revision: $VEHL_REVISION at run time (make sets git describe), else "unknown". */
 const char *vehl_revision(void);
 
 #endif

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* registry.c: the test groups of `make check` */
 #include "check.h"
 void test_rigid(void);
@@ -10,7 +11,7 @@ void test_reynolds(void);
 void test_digitised(void);
 void test_regression(void);
 void test_io(void);
-void test_cli(void), test_install(void);
+void test_cli(void), test_install(void), test_uninstall(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -23,6 +24,11 @@ const test_entry vehl_tests[] = {
   {"regression", test_regression},
   {"io", test_io},
   {"cli", test_cli},
+  {0, 0}
+};
+/* run only when named: they inspect an installation that `make check-install` has made */
+const test_entry vehl_tests_on_request[] = {
   {"install", test_install},
+  {"uninstall", test_uninstall},
   {0, 0}
 };

@@ -1,10 +1,11 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # h5cols: print HDF5 datasets as columns (or one scalar / string) for gnuplot
 
     h5cols FILE GROUP DSET [DSET ...]     columns, one row per element
     h5cols --attr FILE GROUP NAME         one attribute or scalar dataset (number or string)
 
-Re-plotting reads the data; it never re-solves (STYLE.md). Reads through vehl_h5read.
+Re-plotting reads the data; it never re-solves (paper/STYLE.md). Reads through vehl_h5read.
 */
 #include "vehl_error.h"
 #include "vehl_h5read.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_digitise: the worked example of data/digitised/ -- curves "digitised" from OUR OWN plots
 
@@ -26,10 +27,6 @@ static void SNPRINTF(char *dst, size_t n, const char *fmt, ...)
   vsnprintf(dst, n, fmt, ap);
   va_end(ap);
 }
-
-#ifndef VEHL_REVISION
-#define VEHL_REVISION "unknown"
-#endif
 
 static unsigned long long seed = 20240214ULL;
 static double unoise(void) /* uniform in (-0.5, 0.5) */
