@@ -41,6 +41,8 @@ double vehl_dense_green(vehl_kernel k, double t, double nu, double R, double L, 
   }
   case VEHL_KERNEL_HALFPLANE:
     return -(2 * (1 - nu * nu) / M_PI) * log(fabs(2 * sin(0.5 * t)));
+  case VEHL_KERNEL_LINER: /* no real-space closed form (tests/test_liner.c sums its modes) */
+    break;
   }
   return NAN;
 }
@@ -65,6 +67,8 @@ static double piece(vehl_kernel k, double a, double b, double nu, double R, doub
                    (kap - 1) * IA - 0.5 * (kap + 1) * IB);
   case VEHL_KERNEL_HALFPLANE:
     return (2 * (1 - nu * nu) / M_PI) * (gsl_sf_clausen(b) - gsl_sf_clausen(a));
+  case VEHL_KERNEL_LINER:
+    break;
   }
   return NAN;
 }

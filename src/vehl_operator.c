@@ -23,6 +23,7 @@ struct vehl_operator {
   vehl_material mat;           /* the body's kernel, kept for the lazy edge eigenvalues */
   vehl_kernel kernel;
   double R, omega, Lref;
+  double Ro;                   /* housing radius of a liner [m] (VEHL_KERNEL_LINER) */
   double *rbuf;
   fftw_complex *cbuf;
   fftw_plan fwd, bwd;
@@ -46,6 +47,8 @@ double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, doubl
       return -(1 + nu) * ((1 - (kappa * kappa + 1) * log(radius / ref_length)) / (2 * (kappa + 1))
                           - 0.5 + 0.25 * kappa);
     return -0.5 * (1 + nu) * (kappa / (an + 1.0) + 1.0 / (an - 1.0));
+  case VEHL_KERNEL_LINER:
+    return NAN;
   }
   return 0.0;
 }
@@ -92,13 +95,15 @@ typedef struct {
   const vehl_material *m;
   double R, omega, Lref, nu;
   size_t N;
+  double Ro;
 } kernel_ctx;
 
 /* gt_n = g_n Jhat_n [1/Pa] */
 static double complex gt(const kernel_ctx *k, long n)
 {
-  return vehl_kernel_g(k->kernel, n, k->nu, k->R, k->Lref) *
-         vehl_material_compliance(k->m, n, k->omega);
+  const double g = k->kernel == VEHL_KERNEL_LINER ? vehl_liner_g(n, k->nu, k->R, k->Ro)
+                                                  : vehl_kernel_g(k->kernel, n, k->nu, k->R, k->Lref);
+  return g * vehl_material_compliance(k->m, n, k->omega);
 }
 
 static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
@@ -153,19 +158,40 @@ static double complex edge_eig(const kernel_ctx *k, long m)
   return acc + F * Q * Q * Q / (2 * (Q + 0.5) * (Q + 0.5));
 }
 
+static int build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m, double radius,
+                 double omega, double ref_length, double Ro);
+
 int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m,
                         double radius, double omega, double ref_length)
 {
   if (!op || !m) VEHL_ERROR("operator or material is NULL", VEHL_EINVAL);
   if (kernel != VEHL_KERNEL_BEARING && kernel != VEHL_KERNEL_JOURNAL &&
       kernel != VEHL_KERNEL_HALFPLANE)
-    VEHL_ERRORF(VEHL_EINVAL, "kernel = %d: must be bearing (0), journal (1) or half-plane (2)",
-                (int)kernel);
+    VEHL_ERRORF(VEHL_EINVAL, "kernel = %d: must be bearing (0), journal (1) or half-plane (2) "
+                "(the liner (3) is built by vehl_operator_build_liner)", (int)kernel);
   if (!isfinite(radius) || radius <= 0)
     VEHL_ERRORF(VEHL_EINVAL, "radius = %g m: must be finite and > 0", radius);
-  if (!isfinite(omega)) VEHL_ERRORF(VEHL_EINVAL, "omega = %g rad/s: must be finite", omega);
   if (!isfinite(ref_length) || ref_length <= 0)
     VEHL_ERRORF(VEHL_EINVAL, "ref_length = %g m: must be finite and > 0", ref_length);
+  return build(op, kernel, m, radius, omega, ref_length, 0.0);
+}
+
+int vehl_operator_build_liner(vehl_operator *op, const vehl_material *m, double R_B, double R_o,
+                              double omega)
+{
+  if (!op || !m) VEHL_ERROR("operator or material is NULL", VEHL_EINVAL);
+  if (!isfinite(R_B) || R_B <= 0)
+    VEHL_ERRORF(VEHL_EINVAL, "R_B = %g m: the liner's bore radius must be finite and > 0", R_B);
+  if (!isfinite(R_o) || R_o <= R_B)
+    VEHL_ERRORF(VEHL_EINVAL, "R_o = %g m: the housing radius must be finite and > R_B = %g m "
+                "(liner thickness > 0)", R_o, R_B);
+  return build(op, VEHL_KERNEL_LINER, m, R_B, omega, 1.0, R_o);
+}
+
+static int build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m, double radius,
+                 double omega, double ref_length, double Ro)
+{
+  if (!isfinite(omega)) VEHL_ERRORF(VEHL_EINVAL, "omega = %g rad/s: must be finite", omega);
   int st = vehl_material_check(m, "material");
   if (st) return st;
   const size_t N = op->N, M = N / 2 + 1;
@@ -178,7 +204,7 @@ int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_materi
     memset(op->col, 0, N * sizeof *op->col);
     return VEHL_SUCCESS;
   }
-  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N};
+  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, Ro};
   for (size_t j = 0; j < M; j++) {
     long mm = (long)j;
     double complex lam = gt(&k, mm) * sinc(M_PI * (double)mm / (double)N);
@@ -190,6 +216,7 @@ int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_materi
   op->R = radius;
   op->omega = omega;
   op->Lref = ref_length;
+  op->Ro = Ro;
   op->edge_ready = 0;
   op->combined = 0;
   /* the Nyquist eigenvalue of a real circulant is real: its imaginary part is the
@@ -243,7 +270,7 @@ void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
 static void build_edge(vehl_operator *op)
 {
   const size_t N = op->N, M = N / 2 + 1;
-  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N};
+  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N, op->Ro};
   for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
   op->lambda_edge[0] = 0;
   if (N % 2 == 0) op->lambda_edge[N / 2] = creal(op->lambda_edge[N / 2]);

@@ -28,13 +28,26 @@ column `l_j` for dense use, and the eigenvalues of the edge-difference operator
 typedef enum {
   VEHL_KERNEL_BEARING = 0,   /* circular hole in an infinite plane, paper Eq. 8 */
   VEHL_KERNEL_JOURNAL = 1,   /* solid disk, paper Eq. 10 corrected (MODEL.md s. 3) */
-  VEHL_KERNEL_HALFPLANE = 2  /* Flamant along the arc, chord distance, reference R (Fig. 2) */
+  VEHL_KERNEL_HALFPLANE = 2, /* Flamant along the arc, chord distance, reference R (Fig. 2) */
+  VEHL_KERNEL_LINER = 3      /* liner of finite thickness bonded in a rigid housing (issue 15):
+                                built by vehl_operator_build_liner, modes vehl_liner_g */
 } vehl_kernel;
 
 /* Dimensionless Fourier compliance g_n [-] (u_n = R g_n P_n / E). `radius` [m] is the body's
    radius, `ref_length` [m] the length the n = 1 (rigid translation) log term refers to: 1 m
-   reproduces the paper's Eqs. 8 and 10 (lengths in metres). */
+   reproduces the paper's Eqs. 8 and 10 (lengths in metres). VEHL_KERNEL_LINER has a second
+   radius instead of a reference length: NAN here, use vehl_liner_g. */
 double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length);
+
+/* Dimensionless Fourier compliance g_n [-] of a liner bonded in a rigid housing (issue 15,
+   vehl_liner.c): the annulus R_B <= r <= R_o [m], u = 0 at r = R_o, pressure without shear on
+   the bore, plane strain; u_n = R_B g_n P_n / E at the bore, outward. nu in [0, 0.5] (0.5
+   exactly allowed), R_o > R_B > 0; NAN otherwise. All n are physical (the housing fixes the
+   translation); g_n tends to the holed plane's (MODEL.md s. 3) as b^(-2(n-1)), b = R_o/R_B. */
+double vehl_liner_g(long n, double nu, double R_B, double R_o);
+/* The same from the 4 x 4 Michell system at every n (vehl_liner_g returns the holed-plane
+   closed form where the housing's correction is below 1e-22); for tests. */
+double vehl_liner_g_system(long n, double nu, double R_B, double R_o);
 
 typedef struct vehl_operator vehl_operator;
 
@@ -44,6 +57,11 @@ void vehl_operator_free(vehl_operator *op);
    A rigid material gives the zero operator (flagged, applied at no cost). */
 int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m,
                         double radius, double omega, double ref_length);
+/* Build the operator of a liner (VEHL_KERNEL_LINER): bore radius R_B [m], housing radius
+   R_o > R_B [m] (liner thickness R_o - R_B), material m of the liner, omega [rad/s] its speed
+   (0 for a stationary bearing liner). u = L p is the bore's outward displacement [m]. */
+int vehl_operator_build_liner(vehl_operator *op, const vehl_material *m, double R_B, double R_o,
+                              double omega);
 /* op = a*A + b*B (all of the same N); used for the film operator L_B - L_J. */
 int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, double b,
                           const vehl_operator *B);
