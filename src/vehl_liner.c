@@ -78,9 +78,15 @@ double vehl_liner_g(long n, double nu, double R_B, double R_o)
   if (!(nu >= 0 && nu <= 0.5) || !(R_B > 0) || !(R_o > R_B) || !isfinite(R_o)) return NAN;
   const long an = labs(n);
   const double kappa = 3 - 4 * nu, b = R_o / R_B;
-  if (an >= 2 && 2 * (an - 1.0) * log(b) > LINER_FAR)
+  if (an >= vehl_liner_nfar(R_B, R_o))
     return 0.5 * (1 + nu) * (kappa / (an - 1.0) + 1.0 / (an + 1.0));
   return (1 + nu) * liner_h(an, kappa, b);
+}
+
+long vehl_liner_nfar(double R_B, double R_o)
+{
+  const double L = log(R_o / R_B), n = 2 + floor(LINER_FAR / (2 * L));
+  return n < 1e15 ? (long)n : (long)1e15;
 }
 
 double vehl_liner_g_system(long n, double nu, double R_B, double R_o)

@@ -108,6 +108,16 @@ static double complex gt(const kernel_ctx *k, long n)
 
 static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
 
+/* Liner: its alias sums are the holed plane's (the tested sums below) plus the sums of the
+   liner's excess over the holed plane, which decays like x^2 e^-x, x = 2(n-1) ln(R_o/R_B), and
+   is summed directly and exactly over |n| < vehl_liner_nfar (zero beyond). */
+static double complex gt_excess(const kernel_ctx *k, long n)
+{
+  return (vehl_liner_g(n, k->nu, k->R, k->Ro) -
+          vehl_kernel_g(VEHL_KERNEL_BEARING, n, k->nu, k->R, k->Lref)) *
+         vehl_material_compliance(k->m, n, k->omega);
+}
+
 /* Alternating alias tail sum_{q >= 1} t(m + s q N), t(n) = gt_n sinc(n pi/N): Euler transform
    by repeated averaging of the last partial sums (the terms are smooth rational functions of q
    times (-1)^q, for which this converges geometrically). */
@@ -115,6 +125,17 @@ static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
 #define ALIAS_K 20
 static double complex alias_tail(const kernel_ctx *k, long m, int s)
 {
+  if (k->kernel == VEHL_KERNEL_LINER) {
+    kernel_ctx kb = *k;
+    kb.kernel = VEHL_KERNEL_BEARING;
+    double complex t = alias_tail(&kb, m, s);
+    const long nfar = vehl_liner_nfar(k->R, k->Ro), N = (long)k->N;
+    for (long q = 1; labs(m + s * q * N) < nfar; q++) {
+      const long n = m + s * q * N;
+      t += gt_excess(k, n) * sinc(M_PI * (double)n / (double)N);
+    }
+    return t;
+  }
   double complex S[ALIAS_Q + 1];
   double complex acc = 0;
   const long N = (long)k->N;
@@ -147,6 +168,19 @@ static double complex edge_term(const kernel_ctx *k, long n, double s2)
 
 static double complex edge_eig(const kernel_ctx *k, long m)
 {
+  if (k->kernel == VEHL_KERNEL_LINER) {
+    kernel_ctx kb = *k;
+    kb.kernel = VEHL_KERNEL_BEARING;
+    double complex t = edge_eig(&kb, m);
+    const long nfar = vehl_liner_nfar(k->R, k->Ro), N = (long)k->N;
+    const double sm = sin(M_PI * (double)m / (double)N), s2 = sm * sm;
+    for (int s = -1; s <= 1; s += 2)
+      for (long q = s < 0 ? 1 : 0; labs(m + s * q * N) < nfar; q++) {
+        const long n = m + s * q * N;
+        if (n != 0) t += gt_excess(k, n) * 2.0 * I * s2 / (M_PI * (double)n / (double)N);
+      }
+    return t;
+  }
   const long N = (long)k->N;
   const double sm = sin(M_PI * (double)m / (double)N), s2 = sm * sm;
   double complex acc = edge_term(k, m, s2), F = 0;

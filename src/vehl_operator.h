@@ -48,6 +48,10 @@ double vehl_liner_g(long n, double nu, double R_B, double R_o);
 /* The same from the 4 x 4 Michell system at every n (vehl_liner_g returns the holed-plane
    closed form where the housing's correction is below 1e-22); for tests. */
 double vehl_liner_g_system(long n, double nu, double R_B, double R_o);
+/* The smallest n >= 2 from which on vehl_liner_g is the holed plane's closed form:
+   2 + floor(30 / ln(R_o/R_B)) (the operator sums the liner's excess over the holed plane
+   exactly below it). */
+long vehl_liner_nfar(double R_B, double R_o);
 
 typedef struct vehl_operator vehl_operator;
 

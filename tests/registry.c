@@ -6,11 +6,13 @@ void test_ehl(void);
 void test_ve(void);
 void test_methods(void);
 void test_operator(void);
+void test_liner(void);
 void test_digitised(void);
 void test_regression(void);
 void test_cli(void), test_install(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
+  {"liner", test_liner},
   {"rigid", test_rigid},
   {"dry", test_dry},
   {"ehl", test_ehl},
