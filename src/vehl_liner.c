@@ -30,7 +30,10 @@ Lengths are scaled by R_B and the growing terms by powers of b = R_o/R_B so that
 entry is O(n^2) for any n: for large n the growing terms underflow and h_n tends to the
 holed-plane value (1/2)[kappa/(n-1) + 1/(n+1)] with a correction of order b^(-2(n-1)).
 The 4 x 4 system (two traction conditions at the bore, two displacement conditions at the
-housing) is solved by LAPACKE_dgesv_work (partial pivoting, no allocation).
+housing) is solved by LAPACKE_dgesv_work (partial pivoting, no allocation). Round-off, measured
+against the same system in 80-digit arithmetic: about 1e-13 relative for nu = 0.3 at any
+thickness; for nu = 1/2 thin layers cancel (g ~ n^2 (t/R_B)^3): 2e-10 at t/R_B = 5e-3, 5e-8 at
+1e-3, 2e-5 at 1e-4.
 */
 #include "vehl_operator.h"
 #include <lapacke.h>
