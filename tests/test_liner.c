@@ -133,7 +133,7 @@ static void test_large_n(void)
       long n = lrint(x / (2 * L)) + 1;
       double xx = 2 * (n - 1.0) * L, d = fabs(vehl_liner_g_system(n, 0.3, 1, b) / gB(n, 0.3) - 1);
       snprintf(name, sizeof name, "liner t/R = %.3f, n = %ld: |g/g_holed - 1| / (x^2 e^-x), x = 2(n-1) ln(R_o/R_B) = %.1f", taus[i], n, xx);
-      check_close(name, d / (xx * xx * exp(-xx)), 1.0, 0.6, 0, "decay law of the housing's correction (measured)");
+      check_close(name, d / (xx * xx * exp(-xx)), 0.6, 0.25, 0, "decay law of the housing's correction (measured prefactor 0.5-0.7)");
     }
     /* both sides of the switch to the closed form (x = 60) */
     long n0 = (long)floor(60 / (2 * L)) + 1;
