@@ -104,7 +104,9 @@ clean:
 #   install  libvehl.so, the man page, install / uninstall / check-install
 #   study    full tier: convergence, benchmark, stability map (on request, never implied)
 #   paper    paper/vehl.pdf, frozen regression references, gallery
+#   freefem  the FreeFem++ cross-check of the liner compliance (check-freefem)
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
 include mk/paper.mk
+include mk/freefem.mk

@@ -8,6 +8,7 @@ void test_ve(void);
 void test_methods(void);
 void test_operator(void);
 void test_reynolds(void);
+void test_liner(void);
 void test_digitised(void);
 void test_regression(void);
 void test_io(void);
@@ -15,6 +16,7 @@ void test_cli(void), test_install(void), test_uninstall(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
+  {"liner", test_liner},
   {"rigid", test_rigid},
   {"dry", test_dry},
   {"ehl", test_ehl},
