@@ -1,0 +1,24 @@
+# figures/common.gp: what every figure script shares (loaded after `data`, `out`, `h5cols` are set).
+#   attr(g, name)     one attribute of group g in `data`, as a string (h5cols --attr)
+#   conv_supply(g)    the supply (inlet) convention of group g, for the footnote (MODEL.md s. 7)
+#   conv_n1(g)        the n = 1 log-term convention of group g
+#   finish(fmt)       move the finished file into place; a PDF gets a fixed CreationDate
+#                     (SOURCE_DATE_EPOCH, default 0) so that reruns are byte-identical
+#   footnote(s)       a small line at the bottom of the page stating the conventions (font fnfont;
+#                     eval it after choosing the terminal)
+# Okabe-Ito colour-blind-safe colours: okabe(k), k = 1..8
+attr(g, name) = system(sprintf("%s --attr %s %s %s 2>/dev/null", h5cols, data, g, name))
+conv_supply(g) = (attr(g, "theta_supply") eq "nan" || attr(g, "theta_supply") eq "") ? \
+  "supply p = 0 opposite the load ({/Symbol q} = 90 deg), Reynolds cavitation" : \
+  sprintf("supply p = 0 at {/Symbol q} = %.0f deg, Reynolds cavitation", real(attr(g, "theta_supply"))*180/pi)
+conv_n1(g) = (attr(g, "n1") eq "physical") ? "n = 1 term physical (bonded liner)" : \
+  "n = 1 log term with lengths in metres (paper's convention)"
+conv_chiJ = "{/Symbol c}_J: journal torque about the journal centre O'"
+sde = system("echo ${SOURCE_DATE_EPOCH:-0}")
+pdfdate = system(sprintf("date -u -d @%s +%%Y%%m%%d%%H%%M%%S", sde))
+finish(fmt) = (fmt eq "pdf") ? \
+  system(sprintf("LC_ALL=C sed 's|/CreationDate (D:[0-9]*Z)|/CreationDate (D:%sZ)|' %s.pdf.tmp > %s.pdf.tmp2 && rm %s.pdf.tmp && mv %s.pdf.tmp2 %s.pdf", pdfdate, out, out, out, out, out)) : \
+  system(sprintf("mv %s.%s.tmp %s.%s", out, fmt, out, fmt))
+fnfont = ",7"
+footnote(s) = sprintf("set label 99 \"%s\" at screen 0.01,0.012 left font \"%s\" textcolor rgb \"#404040\" front", s, fnfont)
+array okabe[8] = ["#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"]
