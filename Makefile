@@ -35,14 +35,17 @@ $(B)/figures/%: figures/%.c $(LIB) | $(B)/.dir
 data/%.h5: $(B)/figures/%
 	$< $@
 # figures: gnuplot reads the data; re-plotting never re-solves
-figures/%.pdf figures/%.png: figures/%.gp data/%.h5 $(B)/h5cols
+figures/%.pdf figures/%.png: figures/%.gp data/%.h5 $(B)/h5cols figures/common.gp
 	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='$(B)/h5cols'" $<
+# Fig. 1 is a schematic: no driver, no data
+figures/fig1.pdf figures/fig1.png: figures/fig1.gp figures/common.gp
+	gnuplot -e "out='figures/fig1'" $<
 
 data: $(FIGS:%=data/%.h5)
 # the figures are independent: both cores (the sub-make keeps `make deps figures` in order)
 figures:
 	$(MAKE) -j2 figures-all
-figures-all: $(FIGS:%=figures/%.pdf)
+figures-all: figures/fig1.pdf $(FIGS:%=figures/%.pdf)
 
 $(B)/%.o: src/%.c $(wildcard src/*.h) | $(B)/.dir
 	$(CC) $(CFLAGS) -c $< -o $@

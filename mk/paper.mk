@@ -37,7 +37,7 @@ paper/gen/digitised.txt: $(B)/run_tests $(FIGS:%=data/%.h5) $(DIGITISED) | paper
 	./$(B)/run_tests digitised > $@.tmp || true; mv $@.tmp $@
 paper/gen/tables.tex: paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt
 	awk -f paper/tables.awk paper/gen/checks.txt paper/gen/regression.txt paper/gen/digitised.txt > $@.tmp && mv $@.tmp $@
-paper/vehl.pdf: paper/vehl.tex paper/gen/macros.tex paper/gen/tables.tex $(FIGS:%=figures/%.pdf) $(PAPER_OPTFIGS)
+paper/vehl.pdf: paper/vehl.tex paper/gen/macros.tex paper/gen/tables.tex figures/fig1.pdf $(FIGS:%=figures/%.pdf) $(PAPER_OPTFIGS)
 	@command -v pdflatex >/dev/null || { echo "pdflatex missing: make paper-deps"; exit 1; }
 	mkdir -p $(B)/paper
 	for i in 1 2; do pdflatex -interaction=nonstopmode -halt-on-error -output-directory $(B)/paper paper/vehl.tex > $(B)/paper/pdflatex.log || { tail -30 $(B)/paper/pdflatex.log; exit 1; }; done
@@ -47,13 +47,15 @@ paper-deps:
 	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $(PAPER_TEX_PKGS)
 
 # ---- frozen regression references (our own output; data/reference/ holds published/analytic) ----
+# one description per figure (the CSV's header line); a figure without one is named by its driver
+REGRESS_DESC_fig2 = Fig. 2: EHL, ring vs half-plane kernel, F = 2.2e-3
+REGRESS_DESC_fig3 = Fig. 3: HS, SH, SS at F = 2.2e-3, w_B = 0.2, w_J = -0.4
+REGRESS_DESC_fig4 = Fig. 4: SS contours at the Fig. 3 point
+REGRESS_DESC_fig5 = Fig. 5: HS, F = 2.2e-3, increasing |w_J|
+REGRESS_DESC_fig6 = Fig. 6: HS sweeps in |w_J| at F = 1e-3, 2.2e-3, 4e-3
 bless: $(FIGS:%=data/%.h5) $(B)/vehl_regress
 	mkdir -p data/regression
-	./$(B)/vehl_regress bless data/fig2.h5 data/regression/fig2.csv "Fig. 2: EHL, ring vs half-plane kernel, F = 2.2e-3"
-	./$(B)/vehl_regress bless data/fig3.h5 data/regression/fig3.csv "Fig. 3: HS, SH, SS at F = 2.2e-3, w_B = 0.2, w_J = -0.4"
-	./$(B)/vehl_regress bless data/fig4.h5 data/regression/fig4.csv "Fig. 4: SS contours at the Fig. 3 point"
-	./$(B)/vehl_regress bless data/fig5.h5 data/regression/fig5.csv "Fig. 5: HS, F = 2.2e-3, increasing |w_J|"
-	./$(B)/vehl_regress bless data/fig6.h5 data/regression/fig6.csv "Fig. 6: HS sweeps in |w_J| at F = 1e-3, 2.2e-3, 4e-3"
+	$(foreach f,$(FIGS),./$(B)/vehl_regress bless data/$(f).h5 data/regression/$(f).csv "$(or $(REGRESS_DESC_$(f)),figures/$(f).c)" &&) true
 check-regression: $(FIGS:%=data/%.h5) $(B)/vehl_regress $(B)/run_tests
 	@fail=0; for f in $(FIGS); do ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv | grep -v '^ok  ' || true; \
 	  ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv > /dev/null || fail=1; done; \
@@ -62,7 +64,7 @@ check-regression: $(FIGS:%=data/%.h5) $(B)/vehl_regress $(B)/run_tests
 # ---- gallery and the digitised worked example ----
 figures/gallery/%.png: figures/%.png
 	mkdir -p figures/gallery && cp $< $@
-gallery: $(FIGS:%=figures/gallery/%.png)
+gallery: figures/gallery/fig1.png $(FIGS:%=figures/gallery/%.png)
 digitised-example: $(B)/vehl_digitise data/fig3.h5 data/fig6.h5
 	./$(B)/vehl_digitise
 
