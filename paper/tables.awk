@@ -154,7 +154,7 @@ function digitised(    i) {
   for (i = 1; i <= ND; i++) print tex(DG[i, "name"]) " & " num(DG[i, "value"]) " & " (DG[i, "ok"] ? "ok" : "\\textbf{FAIL}") " \\\\"
   print "\\midrule"
   for (i = 1; i <= NDN; i++) { s = DN[i]; ok = substr(s, 1, 4) == "ok  "; s = substr(s, 6)
-    print "\\multicolumn{2}{@{}p{0.80\\textwidth}}{" tex(s) "} & " (ok ? "ok" : "\\textbf{FAIL}") " \\\\" }
+    print "\\multicolumn{2}{@{}p{0.74\\textwidth}}{" tex(s) "} & " (ok ? "ok" : "\\textbf{FAIL}") " \\\\" }
   print "\\bottomrule\\end{tabular}\\end{table}"
 }
 

@@ -5,7 +5,7 @@ Runs where a Python 3 with h5py and matplotlib is found (Debian's /usr/bin/pytho
 `python3` on PATH) and data/fig3.h5 exists (`make figures` makes it); otherwise it says why and
 skips. The PNG must exist, carry the PNG signature, have the size the script asks for
 (6.4 x 8 in at 100 dpi = 640 x 800 pixels, read from its IHDR chunk) and hold more than a blank
-page's bytes (a blank 640 x 800 PNG is about 3 kB; the plot is about 90 kB).
+page's bytes (a blank 640 x 800 matplotlib PNG is 3.9 kB; the plot is about 95 kB).
 */
 #define _POSIX_C_SOURCE 200809L
 #include "check.h"
@@ -53,6 +53,6 @@ void test_examples(void)
   long w = ((long)b[16] << 24) | (b[17] << 16) | (b[18] << 8) | b[19];
   long h = ((long)b[20] << 24) | (b[21] << 16) | (b[22] << 8) | b[23];
   check_true("examples: PNG 640 x 800 (6.4 x 8 in at 100 dpi)", w == 640 && h == 800, "%ld x %ld", w, h);
-  check_true("examples: PNG not blank (> 20 kB; blank ~3 kB)", size > 20000, "%ld bytes", size);
+  check_true("examples: PNG not blank (> 20 kB; blank 3.9 kB)", size > 20000, "%ld bytes", size);
   remove(png);
 }

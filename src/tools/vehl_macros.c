@@ -217,20 +217,26 @@ int main(int argc, char **argv)
   }
   f = openfig(argv[1], "fig6");
   if (f >= 0) {
+    /* chi_B of every load at every speed (ascending |w_J|), for its trend in the load */
+    enum { MAXP = 256 };
+    static double cBall[3][MAXP], xall[MAXP];
+    size_t nall = 0;
+    int okall[3][MAXP] = {{0}};
     for (int k = 0; k < 3; k++) {
       char g[8], key[96];
       SNPRINTF(g, sizeof g, "/F%d", k);
       size_t n;
       double *x = dset(f, g, "x", &n), *st = dset(f, g, "status", &n),
              *cB = dset(f, g, "chi_B", &n), *vB = dset(f, g, "chi_vB", &n),
-             *vB1 = dset(f, g, "chi_vB_no_n1", &n), *eps = dset(f, g, "eps", &n);
-      if (!x || !st || !cB || !vB || !vB1 || !eps) continue;
+             *vB1 = dset(f, g, "chi_vB_no_n1", &n), *eps = dset(f, g, "eps", &n),
+             *cJ = dset(f, g, "chi_J", &n);
+      if (!x || !st || !cB || !vB || !vB1 || !eps || !cJ) continue;
 #define KK(q) (snprintf(key, sizeof key, "fig6%s/%s", g, q), key)
       def(KK("F"), attr(f, g, "F"), 2);
       /* ascending |w_J| whatever order the driver swept in ("first" = lowest converged speed) */
       if (n > 1 && fabs(x[0]) > fabs(x[n - 1])) {
-        double *arr[] = {x, st, cB, vB, vB1, eps};
-        for (int a = 0; a < 6; a++)
+        double *arr[] = {x, st, cB, vB, vB1, eps, cJ};
+        for (int a = 0; a < 7; a++)
           for (size_t i = 0, j = n - 1; i < j; i++, j--) {
             double t = arr[a][i];
             arr[a][i] = arr[a][j];
@@ -269,10 +275,34 @@ int main(int argc, char **argv)
           if (st[i] == 0) { if (cB[i] < prev) down++; prev = cB[i]; }
         defi(KK("chiBdownsteps"), down);
         fprintf(out, "\\vehldef{fig6%s/chiBmonotone}{%s}\n", g, down ? "no" : "yes");
+        /* chi_J at the lowest converged speed and its minimum (it first falls, then rises) */
+        int jmin = first;
+        for (size_t i = 0; i < n; i++)
+          if (st[i] == 0 && cJ[i] < cJ[jmin]) jmin = (int)i;
+        def(KK("firstchiJ"), cJ[first], 3);
+        def(KK("chiJmin"), cJ[jmin], 3);
+        def(KK("chiJminabswJ"), fabs(x[jmin]), 3);
+      }
+      if (n <= MAXP) {
+        nall = n;
+        for (size_t i = 0; i < n; i++) { xall[i] = fabs(x[i]); cBall[k][i] = cB[i]; okall[k][i] = st[i] == 0; }
       }
 #undef KK
-      free(x); free(st); free(cB); free(vB); free(vB1); free(eps);
+      free(x); free(st); free(cB); free(vB); free(vB1); free(eps); free(cJ);
     }
+    /* chi_B against the load at fixed speed: the fastest speed at which it is not monotone
+       (F0 < F1 < F2, all three converged), and the slowest speed above it */
+    double nonmono = NAN, mono = NAN;
+    for (size_t i = 0; i < nall; i++) {
+      if (!okall[0][i] || !okall[1][i] || !okall[2][i]) continue;
+      double a = cBall[0][i], b = cBall[1][i], c = cBall[2][i];
+      if (!((a >= b && b >= c) || (a <= b && b <= c))) nonmono = xall[i];
+    }
+    for (size_t i = 0; i < nall; i++)
+      if (xall[i] > nonmono && okall[0][i] && okall[1][i] && okall[2][i]) { mono = xall[i]; break; }
+    defi("fig6/N", attr(f, "/", "N"));
+    def("fig6/chiBload/nonmonoabswJ", nonmono, 3);
+    def("fig6/chiBload/monoabswJ", mono, 3);
     H5Fclose(f);
   }
 
