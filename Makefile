@@ -68,11 +68,14 @@ $(B)/figures/%: figures/%.c $(FIGCFG_SRC) $(FIGCFG_HDR) $(LIB) | $(B)/.dir
 data/%.h5: $(B)/figures/% figures/%.ini
 	$< figures/$*.ini $@
 # figures: gnuplot reads the data; re-plotting never re-solves
-figures/%.pdf figures/%.png &: figures/%.gp data/%.h5 $(B)/h5cols
+figures/%.pdf figures/%.png &: figures/%.gp data/%.h5 $(B)/h5cols figures/common.gp
 	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='$(B)/h5cols'" $<
+# Fig. 1 is a schematic: no driver, no data
+figures/fig1.pdf figures/fig1.png: figures/fig1.gp figures/common.gp
+	gnuplot -e "out='figures/fig1'" $<
 
 data: $(FIGS:%=data/%.h5)
-figures: $(FIGS:%=figures/%.pdf)
+figures: figures/fig1.pdf $(FIGS:%=figures/%.pdf)
 
 $(B)/%.o: src/%.c $(wildcard src/*.h) | $(B)/.dir
 	$(CC) $(CFLAGS) -fPIC -c $< -o $@

@@ -12,6 +12,7 @@ void test_liner(void);
 void test_digitised(void);
 void test_regression(void);
 void test_io(void);
+void test_examples(void);
 void test_cli(void), test_install(void), test_uninstall(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
@@ -26,6 +27,7 @@ const test_entry vehl_tests[] = {
   {"regression", test_regression},
   {"io", test_io},
   {"cli", test_cli},
+  {"examples", test_examples},
   {0, 0}
 };
 /* run only when named: they inspect an installation that `make check-install` has made */
