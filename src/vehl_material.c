@@ -77,6 +77,12 @@ int vehl_material_check(const vehl_material *m, const char *name)
 
 double complex vehl_material_compliance(const vehl_material *m, long n, double omega)
 {
+  return vehl_material_compliance_shift(m, n, omega, 0.0);
+}
+
+double complex vehl_material_compliance_shift(const vehl_material *m, long n, double omega,
+                                              double Omega)
+{
   if (m->kind == VEHL_RIGID) return 0.0;
   double complex J = 1.0 / m->E_inf;
   if (m->kind == VEHL_ELASTIC) return J;
@@ -85,7 +91,7 @@ double complex vehl_material_compliance(const vehl_material *m, long n, double o
     /* paper Eq. 6/12: history cut after one revolution, zeta < 2 pi/(|omega| tau) */
     if (m->history == VEHL_HISTORY_TRUNCATED && omega != 0)
       f = -expm1(-2 * M_PI / (fabs(omega) * m->tau[k]));
-    J += m->C[k] * f / (1.0 + I * (double)n * omega * m->tau[k]);
+    J += m->C[k] * f / (1.0 + I * ((double)n * omega + Omega) * m->tau[k]);
   }
   return J;
 }

@@ -43,5 +43,10 @@ double vehl_material_E0(const vehl_material *m);
 int vehl_material_check(const vehl_material *m, const char *name);
 /* Compliance Jhat_n [1/Pa] of mode n for a body rotating at omega [rad/s]. 0 for rigid. */
 double complex vehl_material_compliance(const vehl_material *m, long n, double omega);
+/* The same for a perturbation e^{i(n theta + Omega t)} in the laboratory frame (MODEL.md s. 7): the
+   material, moving at omega, sees it at frequency n omega + Omega [rad/s]; Omega = 0 is the steady
+   compliance above (the history factor of VEHL_HISTORY_TRUNCATED stays that of omega). */
+double complex vehl_material_compliance_shift(const vehl_material *m, long n, double omega,
+                                              double Omega);
 
 #endif

@@ -92,13 +92,14 @@ typedef struct {
   const vehl_material *m;
   double R, omega, Lref, nu;
   size_t N;
+  double Omega; /* perturbation frequency [rad/s] (vehl_operator_eigenvalues_shift); 0: steady */
 } kernel_ctx;
 
 /* gt_n = g_n Jhat_n [1/Pa] */
 static double complex gt(const kernel_ctx *k, long n)
 {
   return vehl_kernel_g(k->kernel, n, k->nu, k->R, k->Lref) *
-         vehl_material_compliance(k->m, n, k->omega);
+         vehl_material_compliance_shift(k->m, n, k->omega, k->Omega);
 }
 
 static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
@@ -178,7 +179,7 @@ int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_materi
     memset(op->col, 0, N * sizeof *op->col);
     return VEHL_SUCCESS;
   }
-  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N};
+  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, 0.0};
   for (size_t j = 0; j < M; j++) {
     long mm = (long)j;
     double complex lam = gt(&k, mm) * sinc(M_PI * (double)mm / (double)N);
@@ -243,7 +244,7 @@ void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
 static void build_edge(vehl_operator *op)
 {
   const size_t N = op->N, M = N / 2 + 1;
-  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N};
+  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N, 0.0};
   for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
   op->lambda_edge[0] = 0;
   if (N % 2 == 0) op->lambda_edge[N / 2] = creal(op->lambda_edge[N / 2]);
@@ -265,3 +266,27 @@ double complex vehl_operator_eigenvalue(const vehl_operator *op, size_t m)
 }
 int vehl_operator_is_zero(const vehl_operator *op) { return op->zero; }
 size_t vehl_operator_size(const vehl_operator *op) { return op->N; }
+
+int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
+                                    double omega, double Omega, double ref_length, size_t N,
+                                    double complex *lambda)
+{
+  if (!m || !lambda) VEHL_ERROR("eigenvalues_shift: NULL argument", VEHL_EINVAL);
+  if (N < 8) VEHL_ERRORF(VEHL_EINVAL, "N = %zu: at least 8 elements are needed", N);
+  if (!isfinite(Omega)) VEHL_ERRORF(VEHL_EINVAL, "Omega = %g rad/s: must be finite", Omega);
+  int st = vehl_material_check(m, "material");
+  if (st) return st;
+  if (m->kind == VEHL_RIGID) {
+    memset(lambda, 0, N * sizeof *lambda);
+    return VEHL_SUCCESS;
+  }
+  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, Omega};
+  for (size_t j = 0; j < N; j++) {
+    /* mode j for j <= N/2, j - N above: each with its own aliases (no Hermitian symmetry) */
+    long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
+    double complex lam = gt(&k, mm) * sinc(M_PI * (double)mm / (double)N);
+    if (mm != 0) lam += alias_tail(&k, mm, +1) + alias_tail(&k, mm, -1);
+    lambda[j] = radius * lam;
+  }
+  return VEHL_SUCCESS;
+}

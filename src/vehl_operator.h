@@ -57,6 +57,13 @@ const double *vehl_operator_column(const vehl_operator *op);
 /* eigenvalue lambda_m [m/Pa], 0 <= m <= N/2 */
 double complex vehl_operator_eigenvalue(const vehl_operator *op, size_t m);
 int vehl_operator_is_zero(const vehl_operator *op);
+/* All N eigenvalues [m/Pa] of the body's circulant compliance for the perturbation
+   e^{i(m theta + Omega t)} (m = j for j <= N/2, j - N above; MODEL.md s. 7: mode m of a body
+   moving at omega is seen at m omega + Omega): complex, without the Hermitian symmetry of the
+   steady operator. Omega = 0 gives the steady eigenvalues (and their conjugates for m < 0). */
+int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
+                                    double omega, double Omega, double ref_length, size_t N,
+                                    double complex *lambda);
 size_t vehl_operator_size(const vehl_operator *op);
 
 #endif

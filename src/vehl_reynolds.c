@@ -46,6 +46,12 @@ double vehl_reynolds_residual(const vehl_reynolds *R, const double *h, const dou
 size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, double *p_out,
                          double *work)
 {
+  return vehl_reynolds_lcp_source(R, h, NULL, act, p_out, work);
+}
+
+size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const double *src,
+                                int *act, double *p_out, double *work)
+{
   const size_t N = R->N, s = R->supply;
   const double aK = fabs(R->K), dth = R->dth, sg = R->sg;
   const int update = R->cavitation == VEHL_CAV_REYNOLDS;
@@ -60,7 +66,7 @@ size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, doub
       double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
       double cp = aK * hp * hp * hp / dth, cm = aK * hm * hm * hm / dth;
       lo[j] = -cm; di[j] = cp + cm; up[j] = -cp;
-      rhs[j] = -sg * (hp - hm);
+      rhs[j] = -sg * (hp - hm) - (src ? src[i] : 0.0);
       if (j == N - 1) up[j] = 0; /* neighbour j+1 is the supply, p = 0 */
       if (j == 1) lo[j] = 0;
     }
@@ -84,7 +90,8 @@ size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, doub
         if (pi < 0) { act[i] = 1; changed = 1; }
       } else {
         double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
-        double r = aK / dth * (-hp * hp * hp * pp - hm * hm * hm * pm) + sg * (hp - hm);
+        double r = aK / dth * (-hp * hp * hp * pp - hm * hm * hm * pm) + sg * (hp - hm) +
+                   (src ? src[i] : 0.0);
         if (r < 0) { act[i] = 0; changed = 1; }
       }
     }

@@ -98,6 +98,12 @@ double vehl_reynolds_residual(const vehl_reynolds *R, const double *h, const dou
 size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, double *p_out,
                          double *work);
 
+/* The same with a source: the arc balance is r_i + src_i = 0 (src in the units of r, e.g. the
+   squeeze term (R_B dth/|u_bar|) d ht_i/dt of a moving journal, vehl_dynamics.h); src may be
+   NULL. */
+size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const double *src,
+                                int *act, double *p_out, double *work);
+
 /* Convenience: the pressure on a prescribed film from an empty cavitated set (supply arc
    only). Returns VEHL_SUCCESS, or VEHL_EINVAL for a non-positive film or bad sizes. */
 int vehl_reynolds_solve(const vehl_reynolds *R, const double *h, double *p, int *act,

@@ -6,6 +6,7 @@ void test_ehl(void);
 void test_ve(void);
 void test_methods(void);
 void test_operator(void);
+void test_dynamics(void);
 void test_reynolds(void);
 void test_digitised(void);
 void test_regression(void);
@@ -18,6 +19,7 @@ const test_entry vehl_tests[] = {
   {"ehl", test_ehl},
   {"ve", test_ve},
   {"methods", test_methods},
+  {"dynamics", test_dynamics},
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"cli", test_cli},

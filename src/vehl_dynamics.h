@@ -1,0 +1,56 @@
+/*
+# vehl_dynamics: dynamic stiffness and damping of the bearing, K(Omega) and C(Omega)
+
+For a small motion of the journal centre `delta_e e^{i Omega t}` about a converged steady state the
+film force on the journal changes by `delta_F = -(K + i Omega C) delta_e` (x, y as in MODEL.md s. 1,
+SI units per unit length: K [N/m^2], C [N s/m^2]). The linearised problem (paper/MODEL.md s. 8):
+
+- Reynolds with its squeeze term, `dq/ds + dh/dt = 0`, linearised about the steady film, on the
+  pressurised arcs of the steady state (the cavitation boundary and the supply arc are held: delta p
+  = 0 there);
+- each viscoelastic body deforms through its compliance at the frequency its material sees: a
+  lab-frame perturbation `e^{i(n theta + Omega t)}` on a body moving at omega_b is seen at
+  `n omega_b + Omega` (MODEL.md s. 7; vehl_operator_eigenvalues_shift);
+- the load balance is dropped: the journal centre is the input.
+
+One complex linear solve (two right-hand sides, delta e_x and delta e_y) per frequency, with the
+steady Newton matrix's structure: the 3-point Reynolds stencils (vehl_reynolds_row) and the film
+compliance circulant at the shifted frequencies.
+*/
+#ifndef VEHL_DYNAMICS_H
+#define VEHL_DYNAMICS_H
+#include <stddef.h>
+#include "vehl_solver.h"
+
+typedef struct {
+  double Omega;  /* perturbation (whirl) frequency [rad/s] */
+  double K[4];   /* stiffness K_xx, K_xy, K_yx, K_yy [N/m^2] (per unit length): K_ab = -dF_a/de_b */
+  double C[4];   /* damping C_xx, C_xy, C_yx, C_yy [N s/m^2]; at Omega = 0 the limit dIm Z/dOmega */
+} vehl_coefficients;
+
+/* The coefficients at the n frequencies Omega[] [rad/s] about the steady state held by `ws` (the
+   last vehl_solve / vehl_solve_warm on it must have returned VEHL_SUCCESS; EHL with Reynolds or no
+   cavitation). Returns a status. */
+int vehl_dynamics_coefficients(vehl_workspace *ws, const double *Omega, size_t n,
+                               vehl_coefficients *out);
+
+/* The complex impedance Z = K + i Omega C [N/m^2] at one frequency, row-major Z_xx, Z_xy, Z_yx,
+   Z_yy (for tests and analysis). */
+int vehl_dynamics_impedance(vehl_workspace *ws, double Omega, double complex Z[4]);
+
+/* The same with the perturbed pressure: dp[b N + i] [Pa/m] is the pressure at arc i per unit
+   displacement of the journal centre in x (b = 0) or y (b = 1) (may be NULL). */
+int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4],
+                           double complex *dp);
+
+/* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's
+   coefficients (one set, taken at one frequency): the equivalent stiffness K_eq [N/m^2], the whirl
+   frequency ratio gamma [-] (whirl frequency at the threshold / omega_ref) and the threshold speed
+   omega_th [rad/s] above which the rotor whirls unstably, omega_th = sqrt(K_eq / m) / gamma
+   (assuming the coefficients at the threshold equal these: exact for a rigid bearing whose K and C
+   scale with speed at fixed Sommerfeld number). omega_th = 0 when K_eq <= 0 (unstable for any
+   mass: the full-Sommerfeld bearing), INFINITY when no whirl solution exists (stable). */
+int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, double *K_eq,
+                       double *gamma, double *omega_th);
+
+#endif

@@ -1,0 +1,311 @@
+/*
+# test_dynamics.c: dynamic coefficients K(Omega), C(Omega) (vehl_dynamics.h)
+
+1. Omega -> 0: K equals the finite-difference Jacobian of the steady film force with respect to
+   (e_x, e_y) at fixed speeds (HS and SS, viscoelastic).
+2. Rigid bearing, full Sommerfeld: the closed-form long-bearing coefficients (MODEL.md s. 7;
+   Childs, Turbomachinery Rotordynamics, long-bearing solution): frame invariants of K and C, and
+   the whirl frequency ratio 1/2.
+3. Rigid bearing, Reynolds cavitation: K against finite differences of steady solutions, C against
+   finite differences of quasi-static squeeze solutions (the fixed-film LCP with a squeeze source);
+   for rigid bodies Z(Omega) is exactly K + i Omega C (C the same at every Omega).
+4. Elastic limit: a viscoelastic body with tau -> 0 has the elastic (E_0) body's impedance at every
+   frequency.
+5. The perturbed solution satisfies the perturbed equations applied by complex FFT (independent of
+   the dense assembly); Z is continuous at Omega = 0.
+*/
+#include "check.h"
+#include "vehl.h"
+#include "vehl_dynamics.h"
+#include "vehl_solver_impl.h"
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* steady film force on the journal [N/m] with the journal centre moved by (dex, dey) [m], the
+   speeds and the plan kept (prescribed-eccentricity Newton from the converged state) */
+static int force_at(vehl_workspace *w, double dex, double dey, double F[2])
+{
+  const size_t N = w->N;
+  double *save = malloc((N + 2) * sizeof(double));
+  memcpy(save, w->x, (N + 2) * sizeof(double));
+  const int pe = w->par.prescribe_e;
+  const double tol = w->opt.tol;
+  w->par.prescribe_e = 1;
+  w->opt.tol = 1e-13;
+  w->x[N] += dex / w->par.c;
+  w->x[N + 1] += dey / w->par.c;
+  vehl_ws_refresh(w);
+  int st = vehl_ws_newton(w, 60);
+  F[0] = F[1] = 0;
+  for (size_t i = 0; i < N; i++) {
+    F[0] -= w->ps * w->x[i] * w->cs[i] * w->par.R_B * w->dth;
+    F[1] -= w->ps * w->x[i] * w->sn[i] * w->par.R_B * w->dth;
+  }
+  memcpy(w->x, save, (N + 2) * sizeof(double));
+  w->par.prescribe_e = pe;
+  w->opt.tol = tol;
+  vehl_ws_refresh(w);
+  free(save);
+  return st;
+}
+
+static double kmax(const double K[4])
+{
+  double m = 0;
+  for (int j = 0; j < 4; j++) m = fmax(m, fabs(K[j]));
+  return m;
+}
+
+static void check_fd_stiffness(const char *name, vehl_workspace *w, const vehl_coefficients *c0)
+{
+  const double d = 1e-7 * w->par.c;
+  double Fp[2], Fm[2], Kfd[4];
+  int st = 0;
+  for (int b = 0; b < 2; b++) {
+    st |= force_at(w, b == 0 ? d : 0, b == 1 ? d : 0, Fp);
+    st |= force_at(w, b == 0 ? -d : 0, b == 1 ? -d : 0, Fm);
+    Kfd[0 + b] = -(Fp[0] - Fm[0]) / (2 * d);
+    Kfd[2 + b] = -(Fp[1] - Fm[1]) / (2 * d);
+  }
+  double err = 0;
+  for (int j = 0; j < 4; j++) err = fmax(err, fabs(c0->K[j] - Kfd[j]));
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s: K(0) vs finite-difference Jacobian of the steady force (rel. to max|K|)",
+           name);
+  check_true(buf, st == 0, "steady re-solves: status %d", st);
+  check_close(buf, err / kmax(Kfd), 0, 0, 1e-6,
+              "central differences of steady solutions, de = 1e-7 c (O(de^2) + round-off)");
+}
+
+/* the closed form of MODEL.md s. 7 in the (r, t) frame of the line of centres, turned to (x, y) */
+static void sommerfeld_coefficients(double eta, double R, double c, double weff, double eps,
+                                    double K[4], double C[4], double *W)
+{
+  const double A = 12 * M_PI * eta * R * R * R / (c * c);
+  const double s = sqrt(1 - eps * eps), f = eps / ((2 + eps * eps) * s);
+  /* f'(eps) = d/de [e (2 + e^2)^-1 (1 - e^2)^-1/2] */
+  const double dfe = 1 / ((2 + eps * eps) * s) - 2 * eps * eps / ((2 + eps * eps) * (2 + eps * eps) * s) +
+                     eps * eps / ((2 + eps * eps) * s * s * s);
+  *W = A * weff * f;
+  K[0] = 0; K[1] = *W / (c * eps); K[2] = -(*W / c) * dfe / f; K[3] = 0;  /* rr, rt, tr, tt */
+  C[0] = A / (c * s * s * s); C[1] = 0; C[2] = 0; C[3] = 2 * A * f / (c * eps);
+}
+
+static void invariants(const double M[4], double *tr, double *det)
+{
+  *tr = M[0] + M[3];
+  *det = M[0] * M[3] - M[1] * M[2];
+}
+
+void test_dynamics(void)
+{
+  vehl_solver_opts o = vehl_solver_opts_default();
+  o.tol = 1e-12;
+  /* 1. viscoelastic HS and SS at the Fig. 3 point: K(0) vs finite differences */
+  const vehl_pairing pairs[2] = {VEHL_PAIR_HS, VEHL_PAIR_SS};
+  const char *pname[2] = {"HS", "SS"};
+  for (int q = 0; q < 2; q++) {
+    const size_t N = 256;
+    vehl_params p = vehl_params_paper(pairs[q], 2.2e-3, 0.2, -0.4, N);
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    check_true("dynamics: steady state for the coefficients", st == 0, "%s status %d", pname[q], st);
+    double Om[3] = {0, 0.3 * fabs(p.omega_J), -0.7 * fabs(p.omega_J)};
+    vehl_coefficients c[3];
+    st = vehl_dynamics_coefficients(w, Om, 3, c);
+    check_true("dynamics: coefficients computed", st == 0, "%s status %d", pname[q], st);
+    if (st == 0) check_fd_stiffness(pname[q], w, &c[0]);
+    if (st == 0 && q == 0) {
+      /* 5. the perturbed equations, applied by complex FFT (not the dense assembly) */
+      const double Omg = 0.3 * fabs(p.omega_J);
+      double complex Z[4], *dp = malloc(2 * N * sizeof *dp), *lam = malloc(N * sizeof *lam);
+      double complex *lamJ = malloc(N * sizeof *lamJ), *a = fftw_alloc_complex(N), *b = fftw_alloc_complex(N);
+      vehl_dynamics_response(w, Omg, Z, dp);
+      const double RJ = p.R_B - p.c;
+      vehl_operator_eigenvalues_shift(p.bearing_kernel, &p.bearing, p.R_B, p.omega_B, Omg, 1.0, N, lam);
+      vehl_operator_eigenvalues_shift(VEHL_KERNEL_JOURNAL, &p.journal, RJ, p.omega_J, Omg, 1.0, N, lamJ);
+      fftw_plan fw = fftw_plan_dft_1d((int)N, a, b, FFTW_FORWARD, FFTW_ESTIMATE);
+      fftw_plan bw = fftw_plan_dft_1d((int)N, b, a, FFTW_BACKWARD, FFTW_ESTIMATE);
+      for (size_t i = 0; i < N; i++) a[i] = dp[i]; /* response to de_x = 1 m */
+      fftw_execute(fw);
+      for (size_t j = 0; j < N; j++) b[j] *= (lam[j] - lamJ[j]) / (double)N;
+      fftw_execute(bw); /* a = (L_B - L_J)(Omega) dp [m per m of de_x] */
+      const double complex s = I * Omg * p.R_B * w->dth / fabs(w->ubar);
+      double res = 0, ref = 0;
+      for (size_t i = 0; i < N; i++) {
+        if (cabs(dp[i]) == 0) continue;
+        size_t ip = (i + 1) % N, im = (i + N - 1) % N, jj[3] = {ip, i, im};
+        double tq[3], Dq[3];
+        vehl_reynolds_row(&w->rey, w->h, w->x, i, tq, Dq);
+        double complex e = 0;
+        for (int k = 0; k < 3; k++) {
+          size_t j = jj[k];
+          double complex dh = (-w->cs[j] + a[j]) / p.c;          /* d ht per m of de_x */
+          double complex dpt = dp[j] / w->ps;                   /* d pt per m of de_x */
+          e += tq[k] * dpt + (Dq[k] + (k == 1 ? s : 0)) * dh;
+          ref = fmax(ref, cabs(tq[k] * dpt));
+        }
+        res = fmax(res, cabs(e));
+      }
+      check_close("dynamics HS: perturbed Reynolds residual by complex FFT (rel.)", res / ref, 0, 0,
+                  1e-10, "the linearised equations applied independently of the dense assembly");
+      fftw_destroy_plan(fw); fftw_destroy_plan(bw); fftw_free(a); fftw_free(b);
+      free(dp); free(lam); free(lamJ);
+      double Osm = 1e-3 * fabs(p.omega_J);
+      vehl_coefficients cs;
+      vehl_dynamics_coefficients(w, &Osm, 1, &cs);
+      double e2 = 0;
+      for (int j = 0; j < 4; j++) e2 = fmax(e2, fabs(cs.C[j] - c[0].C[j]));
+      check_close("dynamics HS: C(0) (central difference in Omega) vs C at Omega = 1e-3 |w_J|",
+                  e2 / kmax(c[0].C), 0, 0, 1e-5, "Z analytic in Omega: C(Omega) = C(0) + O(Omega^2)");
+    }
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 2. rigid, full Sommerfeld: closed form */
+  {
+    const size_t N = 512;
+    vehl_params p = vehl_params_default();
+    p.bearing = vehl_material_rigid();
+    p.journal = vehl_material_rigid();
+    p.cavitation = VEHL_CAV_NONE;
+    p.prescribe_e = 1;
+    const double eps = 0.6, phi = -1.2;
+    p.ex = eps * p.c * cos(phi);
+    p.ey = eps * p.c * sin(phi);
+    p.N = N;
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    const double weff = 2 * fabs(r->u_bar) / p.R_B;
+    double Kc[4], Cc[4], W;
+    sommerfeld_coefficients(p.eta, p.R_B, p.c, weff, eps, Kc, Cc, &W);
+    double Om[2] = {0, 0.37 * weff};
+    vehl_coefficients c[2];
+    st |= vehl_dynamics_coefficients(w, Om, 2, c);
+    check_true("dynamics rigid full Sommerfeld: solved", st == 0, "status %d", st);
+    check_close("rigid full Sommerfeld: steady load |F|", hypot(r->Fp[0], r->Fp[1]), W, 1e-4, 0,
+                "closed form W = A omega_eff f(eps) (long bearing)");
+    double trK, dK, trKc, dKc, trC, dC, trCc, dCc;
+    invariants(c[1].K, &trK, &dK); invariants(Kc, &trKc, &dKc);
+    invariants(c[1].C, &trC, &dC); invariants(Cc, &trCc, &dCc);
+    check_close("rigid full Sommerfeld: trace K / max|K|", trK / kmax(Kc), 0, 0, 1e-4,
+                "closed form K_rr = K_tt = 0 (MODEL.md s. 7)");
+    check_close("rigid full Sommerfeld: det K", dK, dKc, 1e-4, 0, "closed form -K_rt K_tr");
+    check_close("rigid full Sommerfeld: trace C", trC, trCc, 1e-4, 0, "closed form C_rr + C_tt");
+    check_close("rigid full Sommerfeld: det C", dC, dCc, 1e-4, 0, "closed form C_rr C_tt");
+    /* in the frame of the line of centres (r along O O', t normal): the cross-coupled stiffness
+       over the direct tangential damping is omega_eff / 2 (the "omega - 2 phi_dot" of the
+       tangential force), the direct stiffnesses and the cross damping vanish */
+    const double er[2] = {cos(phi), sin(phi)}, et[2] = {-sin(phi), cos(phi)};
+#define PROJ(M, a, b) (a[0] * (M[0] * b[0] + M[1] * b[1]) + a[1] * (M[2] * b[0] + M[3] * b[1]))
+    const double Krt = PROJ(c[1].K, er, et), Ctt = PROJ(c[1].C, et, et);
+    const double Krr = PROJ(c[1].K, er, er), Crt = PROJ(c[1].C, er, et);
+    check_close("rigid full Sommerfeld: |K_rt| / (C_tt omega_eff) (whirl ratio, isotropic form)",
+                fabs(Krt) / (Ctt * weff), 0.5, 0, 1e-4, "closed form: exactly 1/2 (MODEL.md s. 7)");
+    check_close("rigid full Sommerfeld: K_rr / max|K|, C_rt / max|C|", fmax(fabs(Krr) / kmax(Kc), fabs(Crt) / kmax(Cc)),
+                0, 0, 1e-4, "closed form: 0");
+    /* Lund's whirl ratio of the anisotropic bearing: K_eq = 0 (unstable for any rotor mass) and
+       gamma^2 = det K / (det C omega^2) = f'(eps) (1 - eps^2)^{3/2} / 2, which tends to 1/4 as
+       eps -> 0 only */
+    double Keq, gam, wth;
+    int sl = vehl_dynamics_lund(&c[1], weff, 1.0, &Keq, &gam, &wth);
+    const double s3 = pow(1 - eps * eps, 1.5);
+    const double f = eps / ((2 + eps * eps) * sqrt(1 - eps * eps));
+    check_close("rigid full Sommerfeld: Lund's whirl frequency ratio gamma", gam,
+                sqrt(dKc / dCc) / weff, 1e-4, 0, "closed form sqrt(det K / det C) / omega_eff");
+    check_close("rigid full Sommerfeld: Lund's K_eq / max|K|", Keq / kmax(Kc), 0, 0, 1e-4,
+                "closed form: 0 (the full-Sommerfeld bearing is unstable at any speed)");
+    check_true("rigid full Sommerfeld: Lund: unstable at every rotor mass (threshold ~ 0)",
+               sl == VEHL_SUCCESS && wth < 1e-2 * weff, "status %d, omega_th = %g rad/s (omega_eff "
+               "%g), gamma^2 = %.6f, f' (1 - eps^2)^1.5 / 2 = %.6f", sl, wth, weff, gam * gam,
+               0.5 * s3 * (-Kc[2] * p.c * f / W) /* f' from K_tr = -(W/c) f'/f */);
+    double e = 0;
+    for (int j = 0; j < 4; j++) e = fmax(e, fabs(c[1].C[j] - c[0].C[j]));
+    check_close("rigid: C(Omega) independent of Omega (Z = K + i Omega C exactly)", e / kmax(c[0].C),
+                0, 0, 1e-9, "rigid bodies: the perturbed system is linear in Omega");
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 3. rigid, Reynolds cavitation: stiffness vs steady FD, damping vs quasi-static squeeze FD */
+  {
+    const size_t N = 512;
+    vehl_params p = vehl_params_default();
+    p.bearing = vehl_material_rigid();
+    p.journal = vehl_material_rigid();
+    p.prescribe_e = 1;
+    p.ex = 0.31 * p.c;
+    p.ey = -0.42 * p.c;
+    p.N = N;
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    double Om = 0;
+    vehl_coefficients c0;
+    st |= vehl_dynamics_coefficients(w, &Om, 1, &c0);
+    check_true("dynamics rigid Reynolds: solved", st == 0, "status %d", st);
+    check_fd_stiffness("rigid Reynolds", w, &c0);
+    double *src = malloc(N * sizeof(double)), *pp = malloc(N * sizeof(double));
+    double *wk = malloc(VEHL_REYNOLDS_WORK(N) * sizeof(double));
+    int *act = malloc(N * sizeof(int));
+    const double de = 1e-9 * p.c / fabs(w->ubar) * p.R_B; /* a small squeeze velocity [m/s] */
+    double Cfd[4];
+    for (int b = 0; b < 2; b++) {
+      double F[2][2];
+      for (int sgn = 0; sgn < 2; sgn++) {
+        const double v = sgn ? -de : de;
+        for (size_t i = 0; i < N; i++) /* (R_B dth/|u_bar|) d ht/dt, d ht/dt = -(v . n)/c */
+          src[i] = p.R_B * w->dth / fabs(w->ubar) * -(b == 0 ? v * w->cs[i] : v * w->sn[i]) / p.c;
+        for (size_t i = 0; i < N; i++) act[i] = 0;
+        act[w->rey.supply] = 1;
+        vehl_reynolds_lcp_source(&w->rey, w->h, src, act, pp, wk);
+        F[sgn][0] = F[sgn][1] = 0;
+        for (size_t i = 0; i < N; i++) {
+          F[sgn][0] -= w->ps * pp[i] * w->cs[i] * p.R_B * w->dth;
+          F[sgn][1] -= w->ps * pp[i] * w->sn[i] * p.R_B * w->dth;
+        }
+      }
+      Cfd[0 + b] = -(F[0][0] - F[1][0]) / (2 * de);
+      Cfd[2 + b] = -(F[0][1] - F[1][1]) / (2 * de);
+    }
+    double e = 0;
+    for (int j = 0; j < 4; j++) e = fmax(e, fabs(c0.C[j] - Cfd[j]));
+    check_close("rigid Reynolds: C vs finite differences of quasi-static squeeze solutions",
+                e / kmax(Cfd), 0, 0, 1e-6, "fixed-film LCP with the squeeze source, +-de");
+    free(src); free(pp); free(wk); free(act);
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 4. elastic limit: tau -> 0 gives the elastic E_0 body's impedance at every frequency */
+  {
+    const size_t N = 256;
+    vehl_params pe = vehl_params_paper(VEHL_PAIR_EHL, 2.2e-3, 0.2, -0.4, N);
+    vehl_params pv = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    pv.bearing.tau[0] = 1e-9;
+    vehl_workspace *we = vehl_workspace_alloc(N), *wv = vehl_workspace_alloc(N);
+    vehl_result *re = vehl_result_alloc(N), *rv = vehl_result_alloc(N);
+    int st = vehl_solve(we, &pe, &o, re) | vehl_solve(wv, &pv, &o, rv);
+    double worst = 0;
+    const double Om[3] = {0, 0.4, 2.0};
+    for (int k = 0; k < 3 && st == 0; k++) {
+      double complex Ze[4], Zv[4];
+      st |= vehl_dynamics_impedance(we, Om[k], Ze) | vehl_dynamics_impedance(wv, Om[k], Zv);
+      double m = 0, d = 0;
+      for (int j = 0; j < 4; j++) { m = fmax(m, cabs(Ze[j])); d = fmax(d, cabs(Ze[j] - Zv[j])); }
+      worst = fmax(worst, d / m);
+    }
+    check_true("dynamics elastic limit: solved", st == 0, "status %d", st);
+    check_close("elastic limit: VE (tau = 1e-9 s) impedance vs elastic E_0, Omega = 0, 0.4, 2 rad/s",
+                worst, 0, 0, 1e-5, "correspondence principle: Jhat -> 1/E_0 as tau -> 0 (deviation ~ N omega tau)");
+    vehl_result_free(re); vehl_result_free(rv);
+    vehl_workspace_free(we); vehl_workspace_free(wv);
+  }
+}
