@@ -7,6 +7,7 @@ void test_ehl(void);
 void test_ve(void);
 void test_methods(void);
 void test_operator(void);
+void test_dynamics(void);
 void test_reynolds(void);
 void test_liner(void);
 void test_digitised(void);
@@ -23,6 +24,7 @@ const test_entry vehl_tests[] = {
   {"ehl", test_ehl},
   {"ve", test_ve},
   {"methods", test_methods},
+  {"dynamics", test_dynamics},
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"io", test_io},
