@@ -17,5 +17,6 @@ post-processing), vehl_io (HDF5 output).
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"
+#include "vehl_study.h"
 #define VEHL_VERSION "0.1.0"
 #endif

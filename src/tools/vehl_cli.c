@@ -15,6 +15,7 @@ a sweep: at least one point stopped, the file is still written with every point'
 writing the result.
 */
 #include "vehl_config.h"
+#include "vehl_study_run.h"
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -36,6 +37,8 @@ static void usage(FILE *out)
           "  -o, --output FILE   write the full result to FILE (HDF5; via FILE.tmp)\n"
           "  -q, --quiet         no progress lines on stderr\n"
           "      --check         validate the configuration, print it and exit\n"
+          "      --resume        a [study]: resume from FILE.ckpt (finished paths kept)\n"
+          "      --max-paths=P   a [study]: solve at most P paths now (exit 4; then --resume)\n"
           "  -h, --help          this help (every key with its unit, default and range)\n"
           "  -V, --version       version and source revision\n\n"
           "Exit codes: 0 ok; 1 solve stopped (not converged / film collapse / out of model;\n"
@@ -132,7 +135,8 @@ static void sweep_store(vehl_sweep *s, size_t i, double x, int st, const vehl_re
 int main(int argc, char **argv)
 {
   const char *config = NULL, *output = NULL;
-  int quiet = 0, check_only = 0;
+  int quiet = 0, check_only = 0, resume = 0; /* resume: a [study] from its checkpoint */
+  long max_paths = 0;
   /* flags are applied after the file, whatever their order on the command line */
   const char **fkey = calloc((size_t)argc, sizeof *fkey), **fval = calloc((size_t)argc, sizeof *fval);
   char **owned = calloc((size_t)argc, sizeof *owned);
@@ -156,6 +160,12 @@ int main(int argc, char **argv)
       rc = -1;
     } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
     else if (!strcmp(a, "--check")) check_only = 1;
+    else if (!strcmp(a, "--resume")) resume = 1;
+    else if (!strncmp(a, "--max-paths=", 12)) {
+      char *e;
+      max_paths = strtol(a + 12, &e, 10);
+      if (*e || max_paths < 1) rc = bad("%s: must be a positive integer%s", a, "");
+    }
     else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
       if (i + 1 >= argc) rc = bad("%s needs a file name%s", a, "");
       else if (output) rc = bad("%s given twice%s", a, "");
@@ -199,6 +209,12 @@ int main(int argc, char **argv)
     printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
            run.n ? run.sweep_key : "", run.n ? run.n : 1);
     rc = -1;
+  }
+  if (rc == EXIT_OK && (resume || max_paths) && !run.study)
+    rc = bad("--resume and --max-paths apply to a [study] only%s%s", "", "");
+  if (rc == EXIT_OK && run.study) { /* a [study]: vehl_study_run.c */
+    rc = study_serial(cfg, &run, output, quiet, resume, max_paths, dump);
+    if (rc == EXIT_OK) rc = -1;
   }
   for (size_t k = 0; k < nflags; k++) free(owned[k]);
   free(owned);

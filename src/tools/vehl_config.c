@@ -70,6 +70,12 @@ static const keydef sweep_keys[] = {
   {"spacing", T_ENUM, "-", "lin", "lin | log", "spacing of a range (log: same sign, != 0)"},
   {0, 0, 0, 0, 0, 0}};
 
+/* [study]: any number key of [case], [bearing], [journal] (vehl_config_study.c) */
+static const keydef study_keys[] = {
+  {"<key>", T_LIST, "unit of the key", "", "x1, x2, ... | from : to : points [lin|log]",
+   "a swept key (e.g. F, w_J, bearing.E_inf); the first listed varies fastest (the path)"},
+  {0, 0, 0, 0, 0, 0}};
+
 static const keydef mat_keys[] = {
   {"material", T_ENUM, "-", "bearing: viscoelastic, journal: rigid",
    "rigid | elastic | viscoelastic", "constitutive model"},
@@ -92,6 +98,7 @@ typedef struct {
   char val[VAL_MAX];
   char where[96];      /* "file:line" or "command line" */
   int src;
+  int seq;             /* order of first appearance ([study] axes keep the file's order) */
 } entry;
 
 struct vehl_config {
@@ -102,6 +109,7 @@ struct vehl_config {
   const char *fname;
   int line;
   int failed;
+  int seq_next;
 };
 
 /* ---------------------------------------------------------------- messages */
@@ -131,6 +139,7 @@ static const keydef *section_keys(const char *sec)
   if (!strcmp(sec, "solver")) return solver_keys;
   if (!strcmp(sec, "sweep")) return sweep_keys;
   if (!strcmp(sec, "bearing") || !strcmp(sec, "journal")) return mat_keys;
+  if (!strcmp(sec, "study")) return study_keys;
   return NULL;
 }
 
@@ -146,10 +155,20 @@ static int prony_index(const char *name, const char *stem)
   return k >= 1 && k <= VEHL_MAX_PRONY ? k : 0;
 }
 
+static int split_key(const char *key, char *sec, size_t ns, char *name, size_t nn);
 static const keydef *find_def(const char *sec, const char *name)
 {
   const keydef *t = section_keys(sec);
   if (!t) return NULL;
+  if (t == study_keys) { /* a swept key: a number key of [case], [bearing], [journal] */
+    char s2[32], n2[48];
+    if (strchr(name, '.') ? !split_key(name, s2, sizeof s2, n2, sizeof n2)
+                          : !find_def("case", name)) return NULL;
+    if (!strchr(name, '.')) snprintf(s2, sizeof s2, "case"), snprintf(n2, sizeof n2, "%s", name);
+    const keydef *d = find_def(s2, n2);
+    if (!d || d->type != T_NUM || !strcmp(s2, "solver") || !strcmp(s2, "sweep")) return NULL;
+    return study_keys;
+  }
   for (; t->name; t++)
     if (!strcmp(t->name, name) && strcmp(t->name, "C_k") && strcmp(t->name, "tau_k")) return t;
   if (section_keys(sec) == mat_keys) {
@@ -216,8 +235,12 @@ static int put(vehl_config *c, const char *sec, const char *name, const char *va
   char key[48];
   if (!*sec) sec = "case"; /* keys before any section belong to [case] */
   if (!section_keys(sec))
-    return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep)",
+    return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep, "
+                "study)",
                 where, sec);
+  if (!find_def(sec, name) && !strcmp(sec, "study"))
+    return fail(c, "%s: [study] %s: not a number key of [case], [bearing] or [journal] (a swept "
+                "key, e.g. F, w_J, bearing.E_inf; see vehl --help)", where, name);
   if (!find_def(sec, name)) {
     /* the commonest slip is the case of a letter (R_b, e_inf): name the key meant */
     const char *near = NULL;
@@ -250,6 +273,7 @@ static int put(vehl_config *c, const char *sec, const char *name, const char *va
   if (!e) {
     if (c->n >= MAX_ENTRIES) return fail(c, "%s: too many keys (at most %d)", where, MAX_ENTRIES);
     e = &c->e[c->n++];
+    e->seq = c->seq_next++;
   }
   snprintf(e->key, sizeof e->key, "%s", key);
   snprintf(e->val, sizeof e->val, "%s", val);
@@ -634,11 +658,160 @@ static int parse_list(const vehl_config *c, const entry *e, double *x, size_t ca
 void vehl_run_free(vehl_run *r)
 {
   if (!r) return;
+  vehl_study_free(r->study);
+  r->study = NULL;
   free(r->x);
   free(r->points);
   r->x = NULL;
   r->points = NULL;
   r->n = 0;
+}
+
+/* ---------------------------------------------------------------- studies */
+
+/* one [study] axis: "x1, x2, ..." or "from : to : points [lin|log]" */
+static int study_axis(const vehl_config *c, const entry *e, double **xo, size_t *n)
+{
+  *xo = NULL;
+  *n = 0;
+  if (!strchr(e->val, ':')) {
+    double *x = malloc(VAL_MAX * sizeof *x);
+    if (!x) return fail(c, "study: out of memory");
+    if (parse_list(c, e, x, VAL_MAX, n)) { free(x); return VEHL_EINVAL; }
+    if (*n == 0) { free(x); return fail(c, "%s: %s = %s: no values", e->where, e->key, e->val); }
+    *xo = x;
+    return 0;
+  }
+  char buf[VAL_MAX], sp[16] = "lin", extra[8] = "";
+  double a, b;
+  long np;
+  char *end;
+  snprintf(buf, sizeof buf, "%s", e->val);
+  char *t1 = strtok(buf, ":"), *t2 = t1 ? strtok(NULL, ":") : NULL, *t3 = t2 ? strtok(NULL, ":") : NULL;
+  int ok = t3 && !strtok(NULL, ":");
+  if (ok) { a = strtod(t1, &end); ok = end != t1 && strspn(end, " \t") == strlen(end); }
+  if (ok) { b = strtod(t2, &end); ok = end != t2 && strspn(end, " \t") == strlen(end); }
+  int k = 0;
+  if (ok) ok = sscanf(t3, " %ld %n", &np, &k) == 1 && (sscanf(t3 + k, "%15s %7s", sp, extra) < 2);
+  if (!ok)
+    return fail(c, "%s: %s = %s: a range is 'from : to : points [lin|log]'", e->where, e->key, e->val);
+  if (!isfinite(a) || !isfinite(b))
+    return fail(c, "%s: %s = %s: the range ends must be finite", e->where, e->key, e->val);
+  int lg = !strcmp(sp, "log");
+  if (!lg && strcmp(sp, "lin"))
+    return fail(c, "%s: %s = %s: spacing '%s' must be lin or log", e->where, e->key, e->val, sp);
+  if (np < 2 || np > 1000000)
+    return fail(c, "%s: %s = %s: points = %ld must lie in [2, 1000000]", e->where, e->key,
+                e->val, np);
+  if (lg && !(a * b > 0))
+    return fail(c, "%s: %s = %s: a log range needs both ends non-zero and of the same sign",
+                e->where, e->key, e->val);
+  double *x = malloc((size_t)np * sizeof *x);
+  if (!x) return fail(c, "study: out of memory");
+  for (long i = 0; i < np; i++) { /* the same formula as a [sweep] range */
+    double t = (double)i / (double)(np - 1);
+    x[i] = lg ? copysign(exp(log(fabs(a)) + t * (log(fabs(b)) - log(fabs(a)))), a) : a + t * (b - a);
+  }
+  x[np - 1] = b;
+  *xo = x;
+  *n = (size_t)np;
+  return 0;
+}
+
+static int cmp_seq(const void *a, const void *b)
+{
+  return (*(const entry *const *)a)->seq - (*(const entry *const *)b)->seq;
+}
+
+/* the parameters of a study point: the configuration with each swept key replaced */
+int vehl_config_study_point(const vehl_config *c, const vehl_study *s, const double *x,
+                            vehl_params *par, vehl_config *tmp)
+{
+  tmp->n = c->n;
+  memcpy(tmp->e, c->e, c->n * sizeof *c->e);
+  tmp->err[0] = '\0';
+  tmp->seq_next = c->seq_next;
+  char pt[512] = "";
+  for (size_t k = 0; k < s->naxes; k++) {
+    size_t l = strlen(pt);
+    snprintf(pt + l, sizeof pt - l, "%s%s = %g", k ? ", " : "", s->axis[k].key, x[k]);
+  }
+  int st = 0;
+  for (size_t k = 0; k < s->naxes && !st; k++) {
+    char sec[32], name[48], val[64];
+    split_key(s->axis[k].key, sec, sizeof sec, name, sizeof name);
+    snprintf(val, sizeof val, "%.17g", x[k]);
+    st = put(tmp, sec, name, val, SRC_SWEEP, "study point");
+  }
+  double tau, Er;
+  vehl_solver_opts o;
+  if (!st) st = resolve_point(tmp, par, &o, &tau, &Er);
+  if (!st) return 0;
+  const char *m = tmp->err;
+  if (!strncmp(m, "study point: ", 13)) m += 13;
+  tmp->err[0] = '\0';
+  fail(tmp, "study point (%s): %s", pt, m);
+  vehl_error(tmp->err, __FILE__, __LINE__, VEHL_EINVAL);
+  return VEHL_EINVAL;
+}
+
+static int resolve_study(const vehl_config *c, vehl_run *run)
+{
+  const entry *ax[VEHL_STUDY_MAX_AXES + 1];
+  size_t na = 0;
+  for (size_t i = 0; i < c->n; i++) {
+    if (strncmp(c->e[i].key, "study.", 6)) continue;
+    if (na == VEHL_STUDY_MAX_AXES)
+      return fail(c, "%s: %s: a study has at most %d swept keys", c->e[i].where, c->e[i].key,
+                  VEHL_STUDY_MAX_AXES);
+    ax[na++] = &c->e[i];
+  }
+  qsort(ax, na, sizeof *ax, cmp_seq);
+  char keys[VEHL_STUDY_MAX_AXES][96];
+  double *x[VEHL_STUDY_MAX_AXES] = {0};
+  size_t n[VEHL_STUDY_MAX_AXES];
+  int st = 0;
+  for (size_t k = 0; k < na && !st; k++) {
+    char sec[32], name[48];
+    const char *nm = ax[k]->key + 6;
+    if (!strchr(nm, '.')) snprintf(keys[k], sizeof keys[k], "case.%.40s", nm);
+    else snprintf(keys[k], sizeof keys[k], "%.80s", nm);
+    split_key(keys[k], sec, sizeof sec, name, sizeof name);
+    const char *p = partner(keys[k]);
+    for (size_t j = 0; j < k && !st; j++)
+      if (!strcmp(keys[j], keys[k]) || (p && !strcmp(keys[j], p)))
+        st = fail(c, "%s: %s: %s is already swept (%s): sweep a quantity once", ax[k]->where,
+                  ax[k]->key, keys[k], keys[j]);
+    if (!st) st = study_axis(c, ax[k], &x[k], &n[k]);
+  }
+  if (!st) {
+    run->study = vehl_study_alloc(na, n);
+    if (!run->study) st = fail(c, "study: %s", vehl_last_error());
+  }
+  for (size_t k = 0; k < na; k++) {
+    if (!st) {
+      vehl_study_axis *a = &run->study->axis[k];
+      char sec[32], name[48];
+      split_key(keys[k], sec, sizeof sec, name, sizeof name);
+      const keydef *d = find_def(sec, name);
+      snprintf(a->key, sizeof a->key, "%.90s", keys[k]);
+      snprintf(a->unit, sizeof a->unit, "%s", strcmp(d->unit, "-") ? d->unit : "1");
+      memcpy(a->x, x[k], n[k] * sizeof *x[k]);
+    }
+    free(x[k]);
+  }
+  /* every point resolved and checked before any solve (a few microseconds a point) */
+  vehl_config *tmp = st ? NULL : vehl_config_alloc();
+  if (!st && !tmp) st = fail(c, "study: out of memory");
+  for (size_t i = 0; !st && i < run->study->npoints; i++) {
+    double xi[VEHL_STUDY_MAX_AXES];
+    vehl_study_point_coords(run->study, i, xi);
+    if (vehl_config_study_point(c, run->study, xi, i ? &(vehl_params){0} : &run->par, tmp))
+      st = fail(c, "%s", tmp->err);
+  }
+  vehl_config_free(tmp);
+  if (st) { vehl_run_free(run); return VEHL_EINVAL; }
+  return 0;
 }
 
 int vehl_config_resolve(const vehl_config *c, vehl_run *run)
@@ -647,8 +820,13 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
   memset(run, 0, sizeof *run);
   if (c->err[0]) return VEHL_EINVAL; /* an earlier read failed */
   if (resolve_point(c, &run->par, &run->opt, &run->tau, &run->E_ref)) return VEHL_EINVAL;
-  int any = 0;
+  int any = 0, study = 0;
   for (size_t i = 0; i < c->n; i++) any |= !strncmp(c->e[i].key, "sweep.", 6);
+  for (size_t i = 0; i < c->n; i++) study |= !strncmp(c->e[i].key, "study.", 6);
+  if (any && study)
+    return fail(c, "%s: [sweep] and [study] together: a sweep is a study of one key; give one "
+                "of them", where_of(c, "sweep.parameter"));
+  if (study) return resolve_study(c, run);
   if (!any) return 0;
 
   entry *pe = lookup(c, "sweep.parameter");
@@ -771,4 +949,5 @@ void vehl_config_help(FILE *out)
   help_table(out, "journal", mat_keys);
   help_table(out, "solver", solver_keys);
   help_table(out, "sweep", sweep_keys);
+  help_table(out, "study", study_keys);
 }

@@ -33,6 +33,8 @@ typedef struct {
   char sweep_unit[16];
   double *x;                /* swept values (n) */
   vehl_params *points;      /* resolved and checked parameters of every point (n) */
+  vehl_study *study;        /* a [study]: the grid (axes set, every point checked); else NULL.
+                               Its points' parameters: vehl_config_study_point */
 } vehl_run;
 
 vehl_config *vehl_config_alloc(void);
@@ -51,6 +53,11 @@ void vehl_run_free(vehl_run *run);
 /* The entries given (file and flags), sorted, one "section.key = value" per line: the
    provenance stored in the output file. Returns the length (snprintf-style). */
 size_t vehl_config_dump(const vehl_config *c, char *buf, size_t size);
+/* The parameters of the study point with axis values x (run->study of vehl_config_resolve);
+   `scratch` is a configuration from vehl_config_alloc (overwritten). 0 or VEHL_EINVAL with the
+   message (naming the point) through vehl_error. */
+int vehl_config_study_point(const vehl_config *c, const vehl_study *s, const double *x,
+                            vehl_params *par, vehl_config *scratch);
 /* The last error message ("" if none). */
 const char *vehl_config_error(const vehl_config *c);
 /* Every key with its unit, default and valid range (for --help). */
