@@ -747,10 +747,10 @@ int vehl_config_study_point(const vehl_config *c, const vehl_study *s, const dou
   vehl_solver_opts o;
   if (!st) st = resolve_point(tmp, par, &o, &tau, &Er);
   if (!st) return 0;
-  const char *m = tmp->err;
-  if (!strncmp(m, "study point: ", 13)) m += 13;
+  char m[sizeof tmp->err];
+  snprintf(m, sizeof m, "%s", tmp->err + (strncmp(tmp->err, "study point: ", 13) ? 0 : 13));
   tmp->err[0] = '\0';
-  fail(tmp, "study point (%s): %s", pt, m);
+  fail(tmp, "study point (%s): %.900s", pt, m);
   vehl_error(tmp->err, __FILE__, __LINE__, VEHL_EINVAL);
   return VEHL_EINVAL;
 }

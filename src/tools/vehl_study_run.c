@@ -19,6 +19,8 @@ See vehl_study_run.h. The output layout (group /study):
 #include <time.h>
 #include <unistd.h>
 
+void openblas_set_num_threads(int); /* one BLAS thread: the LU sums in a fixed order, so the
+                                       serial and the MPI runs write the same bits */
 #define CK_MAGIC 0x31504b434c484556ull /* "VEHLCKP1" */
 
 double study_clock(void)
@@ -284,6 +286,7 @@ int study_serial(const vehl_config *cfg, vehl_run *run, const char *output, int 
 {
   study_job j = {.cfg = cfg, .run = run, .s = run->study, .output = output, .dump = dump,
                  .quiet = quiet, .resume = resume, .max_paths = max_paths};
+  openblas_set_num_threads(1);
   char msg[1400];
   int rc = study_begin(&j, msg, sizeof msg);
   if (rc) {
