@@ -3,7 +3,8 @@
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 pkgs="build-essential pkg-config git libgsl-dev liblapacke-dev libopenblas-dev libhdf5-dev
-      hdf5-tools libfftw3-dev libinih-dev gnuplot-nox valgrind clang libclang-rt-14-dev"
+      hdf5-tools libfftw3-dev libinih-dev gnuplot-nox valgrind clang libclang-rt-14-dev
+      openmpi-bin libopenmpi-dev"
 missing=""
 for p in $pkgs; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
 if [ -n "$missing" ]; then

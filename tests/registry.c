@@ -9,6 +9,7 @@ void test_operator(void);
 void test_digitised(void);
 void test_regression(void);
 void test_cli(void), test_install(void);
+void test_study(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"rigid", test_rigid},
@@ -20,5 +21,6 @@ const test_entry vehl_tests[] = {
   {"regression", test_regression},
   {"cli", test_cli},
   {"install", test_install},
+  {"study", test_study},
   {0, 0}
 };

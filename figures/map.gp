@@ -1,0 +1,41 @@
+# Design map (examples/map.ini, `make map`): HS, w_B = 0.2, N = 512, over |w_J| x F.
+# Left: resisting torque chi_B = C_B/(W R_B); right: minimum film h_min/c; colour maps with
+# contour lines. Points whose solve stopped (status != 0: film collapse near zero entrainment,
+# no convergence) are marked with crosses and left blank.
+# Hook (coexisting solutions, a later issue): a dataset /study/branches (solutions found per
+# point) will be drawn as a hatched region when present; nothing is drawn without it.
+L = int(real(system(sprintf("%s --attr %s /study path_length", h5cols, data))))
+# one row per point, a blank line after each path (gnuplot's grid rows)
+grid = sprintf("< %s %s /study case.w_J case.F status chi_B h_min_c | awk -v L=%d 'NR > 1 && (NR - 1) %% L == 0 { print \"\" } { print }'", h5cols, data, L)
+pts = sprintf("< %s %s /study case.w_J case.F status", h5cols, data)
+has_branches = system(sprintf("%s %s /study branches > /dev/null 2>&1 && echo 1 || echo 0", h5cols, data)) + 0
+ok(s, v) = (s == 0 ? v : 1/0)
+set macros
+branches = has_branches ? sprintf(", \"< %s %s /study case.w_J case.F branches\" u (-$1):2:($3 > 1 ? 0 : 1/0) nocontour w p pt 6 ps 1 lc rgb 'red' t 'coexisting solutions'", h5cols, data) : ""
+stopped(s) = (s != 0 ? 0 : 1/0)
+set logscale xy
+set view map
+set pm3d map corners2color c1
+set contour base
+set cntrparam levels auto 8
+set cntrlabel onecolor format "%.3g" start 5 interval 30
+unset surface
+set xlabel "|w_J|"; set ylabel "F"
+set key bottom right opaque
+set palette rgbformulae 33,13,10
+do for [fmt in "pdf png"] {
+  if (fmt eq "pdf") { set terminal pdfcairo size 11in,4.5in font ",9" } else { set terminal pngcairo size 1500,620 font ",10" }
+  set output sprintf("%s.%s.tmp", out, fmt)
+  set multiplot layout 1,2 title "Design map: HS, w_B = 0.2 (examples/map.ini)"
+  do for [q in "4 5"] {
+    k = q + 0
+    set title (k == 4 ? "{/Symbol c}_B" : "h_{min}/c")
+    set surface
+    splot grid u (-$1):2:(ok($3, column(k))) w pm3d notitle, \
+          grid u (-$1):2:(ok($3, column(k))) nosurface w l lc rgb "black" notitle, \
+          pts u (-$1):2:(stopped($3)) nocontour w p pt 2 ps 0.8 lc rgb "black" t "stopped" @branches
+  }
+  unset multiplot
+  set output
+  system(sprintf("mv %s.%s.tmp %s.%s", out, fmt, out, fmt))
+}
