@@ -108,8 +108,10 @@ clean:
 #   study    full tier: convergence, benchmark, stability map (on request, never implied)
 #   paper    paper/vehl.pdf, frozen regression references, gallery
 #   freefem  the FreeFem++ cross-check of the liner compliance (check-freefem)
+#   mpi      vehl-mpi, check-mpi, bench-study, map (only these need mpicc)
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
 include mk/paper.mk
 include mk/freefem.mk
+include mk/mpi.mk

@@ -19,6 +19,8 @@ MODEL.md. Modules, from the floor up (no arrows back):
 | vehl_adapt | the smallest grid that meets a target accuracy |
 | vehl_sweep | parameter sweeps with warm starts |
 | vehl_io | HDF5 output with provenance |
+| vehl_dynamics | dynamic stiffness and damping K(Omega), C(Omega) |
+| vehl_study | multi-parameter studies ordered along continuation paths |
 
 The version follows CHANGELOG.md (semantic versioning; the shared library's soname is
 libvehl.so.MAJOR.MINOR while MAJOR is 0).
@@ -38,6 +40,8 @@ libvehl.so.MAJOR.MINOR while MAJOR is 0).
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"
+#include "vehl_study.h"
+#include "vehl_dynamics.h"
 #define VEHL_VERSION_MAJOR 0
 #define VEHL_VERSION_MINOR 1
 #define VEHL_VERSION_PATCH 0

@@ -15,6 +15,7 @@ void test_regression(void);
 void test_io(void);
 void test_examples(void);
 void test_cli(void), test_install(void), test_uninstall(void);
+void test_study(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -29,6 +30,7 @@ const test_entry vehl_tests[] = {
   {"regression", test_regression},
   {"io", test_io},
   {"cli", test_cli},
+  {"study", test_study},
   {"examples", test_examples},
   {0, 0}
 };
