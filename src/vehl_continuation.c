@@ -8,6 +8,7 @@ neighbour's state (vehl_solve_warm). Every answer passes the validity checks (fi
 before it is a result (vehl_ws_finish).
 */
 #include "vehl_solver_impl.h"
+#include "vehl_arclength.h"
 #include "vehl_error.h"
 #include <math.h>
 #include <stdio.h>
@@ -80,6 +81,7 @@ int vehl_ws_validity(vehl_workspace *w, int report)
 static void report_stop(vehl_workspace *w, int st, const char *where)
 {
   if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL || st < 0) return; /* already reported */
+  if (w->stats.load_fraction > 0 && w->stats.load_fraction < 1) return; /* the stall, above */
   vehl_errorf(__FILE__, __LINE__, st,
               "%s: %s after %zu Newton iterations, %zu continuation steps, residual %.3e "
               "(tol %.1e) at W = %g N/m", where, vehl_strerror(st), w->stats.iterations,
@@ -140,7 +142,33 @@ static int continuation(vehl_workspace *w, double W0, double W1)
         vehl_ws_refresh(w);
         vehl_ws_newton(w, w->opt.max_iter);
         vehl_ws_validity(w, 1);
+        break;
       }
+      /* the load cannot be raised from here: a turning point of the load curve (the branch
+         folds back) or a hard active-set change. Go along the curve by pseudo-arclength
+         continuation in W (vehl_arclength.c) to the target load. */
+      size_t folds = 0;
+      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds);
+      w->stats.folds += folds;
+      if (sa == VEHL_SUCCESS) {
+        if (w->opt.verbose)
+          fprintf(stderr, " continuation: arclength from W = %g around %zu fold(s) to W = %g\n",
+                  Wc, folds, W1);
+        Wc = W1;
+        st = VEHL_SUCCESS;
+        break;
+      }
+      /* back to the last converged state, and say where the continuation stalled */
+      memcpy(w->x, save, (N + 2) * sizeof(double));
+      vehl_ws_set_load(w, Wc, angle);
+      vehl_ws_refresh(w);
+      w->stats.load_fraction = Wc / W1;
+      vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
+                  "the load continuation stalled at %.1f %% of the target load (W = %g of %g N/m; "
+                  "residual %.3e there, tol %.1e; the arclength continuation from there stopped "
+                  "with status %d after %zu fold(s)); no solution at the target load",
+                  100 * Wc / W1, Wc, W1, w->resid, w->opt.tol, sa, folds);
+      st = VEHL_ESTALL;
       break;
     }
     st = VEHL_CONTINUE;
@@ -254,6 +282,14 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (st == VEHL_SUCCESS || st < 0 || vehl_operator_is_zero(w->opM)) break;
   }
   if (st == VEHL_SUCCESS && W0 < par->W) st = continuation(w, W0, par->W);
+  /* a result is the solution at the target load, nothing less */
+  if (st == VEHL_SUCCESS && w->par.W != par->W) {
+    w->stats.load_fraction = w->par.W / par->W;
+    vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL, "the load continuation ended at %.1f %% of the "
+                "target load (residual %.3e there)", 100 * w->stats.load_fraction, w->resid);
+    st = VEHL_ESTALL;
+  }
+  if (st == VEHL_SUCCESS) w->stats.load_fraction = 1;
   return vehl_ws_finish(w, st, res, "EHL solve");
 }
 

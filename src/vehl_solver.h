@@ -54,6 +54,10 @@ typedef struct {
   size_t nhistory;
   double history[VEHL_HISTORY_MAX]; /* scaled residual after each Newton iteration */
   size_t active;           /* cavitated (or out-of-contact) arcs at the end */
+  size_t folds;            /* turning points the load continuation went around by arclength
+                              (vehl_arclength.h); 0: the load increased along the whole path */
+  double load_fraction;    /* fraction of the target load at which the last converged state
+                              of the continuation sits (1: the target) */
 } vehl_stats;
 
 typedef struct {
