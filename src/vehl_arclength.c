@@ -317,12 +317,12 @@ static void finish_trace(vehl_trace *tr, double dir)
 }
 
 /* the trace proper, from the converged point loaded in the workspace (A->y, A->mu) */
-static int trace(arc *A, double to, const vehl_arclength_opts *o, vehl_trace *tr,
-                 vehl_result *res)
+static int trace(arc *A, double to, double floor_, const vehl_arclength_opts *o,
+                 vehl_trace *tr, vehl_result *res)
 {
   vehl_workspace *w = A->w;
   const double dir = to * 1.0 >= A->mu * A->Lam ? 1.0 : -1.0;
-  const double mu_to = to / A->Lam, mu_from = A->mu;
+  const double mu_to = to / A->Lam, mu_floor = floor_ / A->Lam;
   const size_t set_cap = o->max_set_change ? o->max_set_change
                          : (A->N / 16 > 8 ? A->N / 16 : 8);
   int *act_k = malloc(A->N * sizeof(int)), *act_n = malloc(A->N * sizeof(int));
@@ -444,7 +444,7 @@ static int trace(arc *A, double to, const vehl_arclength_opts *o, vehl_trace *tr
     memcpy(A->tk, A->tn, A->n1 * sizeof(double));
     A->tmuk = tmun;
     if (last) { tr->reached = 1; break; }
-    if (dir * (A->mu - mu_from) < -1e-12 * fabs(mu_from)) { st = VEHL_ESTALL; break; } /* back */
+    if (dir * (A->mu - mu_floor) < -1e-12 * fabs(mu_floor)) { st = VEHL_ESTALL; break; } /* back */
     if (A->its <= 3) ds = fmin(ds * 1.6, o->ds_max);
     else if (A->its >= 7) ds *= 0.6;
   }
@@ -487,7 +487,7 @@ int vehl_arclength_run(vehl_workspace *ws, const vehl_params *base, vehl_sweep_s
     memcpy(A.y, ws->x, A.n1 * sizeof(double));
     A.mu = from / Lam;
     ws->pc = NULL;
-    st = trace(&A, to, &o, tr, res);
+    st = trace(&A, to, from, &o, tr, res);
     tr->corrector_its = A.total_its;
   }
   arc_free(&A);
@@ -531,7 +531,7 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
   vehl_arclength_opts o = vehl_arclength_opts_default();
   o.quiet = !w->opt.verbose;
   o.verbose = w->opt.verbose;
-  o.max_points = 200;
+  o.max_points = 2000;
   vehl_trace *tr = vehl_trace_alloc(w->N, o.max_points);
   vehl_result *res = vehl_result_alloc(w->N);
   arc A;
@@ -544,9 +544,13 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     memcpy(A.y, w->x, A.n1 * sizeof(double));
     A.mu = W0 / W1;
     w->pc = NULL;
-    st = trace(&A, W1, &o, tr, res);
+    st = trace(&A, W1, 0.05 * W0, &o, tr, res);
     if (!st && !tr->reached) st = VEHL_ESTALL;
     if (folds) *folds = tr->nfold;
+    if (getenv("VEHL_ARC_DEBUG"))
+      for (size_t k = 0; k < tr->n; k++)
+        fprintf(stderr, "dbg %zu W=%.8g dl=%g hmin=%g pmax=%g res=%g zones=%g\n", k, tr->lambda[k],
+                tr->dlds[k], tr->h_min[k], tr->p_max[k], tr->residual[k], tr->zones[k]);
     w->stats.iterations += A.total_its;
     w->stats.linear_solves += A.total_its;
   }
