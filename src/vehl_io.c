@@ -293,6 +293,11 @@ int vehl_io_write_sweep(vehl_file *f, const char *g, const void *sweep, const ch
   st |= vehl_io_write_array(f, g, "hersey", s->hersey, n, "1");
   st |= vehl_io_write_array(f, g, "residual", s->residual, n, "1");
   st |= vehl_io_write_array(f, g, "iterations", s->iterations, n, "1");
+  /* branch tracking (vehl_sweep.h) */
+  if (s->branch) st |= vehl_io_write_int_array(f, g, "branch", s->branch, n);
+  if (s->jumped) st |= vehl_io_write_int_array(f, g, "jumped", s->jumped, n);
+  if (s->departure) st |= vehl_io_write_array(f, g, "departure", s->departure, n, "1");
+  if (s->branch) st |= vehl_io_attr_double(f, g, "branch_jumps", (double)s->jumps, "1");
   st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
   return st ? VEHL_EIO : VEHL_SUCCESS;
 }

@@ -17,6 +17,16 @@ typedef struct {
   double *eps, *attitude, *h_min, *p_max, *theta_p_max, *theta_h_min;
   double *chi_B, *chi_J, *chi_vB, *chi_vJ, *chi_vB_no_n1, *hersey, *residual;
   double *iterations;
+  /* branch tracking (issue 11): a point whose solution departs from the secant predictor of
+     its two predecessors by more than the step allows is approached again in sub-steps (down
+     to 1/32 of the step); a change that stays concentrated in the finest sub-step is a jump to
+     another branch (the branch followed so far ended at a fold): said on stderr and recorded */
+  int *branch;            /* branch index: 0 from the first point, +1 at every jump */
+  int *jumped;            /* 1: the solution jumped to another branch before this point */
+  double *departure;      /* |y - y_pred| / |y_pred - y_prev| of the accepted step [-] */
+  size_t jumps;           /* jumps in the whole sweep */
+  size_t refined;         /* sub-steps inserted */
+  int quiet;              /* 1: no jump lines on stderr */
 } vehl_sweep;
 
 /* sets the swept parameter of `p` to `x` */
