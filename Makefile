@@ -21,7 +21,7 @@ LIB = $(B)/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 
-FIGS = fig2 fig3 fig4 fig5 fig6
+FIGS = fig2 fig3 fig4 fig5 fig6 fig7
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 all: $(LIB) $(B)/run_tests $(B)/h5cols $(DRIVERS)
