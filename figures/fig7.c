@@ -94,6 +94,9 @@ int main(int argc, char **argv)
   vehl_sweep *s = vehl_sweep_alloc(NP);
   const char *nm[2] = {"/up", "/down"};
   double worst = 0, worst_res = 0;
+  enum { NJ = 8 };
+  double jF0[NJ], jF1[NJ], jh0[NJ], jh1[NJ], jp0[NJ], jp1[NJ], jc0[NJ], jc1[NJ];
+  size_t nj = 0;
   for (int d = 0; d < 2 && s; d++) {
     for (int k = 0; k < NP; k++) {
       Fx[k] = d == 0 ? F0 + k * 1e-4 : F1 - k * 1e-4;
@@ -109,6 +112,13 @@ int main(int argc, char **argv)
       double dist = s->status[k] ? NAN : on_trace(w, &base, t, x[k], s->h_min[k], r, &res);
       worst = fmax(worst, dist);
       worst_res = fmax(worst_res, res);
+      if (s->jumped[k] && k > 0 && nj < NJ) {
+        jF0[nj] = Fx[k - 1]; jF1[nj] = Fx[k];
+        jh0[nj] = s->h_min[k - 1] / base.c; jh1[nj] = s->h_min[k] / base.c;
+        jp0[nj] = s->p_max[k - 1] / E0; jp1[nj] = s->p_max[k] / E0;
+        jc0[nj] = s->chi_B[k - 1]; jc1[nj] = s->chi_B[k];
+        nj++;
+      }
       if (s->jumped[k])
         printf("fig7: %s sweep jumps between F = %.4g and %.4g: h_min/c %.5f -> %.5f\n", nm[d] + 1,
                Fx[k - 1], Fx[k], hx[k - 1], hx[k]);
@@ -117,6 +127,16 @@ int main(int argc, char **argv)
     vehl_io_write_array(f, nm[d], "F", Fx, NP, "1");
     vehl_io_write_array(f, nm[d], "h_min_c", hx, NP, "1");
     vehl_io_write_array(f, nm[d], "p_max_E0", px, NP, "1");
+  }
+  if (nj) {
+    vehl_io_write_array(f, "/jumps", "F_from", jF0, nj, "1");
+    vehl_io_write_array(f, "/jumps", "F_to", jF1, nj, "1");
+    vehl_io_write_array(f, "/jumps", "h_min_c_from", jh0, nj, "1");
+    vehl_io_write_array(f, "/jumps", "h_min_c_to", jh1, nj, "1");
+    vehl_io_write_array(f, "/jumps", "p_max_E0_from", jp0, nj, "1");
+    vehl_io_write_array(f, "/jumps", "p_max_E0_to", jp1, nj, "1");
+    vehl_io_write_array(f, "/jumps", "chi_B_from", jc0, nj, "1");
+    vehl_io_write_array(f, "/jumps", "chi_B_to", jc1, nj, "1");
   }
   printf("fig7: every sweep point lies on the trace: largest relative h_min distance %.2e (the "
          "solution on the traced branch at the same load; its residual <= %.1e)\n", worst, worst_res);

@@ -9,6 +9,7 @@ void test_operator(void);
 void test_reynolds(void);
 void test_digitised(void);
 void test_regression(void);
+void test_arclength(void);
 void test_cli(void), test_install(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
@@ -20,6 +21,7 @@ const test_entry vehl_tests[] = {
   {"methods", test_methods},
   {"digitised", test_digitised},
   {"regression", test_regression},
+  {"arclength", test_arclength},
   {"cli", test_cli},
   {"install", test_install},
   {0, 0}

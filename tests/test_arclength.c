@@ -1,0 +1,94 @@
+/*
+# test_arclength.c: folds, coexisting steady states, branch tracking (issue 11)
+
+HS, w_B = 0.2, w_J = -0.4 at N = 128: the load curve F = 2e-3 .. 4e-3 is an S with two folds.
+Checks: the arclength trace finds both folds; every traced point passes the solver's residual
+test; the middle branch (between the folds) is unreachable and the outer ones reachable; natural
+load sweeps (independent of the arclength code) jump exactly in the intervals that contain the
+folds and report it, a smooth sweep reports nothing; a cold solve whose load continuation meets a
+fold (F = 4e-3, w_J = -0.25, stalled at 86 % before) converges at the target load.
+*/
+#include "check.h"
+#include "vehl.h"
+#include "vehl_arclength.h"
+#include <math.h>
+#include <stdio.h>
+
+#define FW 1e5 /* W = F E0 R_B [N/m] */
+
+void test_arclength(void)
+{
+  const size_t N = 128;
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_solver_opts opt = vehl_solver_opts_default();
+  vehl_params base = vehl_params_paper(VEHL_PAIR_HS, 2e-3, 0.2, -0.4, N);
+  vehl_arclength_opts ao = vehl_arclength_opts_default();
+  ao.quiet = 1;
+  ao.keep_states = 1;
+  vehl_trace *t = vehl_trace_alloc(N, ao.max_points);
+  int st = vehl_arclength_run(w, &base, vehl_sweep_set_load, 2e-3 * FW, 4e-3 * FW, &opt, &ao, t);
+  check_true("arclength trace reaches F = 4e-3", st == 0 && t->reached, "status %d, %zu points", st,
+             t->n);
+  check_true("arclength: two folds on the S-curve", t->nfold == 2, "%zu folds", t->nfold);
+  if (t->nfold == 2) {
+    /* own frozen values (this code, N = 128, 2025); the sweeps below bracket them independently */
+    check_close("fold 1 (light-load branch ends) F", t->fold[0].lambda / FW, 3.0862946932e-03, 1e-7, 0,
+                "own arclength N = 128 (frozen)");
+    check_close("fold 2 (heavy-load branch ends) F", t->fold[1].lambda / FW, 2.8571942257e-03, 1e-7, 0,
+                "own arclength N = 128 (frozen)");
+    check_true("fold 1 located to 1e-8 in F", t->fold[0].lambda_change / FW < 1e-8, "%.1e",
+               t->fold[0].lambda_change / FW);
+    check_true("fold 2 located to 1e-8 in F", t->fold[1].lambda_change / FW < 1e-8, "%.1e",
+               t->fold[1].lambda_change / FW);
+  }
+  double maxres = 0;
+  int reach_ok = 1;
+  for (size_t k = 0; k < t->n; k++) {
+    maxres = fmax(maxres, t->residual[k]);
+    if (!t->is_fold[k]) reach_ok &= t->reachable[k] == (t->branch[k] != 1);
+  }
+  check_true("every traced point (both branches, the folds) passes the residual test",
+             maxres <= opt.tol, "max residual %.2e (tol %.0e)", maxres, opt.tol);
+  check_true("middle branch unreachable, outer branches reachable", reach_ok, "%zu points", t->n);
+  /* sweeps: up across fold 1, down across fold 2, one smooth */
+  enum { NP = 4 };
+  double up[NP] = {2.9e-3 * FW, 3.0e-3 * FW, 3.1e-3 * FW, 3.2e-3 * FW};
+  double dn[NP] = {3.2e-3 * FW, 2.9e-3 * FW, 2.8e-3 * FW, 2.7e-3 * FW}; /* from the heavy-load branch (a cold solve at 3.0e-3 lands on the light-load one) */
+  double sm[NP] = {2.0e-3 * FW, 2.1e-3 * FW, 2.2e-3 * FW, 2.3e-3 * FW};
+  vehl_sweep *s = vehl_sweep_alloc(NP);
+  s->quiet = 1;
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_sweep_run(w, &base, vehl_sweep_set_load, up, NP, &opt, s, NULL, NULL);
+  check_true("upward sweep reports one jump, between F = 3.0e-3 and 3.1e-3 (fold 1 at 3.086e-3)",
+             s->jumps == 1 && s->jumped[2] == 1 && s->branch[3] == 1, "%zu jumps", s->jumps);
+  double dist = 0;
+  for (int k = 0; k < NP; k++) {
+    double best = INFINITY;
+    for (size_t j = 0; j + 1 < t->n; j++)
+      if ((up[k] - t->lambda[j]) * (up[k] - t->lambda[j + 1]) <= 0 &&
+          !vehl_arclength_solve_on(w, &base, vehl_sweep_set_load, t, j, up[k], &opt, r))
+        best = fmin(best, fabs(r->h_min - s->h_min[k]) / s->h_min[k]);
+    dist = fmax(dist, best);
+  }
+  check_true("upward sweep points lie on the arclength trace", dist < 1e-8,
+             "largest relative h_min distance %.1e", dist);
+  vehl_sweep_run(w, &base, vehl_sweep_set_load, dn, NP, &opt, s, NULL, NULL);
+  check_true("downward sweep reports one jump, between F = 2.9e-3 and 2.8e-3 (fold 2 at 2.857e-3)",
+             s->jumps == 1 && s->jumped[2] == 1, "%zu jumps", s->jumps);
+  vehl_sweep_run(w, &base, vehl_sweep_set_load, sm, NP, &opt, s, NULL, NULL);
+  check_true("a sweep along one branch reports no jump", s->jumps == 0, "%zu jumps", s->jumps);
+  /* the cold solve that stalled at a fold */
+  vehl_params hard = vehl_params_paper(VEHL_PAIR_HS, 4e-3, 0.2, -0.25, N);
+  st = vehl_solve(w, &hard, &opt, r);
+  check_true("cold solve F = 4e-3, w_J = -0.25 (stalled at 86 % before) converges at the target",
+             st == 0 && r->stats.residual <= opt.tol && r->stats.load_fraction == 1,
+             "status %d, residual %.2e, %zu fold(s) gone around", st, r->stats.residual,
+             r->stats.folds);
+  if (st == 0)
+    check_close("cold solve F = 4e-3, w_J = -0.25: chi_B", r->chi_B, 3.32142e-03, 1e-5, 0,
+                "own solve N = 128 (frozen; the arclength trace from F = 1e-3 ends at 3.321419e-3)");
+  vehl_result_free(r);
+  vehl_sweep_free(s);
+  vehl_trace_free(t);
+  vehl_workspace_free(w);
+}
