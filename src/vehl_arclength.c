@@ -547,10 +547,6 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     st = trace(&A, W1, 0.05 * W0, &o, tr, res);
     if (!st && !tr->reached) st = VEHL_ESTALL;
     if (folds) *folds = tr->nfold;
-    if (getenv("VEHL_ARC_DEBUG"))
-      for (size_t k = 0; k < tr->n; k++)
-        fprintf(stderr, "dbg %zu W=%.8g dl=%g hmin=%g pmax=%g res=%g zones=%g\n", k, tr->lambda[k],
-                tr->dlds[k], tr->h_min[k], tr->p_max[k], tr->residual[k], tr->zones[k]);
     w->stats.iterations += A.total_its;
     w->stats.linear_solves += A.total_its;
   }
