@@ -67,6 +67,12 @@ $(B)/figures/%: figures/%.c $(FIGCFG_SRC) $(FIGCFG_HDR) $(LIB) | $(B)/.dir
 # re-solves that figure only) and writes its HDF5 file through a temporary name (vehl_io)
 data/%.h5: $(B)/figures/% figures/%.ini
 	$< figures/$*.ini $@
+# Fig. 7 (folds and hysteresis, issue 11): an arclength trace of minutes, so not part of
+# `make figures` (the paper's Figs. 2-6): `make fig7`
+data/fig7.h5: $(B)/figures/fig7
+	$< $@
+fig7: figures/fig7.pdf
+.PHONY: fig7
 # figures: gnuplot reads the data; re-plotting never re-solves
 figures/%.pdf figures/%.png &: figures/%.gp data/%.h5 $(B)/h5cols figures/common.gp
 	gnuplot -e "data='data/$*.h5'; out='figures/$*'; h5cols='$(B)/h5cols'" $<

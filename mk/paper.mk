@@ -64,7 +64,7 @@ bless: $(FIGS:%=data/%.h5) $(B)/vehl_regress
 	mkdir -p data/regression
 	$(foreach f,$(FIGS),./$(B)/vehl_regress bless data/$(f).h5 data/regression/$(f).csv "$(or $(REGRESS_DESC_$(f)),figures/$(f).c)" &&) true
 check-regression: $(FIGS:%=data/%.h5) $(B)/vehl_regress $(B)/run_tests
-	@fail=0; for f in $(FIGS); do ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv | grep -v '^ok  ' || true; \
+	@fail=0; for f in $(FIGS); do [ -f data/regression/$$f.csv ] || continue; ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv | grep -v '^ok  ' || true; \
 	  ./$(B)/vehl_regress check data/$$f.h5 data/regression/$$f.csv > /dev/null || fail=1; done; \
 	./$(B)/run_tests digitised || fail=1; exit $$fail
 

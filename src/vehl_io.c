@@ -487,7 +487,7 @@ int vehl_io_write_sweep(vehl_file *f, const char *g, const void *sweep, const ch
   const vehl_sweep *s = sweep;
   if (!f || !s) VEHL_ERROR("write_sweep: NULL argument", VEHL_EINVAL);
   const size_t n = s->n;
-  const char *names[VEHL_NQ + 3 + MAX_ITEMS];
+  const char *names[VEHL_NQ + 6 + MAX_ITEMS];
   size_t nn = 0;
   int st = vehl_io_write_array(f, g, "x", s->x, n, x_unit);
   st |= vehl_io_write_int_array(f, g, "status", s->status, n);
@@ -502,6 +502,16 @@ int vehl_io_write_sweep(vehl_file *f, const char *g, const void *sweep, const ch
   st |= vehl_io_write_array(f, g, "iterations", s->iterations, n, "1");
   names[nn++] = "residual";
   names[nn++] = "iterations";
+  /* branch tracking (vehl_sweep.h) */
+  if (s->branch) {
+    st |= vehl_io_write_int_array(f, g, "branch", s->branch, n);
+    st |= vehl_io_write_int_array(f, g, "jumped", s->jumped, n);
+    st |= vehl_io_write_array(f, g, "departure", s->departure, n, "1");
+    st |= vehl_io_attr_double(f, g, "branch_jumps", (double)s->jumps, "1");
+    names[nn++] = "branch";
+    names[nn++] = "jumped";
+    names[nn++] = "departure";
+  }
   st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
   if (st) return VEHL_EIO;
   /* the parameters: equal at every point -> attribute; otherwise a dataset over x */

@@ -16,6 +16,7 @@ void test_io(void);
 void test_examples(void);
 void test_cli(void), test_install(void), test_uninstall(void);
 void test_study(void);
+void test_arclength(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -29,6 +30,7 @@ const test_entry vehl_tests[] = {
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"io", test_io},
+  {"arclength", test_arclength},
   {"cli", test_cli},
   {"study", test_study},
   {"examples", test_examples},
