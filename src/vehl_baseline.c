@@ -159,6 +159,9 @@ int vehl_baseline_solve(vehl_workspace *w, const vehl_params *par, const vehl_so
   vehl_baseline_opts o = bo ? *bo : vehl_baseline_opts_default();
   int st = vehl_ws_plan(w, par, opt);
   if (st) return st;
+  if (par->liner_thickness > 0)
+    VEHL_ERROR("baseline: the paper's method has the holed-space bearing only "
+               "(liner_thickness must be 0)", VEHL_EINVAL);
   const size_t N = w->N;
   bl_state b = {0};
   double *buf = calloc(8 * N, sizeof(double));

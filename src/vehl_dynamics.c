@@ -31,8 +31,12 @@ static int film_column(const vehl_params *P, size_t N, double Omega, double comp
   const double RJ = P->R_B - P->c;
   const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
   const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-  int st = vehl_operator_eigenvalues_shift(P->bearing_kernel, &P->bearing, P->R_B, P->omega_B,
-                                           Omega, LrefB, N, col);
+  int st = P->liner_thickness > 0 /* issue 15: liner bonded in a rigid housing */
+               ? vehl_operator_eigenvalues_shift_liner(&P->bearing, P->R_B,
+                                                       P->R_B + P->liner_thickness, P->omega_B,
+                                                       Omega, N, col)
+               : vehl_operator_eigenvalues_shift(P->bearing_kernel, &P->bearing, P->R_B,
+                                                 P->omega_B, Omega, LrefB, N, col);
   if (st) return st;
   st = vehl_operator_eigenvalues_shift(VEHL_KERNEL_JOURNAL, &P->journal, RJ, P->omega_J, Omega,
                                        LrefJ, N, tmp);

@@ -413,6 +413,7 @@ static size_t param_items(const vehl_params *P, item *it)
   str(it, &n, "bearing_kernel", P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
   str(it, &n, "n1", P->n1 == VEHL_N1_PAPER ? "paper" : "physical");
   if (P->n1 == VEHL_N1_PHYSICAL) num(it, &n, "housing_radius", P->housing_radius, "m");
+  num(it, &n, "liner_thickness", P->liner_thickness, "m"); /* 0: holed space (issue 15) */
   str(it, &n, "couette", P->couette_full ? "360" : "film");
   str(it, &n, "cavitation", P->cavitation == VEHL_CAV_REYNOLDS ? "reynolds"
                             : P->cavitation == VEHL_CAV_NONE   ? "none" : "gumbel");

@@ -116,7 +116,7 @@ static double complex gt_excess(const kernel_ctx *k, long n)
 {
   return (vehl_liner_g(n, k->nu, k->R, k->Ro) -
           vehl_kernel_g(VEHL_KERNEL_BEARING, n, k->nu, k->R, k->Lref)) *
-         vehl_material_compliance(k->m, n, k->omega);
+         vehl_material_compliance_shift(k->m, n, k->omega, k->Omega);
 }
 
 /* Alternating alias tail sum_{q >= 1} t(m + s q N), t(n) = gt_n sinc(n pi/N): Euler transform
@@ -268,6 +268,26 @@ static int build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m, 
   return VEHL_SUCCESS;
 }
 
+int vehl_operator_build_local(vehl_operator *op, double k)
+{
+  if (!op) VEHL_ERROR("operator is NULL", VEHL_EINVAL);
+  if (!isfinite(k) || k < 0)
+    VEHL_ERRORF(VEHL_EINVAL, "k = %g m/Pa: the local compliance must be finite and >= 0", k);
+  const size_t N = op->N, M = N / 2 + 1;
+  for (size_t j = 0; j < M; j++) {
+    op->lambda[j] = k;
+    /* edge values as the mean of the two adjacent arcs: du_i = k (p_{i+1} - p_{i-1}) / 2 */
+    op->lambda_edge[j] = I * k * sin(2 * M_PI * (double)j / (double)N);
+  }
+  if (N % 2 == 0) op->lambda_edge[N / 2] = 0;
+  memset(op->col, 0, N * sizeof *op->col);
+  op->col[0] = k;
+  op->zero = k == 0;
+  op->edge_ready = 1;
+  op->combined = 0;
+  return VEHL_SUCCESS;
+}
+
 int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, double b,
                           const vehl_operator *B)
 {
@@ -328,9 +348,9 @@ double complex vehl_operator_eigenvalue(const vehl_operator *op, size_t m)
 int vehl_operator_is_zero(const vehl_operator *op) { return op->zero; }
 size_t vehl_operator_size(const vehl_operator *op) { return op->N; }
 
-int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
-                                    double omega, double Omega, double ref_length, size_t N,
-                                    double complex *lambda)
+static int eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
+                             double omega, double Omega, double ref_length, double Ro, size_t N,
+                             double complex *lambda)
 {
   if (!m || !lambda) VEHL_ERROR("eigenvalues_shift: NULL argument", VEHL_EINVAL);
   if (N < 8) VEHL_ERRORF(VEHL_EINVAL, "N = %zu: at least 8 elements are needed", N);
@@ -341,10 +361,7 @@ int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, 
     memset(lambda, 0, N * sizeof *lambda);
     return VEHL_SUCCESS;
   }
-  if (kernel == VEHL_KERNEL_LINER)
-    VEHL_ERROR("eigenvalues_shift: the liner kernel's perturbed operator is not implemented",
-               VEHL_EINVAL);
-  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, 0.0, Omega};
+  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, Ro, Omega};
   for (size_t j = 0; j < N; j++) {
     /* mode j for j <= N/2, j - N above: each with its own aliases (no Hermitian symmetry) */
     long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
@@ -353,4 +370,29 @@ int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, 
     lambda[j] = radius * lam;
   }
   return VEHL_SUCCESS;
+}
+
+int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
+                                    double omega, double Omega, double ref_length, size_t N,
+                                    double complex *lambda)
+{
+  if (kernel == VEHL_KERNEL_LINER)
+    VEHL_ERROR("eigenvalues_shift: the liner kernel needs the housing radius: use "
+               "vehl_operator_eigenvalues_shift_liner", VEHL_EINVAL);
+  return eigenvalues_shift(kernel, m, radius, omega, Omega, ref_length, 0.0, N, lambda);
+}
+
+/* the liner: the same alias split as the steady operator (holed plane's alternating sums plus
+   the liner's excess summed directly), every mode at its shifted frequency n omega + Omega */
+int vehl_operator_eigenvalues_shift_liner(const vehl_material *m, double R_B, double R_o,
+                                          double omega, double Omega, size_t N,
+                                          double complex *lambda)
+{
+  if (!isfinite(R_B) || R_B <= 0)
+    VEHL_ERRORF(VEHL_EINVAL, "R_B = %g m: the liner's bore radius must be finite and > 0", R_B);
+  if (!isfinite(R_o) || R_o <= R_B)
+    VEHL_ERRORF(VEHL_EINVAL, "R_o = %g m: the housing radius must be finite and > R_B = %g m "
+                "(liner thickness > 0)", R_o, R_B);
+  if (!isfinite(omega)) VEHL_ERRORF(VEHL_EINVAL, "omega = %g rad/s: must be finite", omega);
+  return eigenvalues_shift(VEHL_KERNEL_LINER, m, R_B, omega, Omega, 1.0, R_o, N, lambda);
 }

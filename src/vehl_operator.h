@@ -66,6 +66,10 @@ int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_materi
    (0 for a stationary bearing liner). u = L p is the bore's outward displacement [m]. */
 int vehl_operator_build_liner(vehl_operator *op, const vehl_material *m, double R_B, double R_o,
                               double omega);
+/* A local (Winkler-foundation) compliance u_i = k p_i, k [m/Pa] >= 0: every eigenvalue k; edge
+   values the mean of the adjacent arcs. For comparisons (the thin-liner limit), not a body of
+   vehl_params. */
+int vehl_operator_build_local(vehl_operator *op, double k);
 /* op = a*A + b*B (all of the same N); used for the film operator L_B - L_J. */
 int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, double b,
                           const vehl_operator *B);
@@ -86,6 +90,11 @@ int vehl_operator_is_zero(const vehl_operator *op);
 int vehl_operator_eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double radius,
                                     double omega, double Omega, double ref_length, size_t N,
                                     double complex *lambda);
+/* The same for a liner (VEHL_KERNEL_LINER, vehl_operator_build_liner): bore radius R_B [m],
+   housing radius R_o > R_B [m], omega [rad/s] the liner's speed; mode m at m omega + Omega. */
+int vehl_operator_eigenvalues_shift_liner(const vehl_material *m, double R_B, double R_o,
+                                          double omega, double Omega, size_t N,
+                                          double complex *lambda);
 size_t vehl_operator_size(const vehl_operator *op);
 
 #endif

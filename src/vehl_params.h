@@ -33,6 +33,10 @@ typedef struct {
   vehl_kernel bearing_kernel; /* VEHL_KERNEL_BEARING (ring) or VEHL_KERNEL_HALFPLANE (Fig. 2) */
   vehl_n1 n1;           /* convention for the n = 1 rigid-translation term (MODEL.md s. 3) */
   double housing_radius;/* bearing outer radius for VEHL_N1_PHYSICAL [m] */
+  double liner_thickness; /* [m], 0 = holed space (the paper's bearing, paper Eq. 8); > 0: the
+                             bearing is a liner of this thickness bonded in a rigid housing of
+                             radius R_B + liner_thickness (issue 15, vehl_liner_g): its n = 0 and
+                             n = 1 modes are physical, n1 applies to the journal only */
   int couette_full;     /* 1: Couette shear over 360 deg (Raimondi-Boyd); 0: full-film zone only */
   vehl_mode mode;       /* EHL (default) or dry contact */
   vehl_cavitation cavitation; /* cavitation model (EHL) */

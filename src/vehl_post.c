@@ -128,8 +128,11 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
     const double a2 = creal(P1) * creal(P1) + cimag(P1) * cimag(P1);
     const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
     const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-    double complex gB = vehl_kernel_g(P->bearing_kernel, 1, P->bearing.nu, RB, LrefB) *
-                        vehl_material_compliance(&P->bearing, 1, P->omega_B);
+    /* a liner in its housing (issue 15): the physical n = 1 mode, no length unit */
+    const double g1B = P->liner_thickness > 0
+                           ? vehl_liner_g(1, P->bearing.nu, RB, RB + P->liner_thickness)
+                           : vehl_kernel_g(P->bearing_kernel, 1, P->bearing.nu, RB, LrefB);
+    double complex gB = g1B * vehl_material_compliance(&P->bearing, 1, P->omega_B);
     double complex gJ = vehl_kernel_g(VEHL_KERNEL_JOURNAL, 1, P->journal.nu, RJ, LrefJ) *
                         vehl_material_compliance(&P->journal, 1, P->omega_J);
     res->P_vd_B_n1 = P->omega_B * RB * 2 * M_PI * RB * a2 * (-2 * cimag(gB));

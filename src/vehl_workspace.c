@@ -139,8 +139,12 @@ int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_op
   const double RJ = par->R_B - par->c;
   const double LrefB = par->n1 == VEHL_N1_PAPER ? 1.0 : par->housing_radius;
   const double LrefJ = par->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-  st = vehl_operator_build(w->opB, par->bearing_kernel, &par->bearing, par->R_B, par->omega_B,
-                           LrefB);
+  if (par->liner_thickness > 0) /* issue 15: liner bonded in a rigid housing */
+    st = vehl_operator_build_liner(w->opB, &par->bearing, par->R_B,
+                                   par->R_B + par->liner_thickness, par->omega_B);
+  else
+    st = vehl_operator_build(w->opB, par->bearing_kernel, &par->bearing, par->R_B, par->omega_B,
+                             LrefB);
   if (st) return st;
   st = vehl_operator_build(w->opJ, VEHL_KERNEL_JOURNAL, &par->journal, RJ, par->omega_J, LrefJ);
   if (st) return st;
