@@ -80,6 +80,13 @@ int vehl_solve_adaptive(const vehl_params *par, const vehl_solver_opts *opt0,
     VEHL_ERRORF(VEHL_EINVAL, "rtol = %g: the target accuracy must be finite and > 0", a.rtol);
   if (a.N0 < 32 || a.Nmax < a.N0)
     VEHL_ERRORF(VEHL_EINVAL, "N0 = %zu, Nmax = %zu: need 32 <= N0 <= Nmax", a.N0, a.Nmax);
+  /* a thin liner (issue 15): its compliance grows like n^2 (t/R_B)^3 up to n ~ R_B/t, so the
+     grid must resolve the layer: the first grid has at least 2 pi R_B / t arcs (one per liner
+     thickness, Nyquist mode pi R_B/t), reached by doubling N0 */
+  if (par->liner_thickness > 0) {
+    const double nmin = 2 * M_PI * par->R_B / par->liner_thickness;
+    while ((double)a.N0 < nmin && 2 * a.N0 <= a.Nmax) a.N0 *= 2;
+  }
   vehl_solver_opts opt = opt0 ? *opt0 : vehl_solver_opts_default();
   opt.tol = fmax(fmin(opt.tol, 1e-4 * a.rtol), 1e-12); /* iterate to the accuracy needed */
   vehl_result *r[3] = {NULL, NULL, NULL};

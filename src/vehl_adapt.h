@@ -8,6 +8,9 @@ half-arc), until the Richardson estimate of the error of a grid (observed order 
 grids when available, else the measured minimum order 1.2 of the convergence study) meets the
 target; that grid's solution is returned with its N and estimated error. The Newton tolerance is
 tied to the target (1e-4 of it), not to machine precision; a rigid body gets no operator.
+A bonded liner of thickness t (vehl_params.liner_thickness > 0) starts from at least
+2 pi R_B / t arcs (N0 doubled up to it, at most Nmax): its thin-layer compliance rises with the
+mode number up to n ~ R_B/t, so coarser grids would not see the layer.
 */
 #ifndef VEHL_ADAPT_H
 #define VEHL_ADAPT_H

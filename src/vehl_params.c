@@ -116,11 +116,11 @@ int vehl_params_check(const vehl_params *par)
   /* ---- liner of finite thickness (issue 15, phase 2; branch linerint) ---- */
   if (!isfinite(par->liner_thickness) || par->liner_thickness < 0 ||
       (par->liner_thickness > 0 &&
-       (par->liner_thickness < 1e-3 * par->R_B || par->liner_thickness > 10 * par->R_B)))
+       (par->liner_thickness < 1e-3 * par->R_B || par->liner_thickness > 100 * par->R_B)))
     VEHL_ERRORF(VEHL_EINVAL,
-                "liner_thickness = %g m: must be 0 (holed space) or in [1e-3 R_B, 10 R_B] = "
+                "liner_thickness = %g m: must be 0 (holed space) or in [1e-3 R_B, 100 R_B] = "
                 "[%g, %g] m (thinner: the incompressible mode compliance loses accuracy)",
-                par->liner_thickness, 1e-3 * par->R_B, 10 * par->R_B);
+                par->liner_thickness, 1e-3 * par->R_B, 100 * par->R_B);
   if (par->liner_thickness > 0 && par->bearing_kernel != VEHL_KERNEL_BEARING)
     VEHL_ERROR("liner_thickness > 0: the liner replaces the ring kernel; bearing_kernel must be "
                "ring (0), not half-plane", VEHL_EINVAL);

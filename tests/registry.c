@@ -10,6 +10,7 @@ void test_operator(void);
 void test_dynamics(void);
 void test_reynolds(void);
 void test_liner(void);
+void test_linersolve(void);
 void test_digitised(void);
 void test_regression(void);
 void test_io(void);
@@ -20,6 +21,7 @@ const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
   {"liner", test_liner},
+  {"linersolve", test_linersolve},
   {"rigid", test_rigid},
   {"dry", test_dry},
   {"ehl", test_ehl},

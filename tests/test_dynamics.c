@@ -2,7 +2,8 @@
 # test_dynamics.c: dynamic coefficients K(Omega), C(Omega) (vehl_dynamics.h)
 
 1. Omega -> 0: K equals the finite-difference Jacobian of the steady film force with respect to
-   (e_x, e_y) at fixed speeds (HS and SS, viscoelastic).
+   (e_x, e_y) at fixed speeds (HS and SS, viscoelastic; HS with a liner bonded in a rigid
+   housing, issue 15).
 2. Rigid bearing, full Sommerfeld: the closed-form long-bearing coefficients (MODEL.md s. 7;
    Childs, Turbomachinery Rotordynamics, long-bearing solution): frame invariants of K and C, and
    the whirl frequency ratio 1/2.
@@ -164,6 +165,25 @@ void test_dynamics(void)
       check_close("dynamics HS: C(0) (central difference in Omega) vs C at Omega = 1e-3 |w_J|",
                   e2 / kmax(c[0].C), 0, 0, 1e-5, "Z analytic in Omega: C(Omega) = C(0) + O(Omega^2)");
     }
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 1b. a liner bonded in a rigid housing (issue 15; t/R_B = 0.05, the grid resolves the layer:
+     N >= 2 pi R_B / t): K(0) from the shifted liner eigenvalues vs finite differences */
+  {
+    const size_t N = 256;
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    p.liner_thickness = 0.05 * p.R_B;
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    vehl_coefficients c0;
+    const double Om0 = 0;
+    if (st == 0) st = vehl_dynamics_coefficients(w, &Om0, 1, &c0);
+    check_true("dynamics HS liner t/R_B = 0.05: steady state and coefficients", st == 0,
+               "status %d: %s", st, vehl_last_error());
+    if (st == 0) check_fd_stiffness("HS liner t/R_B = 0.05", w, &c0);
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
