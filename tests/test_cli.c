@@ -219,7 +219,7 @@ static void test_good(void)
   static const char *keys[] = {"R_B", "c", "eta", "tau", "omega_B", "omega_J", "w_B", "w_J", "W",
                                "F", "E_ref", "load_angle", "theta_supply", "N", "kernel", "n1",
                                "housing_radius", "couette", "cavitation", "mode", "material", "E",
-                               "E_inf", "E0", "C_k", "tau_k", "nu", "history", "tol", "max_iter",
+                               "E_inf", "E0", "C_k", "tau_k", "nu", "history", "liner_thickness", "tol", "max_iter",
                                "h_min_valid", "parameter", "values", "from", "to", "points",
                                "spacing"};
   int missing = 0;
@@ -470,6 +470,10 @@ static void test_bad(void)
     {NULL, "examples/hs.ini --housing_radius=0.3", 2, "housing_radius applies only with n1 = physical"},
     {NULL, "examples/hs.ini --n1=physical --housing_radius=0.05", 2,
      "case.housing_radius = 0.05 m: must be > R_B"},
+    /* issue 15: the liner key ([bearing] only, checked range) */
+    {NULL, "examples/hs.ini --journal.liner_thickness=0.002", 2, "a liner is the bearing's"},
+    {NULL, "examples/hs.ini --bearing.liner_thickness=20", 2,
+     "liner_thickness = 20 m: must be 0 (holed space) or in [1e-3 R_B, 100 R_B]"},
     {NULL, "examples/hs.ini --N=128 --N=256", 2, "duplicate key case.N"},
     {NULL, "examples/hs.ini --N", 2, "--N needs a value"},
     {"[case]\nN =\n", "", 2, "bad.ini:2: case.N has no value"},

@@ -87,6 +87,9 @@ static const keydef mat_keys[] = {
   {"tau_k", T_NUM, "s", "", "> 0, k = 1..32", "retardation time of term k (Eq. 3)"},
   {"nu", T_NUM, "-", "0.5", "[0, 0.5]", "Poisson's ratio (plane strain)"},
   {"history", T_ENUM, "-", "exact", "exact | truncated", "periodic history or one revolution"},
+  /* [bearing] only (issue 15): the soft body as a liner bonded in a rigid housing */
+  {"liner_thickness", T_NUM, "m", "0 (holed space)", "0 or [1e-3 R_B, 100 R_B]",
+   "[bearing] only: liner bonded in a rigid housing of radius R_B + t"},
   {0, 0, 0, 0, 0, 0}};
 
 enum { SRC_FILE = 1, SRC_FLAG = 2, SRC_SWEEP = 3 };
@@ -456,6 +459,12 @@ static int material(const vehl_config *c, const char *body, vehl_material *m)
     if (strncmp(e->key, body, pre - 1) || e->key[pre - 1] != '.') continue;
     const char *name = e->key + pre;
     if (!strcmp(name, "material")) continue;
+    if (!strcmp(name, "liner_thickness")) { /* issue 15: [bearing] only, any material */
+      if (strcmp(body, "bearing"))
+        return fail(c, "%s: %s: a liner is the bearing's ([bearing] liner_thickness)", e->where,
+                    e->key);
+      continue;
+    }
     char pat[64];
     int ok;
     if (prony_index(name, "C")) ok = kind == 2;
@@ -606,6 +615,8 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   if (p.n1 == VEHL_N1_PHYSICAL && !(p.housing_radius > p.R_B))
     return fail(c, "%s: case.housing_radius = %g m: must be > R_B = %g m",
                 where_of(c, "case.housing_radius"), p.housing_radius, p.R_B);
+  /* issue 15: the bearing as a liner bonded in a rigid housing (0: the paper's holed space) */
+  if (get_num(c, "bearing.liner_thickness", 0, &p.liner_thickness, NULL)) return VEHL_EINVAL;
   if (get_enum(c, "case.couette", cou, 0, &e)) return VEHL_EINVAL;
   p.couette_full = e == 0;
   if (get_enum(c, "case.cavitation", cav, 0, &e)) return VEHL_EINVAL;
@@ -934,6 +945,7 @@ static void help_table(FILE *out, const char *sec, const keydef *t)
   for (; t->name; t++) {
     const char *def = t->def;
     if (t == &mat_keys[0]) def = !strcmp(sec, "bearing") ? "viscoelastic" : "rigid";
+    if (!strcmp(t->name, "liner_thickness") && strcmp(sec, "bearing")) continue;
     fprintf(out, "  %-14s %-8s default %-22s range %s\n  %14s %s\n", t->name, t->unit,
             *def ? def : "-", t->range, "", t->help);
   }
