@@ -34,7 +34,7 @@ LIB = $(B)/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 
-FIGS = fig2 fig3 fig4 fig5 fig6
+FIGS = fig2 fig3 fig4 fig5 fig6 fig9
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 # Parallelism. The figures are independent (five drivers, five plots), so `make figures` uses
@@ -115,9 +115,11 @@ clean:
 #   paper    paper/vehl.pdf, frozen regression references, gallery
 #   freefem  the FreeFem++ cross-check of the liner compliance (check-freefem)
 #   mpi      vehl-mpi, check-mpi, bench-study, map (only these need mpicc)
+#   liner    liner-convergence: the liner's grid-doubling study (issue 15, on request)
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
 include mk/paper.mk
 include mk/freefem.mk
 include mk/mpi.mk
+include mk/liner.mk
