@@ -56,7 +56,7 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps)
 int vehl_ws_validity(vehl_workspace *w, int report)
 {
   const size_t N = w->N;
-  if (w->par.mode != VEHL_MODE_EHL) return VEHL_SUCCESS;
+  if (w->par.mode != VEHL_MODE_EHL) return vehl_ws_validity_model(w, report);
   double hm = vehl_ws_hmin(w->h, N);
   double e = hypot(w->x[N], w->x[N + 1]) * w->par.c;
   if (hm < w->opt.h_min_valid) {
@@ -74,7 +74,7 @@ int vehl_ws_validity(vehl_workspace *w, int report)
                   e / w->par.R_B, w->opt.e_max_valid);
     return VEHL_EOUTOFMODEL;
   }
-  return VEHL_SUCCESS;
+  return vehl_ws_validity_model(w, report);
 }
 
 static void report_stop(vehl_workspace *w, int st, const char *where)

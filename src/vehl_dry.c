@@ -3,7 +3,8 @@
 
 The same compliance operators as the lubricated problem, with the gap in place of Reynolds
 (vehl_system.c); here the start (the pin-in-hole closed form of data/reference/pin_in_hole.csv,
-then rigid interference) and the contact edge of the result.
+then rigid interference), the validity of a dry answer (eccentricity, resolved contact, no
+negative gap) and the contact edge of the result.
 */
 #include "vehl_solver_impl.h"
 #include "vehl_error.h"
@@ -11,6 +12,8 @@ then rigid interference) and the contact edge of the result.
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#define VEHL_DRY_GAP_TOL 1e-6 /* most negative gap accepted, in units of c (round-off) */
 
 /* dry guess: no pressure, the journal pushed into the bearing by `depth` (fraction of c) */
 void vehl_ws_guess_dry_depth(vehl_workspace *w, double depth)
@@ -69,6 +72,55 @@ int vehl_ws_solve_dry(vehl_workspace *w, vehl_result *res)
     st = vehl_ws_newton(w, w->opt.max_iter);
   }
   return vehl_ws_finish(w, st, res, "dry contact");
+}
+
+/* A dry answer the linearised contact model can stand behind: the journal centre within
+   e_max_valid R_B (the small-gap geometry), a contact arc of at least VEHL_DRY_MIN_ARCS loaded
+   arcs (the edge fit and the peak need them; measured: F = 1e-12 gave one loaded arc and an
+   interpolated gap of -3e-4 c), and no gap below zero, at the arcs or at the parabolic minimum
+   that post-processing reports. */
+int vehl_ws_validity_dry(vehl_workspace *w, int report)
+{
+  const size_t N = w->N;
+  const vehl_params *P = &w->par;
+  const double e = hypot(w->x[N], w->x[N + 1]) * P->c;
+  if (!(e <= w->opt.e_max_valid * P->R_B)) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL,
+                  "dry contact: eccentricity e/R_B = %.3g (%.3g clearances) exceeds the "
+                  "linearised contact model's e_max_valid = %.3g at W = %g N/m: no result",
+                  e / P->R_B, e / P->c, w->opt.e_max_valid, P->W);
+    return VEHL_EOUTOFMODEL;
+  }
+  size_t loaded = 0, imin = 0;
+  for (size_t i = 0; i < N; i++) {
+    loaded += w->x[i] > 0;
+    if (w->h[i] < w->h[imin]) imin = i;
+  }
+  if (loaded < VEHL_DRY_MIN_ARCS) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL,
+                  "dry contact: the contact spans %zu arc%s of N = %zu, fewer than %d: not "
+                  "resolved by the grid (refine N about %zu-fold or raise the load W = %g N/m): "
+                  "no result", loaded, loaded == 1 ? "" : "s", N, VEHL_DRY_MIN_ARCS,
+                  loaded ? (VEHL_DRY_MIN_ARCS + loaded - 1) / loaded : (size_t)VEHL_DRY_MIN_ARCS,
+                  P->W);
+    return VEHL_EOUTOFMODEL;
+  }
+  /* the parabola through the smallest gap and its neighbours (as vehl_post.c reports h_min) */
+  const double a = w->h[(imin + N - 1) % N], b = w->h[imin], c = w->h[(imin + 1) % N];
+  const double den = a - 2 * b + c;
+  double d = den != 0 ? 0.5 * (a - c) / den : 0;
+  d = d > 0.5 ? 0.5 : d < -0.5 ? -0.5 : d;
+  const double gmin = fmin(b, b - 0.25 * (a - c) * d);
+  if (gmin < -VEHL_DRY_GAP_TOL) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL,
+                  "dry contact: negative gap %.3g c at %.4g deg (bodies interpenetrate beyond "
+                  "%.0e c): no result", gmin, w->th[imin] * 180 / M_PI, VEHL_DRY_GAP_TOL);
+    return VEHL_EOUTOFMODEL;
+  }
+  return VEHL_SUCCESS;
 }
 
 /* Half-angle of the contact arc [rad], from the contiguous loaded arcs lo..hi around the

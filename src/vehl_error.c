@@ -52,7 +52,7 @@ const char *vehl_strerror(int status)
   case VEHL_ENOFILM: return "the film cannot carry the load (minimum film below the model's validity)";
   case VEHL_ECONTACT: return "no admissible dry contact";
   case VEHL_CONTINUE: return "not converged yet";
-  case VEHL_EOUTOFMODEL: return "outside the small-gap model (eccentricity or deformation too large)";
+  case VEHL_EOUTOFMODEL: return "outside the model (eccentricity or deformation too large, or a contact the grid does not resolve)";
   case VEHL_EDIVERGE: return "the iteration diverged";
   case VEHL_EINVAL: return "invalid argument";
   case VEHL_ENOMEM: return "out of memory";

@@ -16,7 +16,8 @@ enum {
   VEHL_ENOFILM = 3,    /* stopped: the film cannot carry the load (film collapse towards
                           contact, below the lubrication model's validity) */
   VEHL_ECONTACT = 4,   /* stopped: dry mode found no admissible contact */
-  VEHL_EOUTOFMODEL = 5,/* stopped: eccentricity or deformation outside the small-gap model */
+  VEHL_EOUTOFMODEL = 5,/* stopped: eccentricity or deformation outside the small-gap model, or
+                          a dry contact the grid does not resolve (or with a negative gap) */
   VEHL_EDIVERGE = 6,   /* stopped: the iteration diverged (fixed point) */
   VEHL_CONTINUE = 7,   /* not converged yet (returned by the test functions) */
   VEHL_EINVAL = -1,    /* invalid argument */

@@ -80,11 +80,14 @@ int vehl_params_check(const vehl_params *par)
   if (!isfinite(par->omega_J))
     VEHL_ERRORF(VEHL_EINVAL, "omega_J = %g rad/s: must be finite", par->omega_J);
   CHECK_POS(W, "N/m");
-  if (!isfinite(par->load_angle))
-    VEHL_ERRORF(VEHL_EINVAL, "load_angle = %g rad: must be finite", par->load_angle);
-  if (isinf(par->theta_supply))
-    VEHL_ERRORF(VEHL_EINVAL, "theta_supply = %g rad: must be finite (or NaN for the default)",
-                par->theta_supply);
+  /* angles are reduced modulo 2 pi with the rounded 2 pi of the double: beyond 1e4 rad that
+     reduction (and the user's own digits) no longer fix the direction to 1e-12 rad */
+  if (!isfinite(par->load_angle) || fabs(par->load_angle) > VEHL_ANGLE_MAX)
+    VEHL_ERRORF(VEHL_EINVAL, "load_angle = %g rad: must be finite with |load_angle| <= %g rad "
+                "(reduce it modulo 2 pi)", par->load_angle, VEHL_ANGLE_MAX);
+  if (isinf(par->theta_supply) || fabs(par->theta_supply) > VEHL_ANGLE_MAX)
+    VEHL_ERRORF(VEHL_EINVAL, "theta_supply = %g rad: must be finite with |theta_supply| <= %g rad "
+                "(or NaN for the default)", par->theta_supply, VEHL_ANGLE_MAX);
   if (par->N < 32 || par->N > (1u << 20))
     VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the number of elements must lie in [32, 1048576]", par->N);
   if (par->bearing_kernel != VEHL_KERNEL_BEARING && par->bearing_kernel != VEHL_KERNEL_HALFPLANE)
@@ -135,10 +138,15 @@ int vehl_params_check(const vehl_params *par)
 int vehl_solver_opts_check(const vehl_solver_opts *opt)
 {
   if (!opt) VEHL_ERROR("solver options are NULL", VEHL_EINVAL);
-  if (!(opt->tol > 0) || !isfinite(opt->tol))
-    VEHL_ERRORF(VEHL_EINVAL, "tol = %g: must be finite and > 0", opt->tol);
+  /* a success is a verified residual: a tolerance above VEHL_TOL_MAX would pass the rigid
+     start (measured: tol = 0.5 accepted eps 0.80 against the converged 1.46) */
+  if (!(opt->tol > 0 && opt->tol <= VEHL_TOL_MAX))
+    VEHL_ERRORF(VEHL_EINVAL, "tol = %g: must lie in (0, %g]", opt->tol, VEHL_TOL_MAX);
   if (opt->max_iter < 1) VEHL_ERROR("max_iter = 0: must be >= 1", VEHL_EINVAL);
+  if (opt->max_steps < 1) VEHL_ERROR("max_steps = 0: must be >= 1", VEHL_EINVAL);
   if (!(opt->h_min_valid >= 0) || !(opt->h_min_valid < 1))
     VEHL_ERRORF(VEHL_EINVAL, "h_min_valid = %g: must lie in [0, 1)", opt->h_min_valid);
+  if (!(opt->e_max_valid > 0) || !(opt->e_max_valid < 1))
+    VEHL_ERRORF(VEHL_EINVAL, "e_max_valid = %g: must lie in (0, 1)", opt->e_max_valid);
   return VEHL_SUCCESS;
 }

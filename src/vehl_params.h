@@ -26,8 +26,10 @@ typedef struct {
   double omega_B;       /* bearing angular speed [rad/s], counter-clockwise positive */
   double omega_J;       /* journal angular speed [rad/s], counter-clockwise positive */
   double W;             /* external load on the journal per unit length [N/m] */
-  double load_angle;    /* direction of the external load on the journal [rad] (-pi/2: down) */
-  double theta_supply;  /* supply groove, p = 0 there [rad]; NAN: opposite the load line */
+  double load_angle;    /* direction of the external load on the journal [rad] (-pi/2: down);
+                           |load_angle| <= VEHL_ANGLE_MAX */
+  double theta_supply;  /* supply groove, p = 0 there [rad]; NAN: opposite the load line;
+                           |theta_supply| <= VEHL_ANGLE_MAX */
   vehl_material bearing;
   vehl_material journal;
   vehl_kernel bearing_kernel; /* VEHL_KERNEL_BEARING (ring) or VEHL_KERNEL_HALFPLANE (Fig. 2) */
@@ -42,12 +44,18 @@ typedef struct {
   size_t N;             /* number of equal arcs (elements) */
 } vehl_params;
 
+/* largest accepted tolerance on the scaled residual [-] and largest |angle| [rad] */
+#define VEHL_TOL_MAX 1e-6
+#define VEHL_ANGLE_MAX 1e4
+
 typedef struct {
-  double tol;           /* tolerance on the scaled residual (inf-norm, pressure / (W / 2 R_B)) */
+  double tol;           /* tolerance on the scaled residual (inf-norm, pressure / (W / 2 R_B)),
+                           in (0, VEHL_TOL_MAX]; a result's residual at the target load */
   size_t max_iter;      /* Newton iterations per continuation step */
   size_t max_steps;     /* continuation steps */
   double h_min_valid;   /* minimum film / c below which the lubrication model is left [-] */
-  double e_max_valid;   /* maximum eccentricity / R_B of the small-gap film [-] */
+  double e_max_valid;   /* maximum eccentricity / R_B of the small-gap film (EHL) and of the
+                           linearised contact geometry (dry) [-] */
   int verbose;          /* 1: one line per Newton iteration on stderr */
 } vehl_solver_opts;
 

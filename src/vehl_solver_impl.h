@@ -36,6 +36,7 @@ struct vehl_workspace {
   vehl_reynolds rey;       /* the Reynolds problem: K, flow sign sg, supply arc, cavitation */
   double *lcpw;            /* scratch of the fixed-film LCP (VEHL_REYNOLDS_WORK(N)) */
   double ps, ubar, dth, wx, wy;
+  double W_target;         /* the load asked for (plan, set_load): a result is at this load */
   double merit;            /* 0.5 |phi|^2 of x */
   double resid;            /* |phi|_inf of x */
   int planned;
@@ -73,6 +74,8 @@ double vehl_ws_hmin(const double *h, size_t N);
 double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, double *phi,
                         int store, double *resid_inf);
 void vehl_ws_refresh(vehl_workspace *w);
+/* finite state, residual within tol at the target load (report = 1), dry checks */
+int vehl_ws_validity_model(vehl_workspace *w, int report);
 
 /* vehl_workspace.c */
 int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt);
@@ -96,6 +99,9 @@ int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *wher
 /* vehl_dry.c */
 void vehl_ws_guess_dry_depth(vehl_workspace *w, double depth);
 int vehl_ws_solve_dry(vehl_workspace *w, vehl_result *res);
+/* dry mode: eccentricity within e_max_valid R_B, contact resolved, no gap below zero */
+int vehl_ws_validity_dry(vehl_workspace *w, int report);
+#define VEHL_DRY_MIN_ARCS 8 /* fewest arcs a contact must span to be a result */
 double vehl_ws_contact_half_angle(const vehl_workspace *w, const vehl_result *res, size_t imax);
 
 /* Internal access for tests and the adaptive driver: the dimensionless state (p/(W/2R_B), e/c). */

@@ -4,7 +4,13 @@
 Film `ht = 1 - et_x cos(theta) - et_y sin(theta) + Mt pt` (MODEL.md s. 2; Mt the film compliance
 L_B - L_J scaled by p_s/c), the complementarity residual of every arc (Reynolds on the film,
 vehl_reynolds.h; or in dry mode the gap complementarity `min(pt, gap/d0)`), and the two load rows.
-The merit is half the squared 2-norm of the residual, the reported residual its inf-norm.
+The merit is half the squared 2-norm of the residual, the reported residual its inf-norm
+(a NaN anywhere makes it NaN, which no test passes).
+
+`vehl_ws_validity_model` is the last gate before a state becomes a result: a finite state and
+film, the residual at the target load within tol (and within VEHL_TOL_MAX whatever the residual
+floor), and in dry mode the checks of vehl_dry.c (eccentricity, resolved contact, no gap below
+zero). Every refusal is a status with a message, never a result.
 */
 #include "vehl_solver_impl.h"
 #include "vehl_error.h"
@@ -57,7 +63,8 @@ double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, do
   for (size_t i = 0; i < N + 2; i++) {
     merit += phi[i] * phi[i];
     double a = fabs(phi[i]);
-    rinf = a > rinf ? a : rinf;
+    rinf = (a > rinf || isnan(a)) ? a : rinf; /* a NaN must never pass a residual test: it
+                                                  sticks (a > NaN is false) */
   }
   if (resid_inf) *resid_inf = rinf;
   return 0.5 * merit;
@@ -67,4 +74,50 @@ void vehl_ws_refresh(vehl_workspace *w)
 {
   vehl_ws_film(w, w->x, w->h);
   w->merit = vehl_ws_residual(w, w->x, w->h, w->phi, 1, &w->resid);
+}
+
+/* The model's own checks, after the EHL film checks (vehl_ws_validity): see the header. With
+   `report` (the final state, not a continuation step) the load must be the target load. */
+int vehl_ws_validity_model(vehl_workspace *w, int report)
+{
+  const size_t N = w->N;
+  for (size_t i = 0; i < N + 2; i++)
+    if (!isfinite(w->x[i]) || (i < N && !isfinite(w->h[i]))) {
+      if (report)
+        vehl_errorf(__FILE__, __LINE__, VEHL_EDIVERGE, "the state is not finite (%s %zu = %g): "
+                    "no result", i < N ? "arc" : "eccentricity row", i < N ? i : i - N,
+                    i < N && isfinite(w->x[i]) ? w->h[i] : w->x[i]);
+      return VEHL_EDIVERGE;
+    }
+  const int pass = vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS;
+  if (!pass) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EMAXITER, "the residual %.3e at W = %g N/m is above "
+                  "the tolerance %.1e: no result", w->resid, w->par.W, w->opt.tol);
+    return VEHL_EMAXITER;
+  }
+  if (w->par.mode == VEHL_MODE_DRY) { /* the contact first: an unresolved one explains a floor */
+    int st = vehl_ws_validity_dry(w, report);
+    if (st) return st;
+  }
+  if (!(w->resid <= VEHL_TOL_MAX)) { /* passed on the dry round-off floor alone */
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL, "the residual %.3e at W = %g N/m is at "
+                  "its round-off floor but above the largest tolerance %g: the one-arc compliance "
+                  "is too small against the clearance (load too light for N = %zu): no result",
+                  w->resid, w->par.W, VEHL_TOL_MAX, N);
+    return VEHL_EOUTOFMODEL;
+  }
+  if (w->par.mode == VEHL_MODE_EHL && !(vehl_ws_hmin(w->h, N) > 0)) {
+    if (report)
+      vehl_errorf(__FILE__, __LINE__, VEHL_ENOFILM, "the film cannot carry the load: h_min/c = "
+                  "%.3g <= 0 at W = %g N/m", vehl_ws_hmin(w->h, N), w->par.W);
+    return VEHL_ENOFILM;
+  }
+  if (report && !w->par.prescribe_e && w->par.W != w->W_target) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL, "stopped at W = %g N/m, %.1f %% of the target "
+                "load %g N/m: no result", w->par.W, 100 * w->par.W / w->W_target, w->W_target);
+    return VEHL_ESTALL;
+  }
+  return VEHL_SUCCESS;
 }

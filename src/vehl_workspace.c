@@ -155,6 +155,7 @@ int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_op
     ths = par->prescribe_e ? atan2(par->ey, par->ex) + M_PI : par->load_angle + M_PI;
   w->rey.supply = (size_t)floor(vehl_wrap_angle(ths) / w->dth) % w->N;
   vehl_ws_set_load(w, par->W, par->load_angle);
+  w->W_target = par->W;
   /* doubled Mt column for the Jacobian (without p_s/c; applied in assembly) */
   const double *col = vehl_operator_column(w->opM);
   const size_t N = w->N;
@@ -185,7 +186,11 @@ int vehl_solver_set_load(vehl_workspace *w, double W, double angle)
 {
   if (!w || !w->planned) VEHL_ERROR("set_load: workspace not planned", VEHL_EINVAL);
   if (!isfinite(W) || W <= 0) VEHL_ERRORF(VEHL_EINVAL, "W = %g N/m: must be finite and > 0", W);
+  if (!isfinite(angle) || fabs(angle) > VEHL_ANGLE_MAX)
+    VEHL_ERRORF(VEHL_EINVAL, "load_angle = %g rad: must be finite with |load_angle| <= %g rad",
+                angle, VEHL_ANGLE_MAX);
   vehl_ws_set_load(w, W, angle);
+  w->W_target = W;
   vehl_ws_refresh(w);
   vehl_ws_reset_watch(w);
   return VEHL_SUCCESS;

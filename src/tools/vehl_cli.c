@@ -14,6 +14,7 @@ a sweep: at least one point stopped, the file is still written with every point'
 2 bad input or usage (nothing is solved, no file is written); 3 input/output failure while
 writing the result.
 */
+#include "vehl_args.h"
 #include "vehl_config.h"
 #include <errno.h>
 #include <math.h>
@@ -43,12 +44,41 @@ static void usage(FILE *out)
           "3 I/O error while writing the output.\n\n");
 }
 
-/* an interrupted run removes its temporary file (unlink is async-signal-safe) */
+/* An interrupted run removes its temporary file: every signal whose default action ends the
+   process is caught while the file exists (unlink is async-signal-safe), then re-raised with
+   its default action, so the parent sees the signal. A signal the caller ignores (nohup: SIGHUP;
+   `cmd &` in a script: SIGINT) stays ignored. */
 static char tmp_path[1100];
+static volatile sig_atomic_t have_tmp;
 static void on_signal(int sig)
 {
-  if (tmp_path[0]) unlink(tmp_path);
+  if (have_tmp) unlink(tmp_path);
+  signal(sig, SIG_DFL);
+  raise(sig);
   _exit(128 + sig);
+}
+
+static void catch_signals(void)
+{
+  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2,
+                             SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF};
+  for (size_t k = 0; k < sizeof sigs / sizeof *sigs; k++) {
+    struct sigaction old, sa;
+    if (sigaction(sigs[k], NULL, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (size_t j = 0; j < sizeof sigs / sizeof *sigs; j++) sigaddset(&sa.sa_mask, sigs[j]);
+    sigaction(sigs[k], &sa, NULL);
+  }
+}
+
+/* stdout is a result too: a summary that could not be written is an I/O failure (exit 3) */
+static int stdout_failed(void)
+{
+  if (fflush(stdout) == 0 && !ferror(stdout)) return 0;
+  fprintf(stderr, "vehl: cannot write the standard output: %s\n", strerror(errno ? errno : EIO));
+  return 1;
 }
 
 static int bad(const char *fmt, const char *a, const char *b)
@@ -131,57 +161,27 @@ static void sweep_store(vehl_sweep *s, size_t i, double x, int st, const vehl_re
 
 int main(int argc, char **argv)
 {
-  const char *config = NULL, *output = NULL;
-  int quiet = 0, check_only = 0;
-  /* flags are applied after the file, whatever their order on the command line */
-  const char **fkey = calloc((size_t)argc, sizeof *fkey), **fval = calloc((size_t)argc, sizeof *fval);
-  char **owned = calloc((size_t)argc, sizeof *owned);
-  size_t nflags = 0;
+  vehl_args args;
   vehl_config *cfg = vehl_config_alloc();
-  if (!fkey || !fval || !owned || !cfg) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
+  int pst = vehl_args_parse(&args, argc, argv);
+  if (!cfg || pst == -2) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
+  const char *config = args.config, *output = args.output;
+  const int quiet = args.quiet, check_only = args.check_only;
+  const size_t nflags = args.nflags;
+  const char **fkey = args.key, **fval = args.val;
   int rc = EXIT_OK;
   if (argc < 2) { /* a bare `vehl` is a question, not a request for the default solve */
     usage(stderr);
     fprintf(stderr, "vehl: no configuration file or --key=value given (vehl --help lists the keys)\n");
     rc = EXIT_USAGE;
-  }
-  for (int i = 1; i < argc && rc == EXIT_OK; i++) {
-    const char *a = argv[i];
-    if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-      usage(stdout);
-      vehl_config_help(stdout);
-      rc = -1;
-    } else if (!strcmp(a, "-V") || !strcmp(a, "--version")) {
-      printf("vehl %s (revision %s)\n", VEHL_VERSION, vehl_revision());
-      rc = -1;
-    } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) quiet = 1;
-    else if (!strcmp(a, "--check")) check_only = 1;
-    else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
-      if (i + 1 >= argc) rc = bad("%s needs a file name%s", a, "");
-      else if (output) rc = bad("%s given twice%s", a, "");
-      else output = argv[++i];
-    } else if (!strncmp(a, "--output=", 9)) {
-      if (output) rc = bad("%s: the output is given twice%s", a, "");
-      else output = a + 9;
-    } else if (!strncmp(a, "--", 2) && a[2]) {
-      const char *eq = strchr(a + 2, '=');
-      if (eq) {
-        owned[nflags] = strndup(a + 2, (size_t)(eq - a - 2));
-        fkey[nflags] = owned[nflags];
-        fval[nflags++] = eq + 1;
-      } else if (!vehl_config_is_key(a + 2)) {
-        rc = bad("unknown option %s%s", a, "");
-      } else if (i + 1 >= argc) {
-        rc = bad("%s needs a value%s", a, "");
-      } else {
-        fkey[nflags] = a + 2;
-        fval[nflags++] = argv[++i];
-      }
-    } else if (a[0] == '-' && a[1]) {
-      rc = bad("unknown option %s%s", a, "");
-    } else if (config) {
-      rc = bad("more than one configuration file (%s and %s)", config, a);
-    } else config = a;
+  } else if (pst) rc = bad("%s%s", args.err, "");
+  else if (args.help) {
+    usage(stdout);
+    vehl_config_help(stdout);
+    rc = stdout_failed() ? EXIT_IO : -1;
+  } else if (args.version) {
+    printf("vehl %s (revision %s)\n", VEHL_VERSION, vehl_revision());
+    rc = stdout_failed() ? EXIT_IO : -1;
   }
   vehl_run run;
   memset(&run, 0, sizeof run);
@@ -198,12 +198,9 @@ int main(int argc, char **argv)
     fputs(dump, stdout);
     printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
            run.n ? run.sweep_key : "", run.n ? run.n : 1);
-    rc = -1;
+    rc = stdout_failed() ? EXIT_IO : -1;
   }
-  for (size_t k = 0; k < nflags; k++) free(owned[k]);
-  free(owned);
-  free(fkey);
-  free(fval);
+  vehl_args_free(&args);
   vehl_config_free(cfg);
   if (rc != EXIT_OK) { vehl_run_free(&run); return rc < 0 ? EXIT_OK : rc; }
 
@@ -220,12 +217,11 @@ int main(int argc, char **argv)
   vehl_file *f = NULL;
   if (output) {
     snprintf(tmp_path, sizeof tmp_path, "%s.tmp", output);
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
-    signal(SIGHUP, on_signal);
+    have_tmp = 1;
+    catch_signals();
     f = vehl_io_create(output, "vehl");
     if (!f) {
-      tmp_path[0] = '\0';
+      have_tmp = 0;
       fprintf(stderr, "vehl: %s\n", vehl_last_error());
       vehl_run_free(&run);
       vehl_result_free(res);
@@ -278,6 +274,7 @@ int main(int argc, char **argv)
     }
   }
   int code = stopped ? EXIT_STOPPED : EXIT_OK;
+  if (stdout_failed()) { code = EXIT_IO; io = 1; } /* and no file: the run did not complete */
   if (f) {
     io |= vehl_io_attr_string(f, "/", "config", dump);
     if (run.E_ref == run.E_ref) io |= vehl_io_attr_double(f, "/", "E_ref", run.E_ref, "Pa");
@@ -285,8 +282,8 @@ int main(int argc, char **argv)
     /* a stopped single solve leaves no result file; a sweep keeps its statuses */
     int commit = !io && (run.n || !stopped);
     int cs = vehl_io_close(f, commit);
-    tmp_path[0] = '\0';
-    if (io || cs) {
+    have_tmp = 0;
+    if ((io && code != EXIT_IO) || cs) {
       fprintf(stderr, "vehl: %s\n", vehl_last_error()[0] ? vehl_last_error() : "HDF5 write failed");
       code = EXIT_IO;
     }

@@ -40,8 +40,8 @@ static const keydef case_keys[] = {
   {"W", T_NUM, "N/m", "F E_ref R_B", "> 0", "load per unit length"},
   {"F", T_NUM, "-", "2.2e-3", "> 0", "dimensionless load W / (E_ref R_B)"},
   {"E_ref", T_NUM, "Pa", "E0 of the softer body", "> 0", "reference modulus of F"},
-  {"load_angle", T_NUM, "deg", "-90", "finite", "direction of the load on the journal"},
-  {"theta_supply", T_NUM, "deg", "opposite", "finite or 'opposite'",
+  {"load_angle", T_NUM, "deg", "-90", "|value| <= 1e6", "direction of the load on the journal"},
+  {"theta_supply", T_NUM, "deg", "opposite", "|value| <= 1e6 or 'opposite'",
    "supply groove (p = 0); default opposite the load"},
   {"N", T_INT, "-", "1024", "[32, 1048576]", "number of equal arcs (elements)"},
   {"kernel", T_ENUM, "-", "ring", "ring | half-plane", "bearing compliance kernel"},
@@ -53,7 +53,7 @@ static const keydef case_keys[] = {
   {0, 0, 0, 0, 0, 0}};
 
 static const keydef solver_keys[] = {
-  {"tol", T_NUM, "-", "1e-10", "> 0", "tolerance on the scaled residual"},
+  {"tol", T_NUM, "-", "1e-10", "(0, 1e-6]", "tolerance on the scaled residual"},
   {"max_iter", T_INT, "-", "60", "[1, 100000]", "Newton iterations per continuation step"},
   {"max_steps", T_INT, "-", "200", "[1, 100000]", "continuation steps"},
   {"h_min_valid", T_NUM, "-", "1e-3", "[0, 1)", "minimum film / c of the lubrication model"},
@@ -85,6 +85,7 @@ static const keydef mat_keys[] = {
 
 enum { SRC_FILE = 1, SRC_FLAG = 2, SRC_SWEEP = 3 };
 #define VAL_MAX 200
+#define ANGLE_MAX_DEG 1e6
 #define MAX_ENTRIES 256
 
 typedef struct {
@@ -556,13 +557,18 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
     p.W = F * Eref * p.R_B;
   }
   if (!isfinite(Eref)) Eref = NAN;
+  /* angles: reduced in degrees first (fmod is exact), then turned into radians; beyond 1e6 deg
+     the double no longer holds the degree to 1e-9 deg (measured: 1e17 deg gave a wrong attitude
+     with exit 0 when converted first) */
   if (get_num(c, "case.load_angle", -90, &v, NULL)) return VEHL_EINVAL;
-  p.load_angle = v * M_PI / 180;
+  NEED(fabs(v) <= ANGLE_MAX_DEG, "case.load_angle", v, "in [-1e6, 1e6] deg");
+  p.load_angle = fmod(v, 360) * (M_PI / 180);
   entry *ts = lookup(c, "case.theta_supply");
   if (ts && !strcmp(ts->val, "opposite")) p.theta_supply = NAN;
   else {
     if (get_num(c, "case.theta_supply", NAN, &v, NULL)) return VEHL_EINVAL;
-    p.theta_supply = v * M_PI / 180;
+    if (!isnan(v)) NEED(fabs(v) <= ANGLE_MAX_DEG, "case.theta_supply", v, "in [-1e6, 1e6] deg");
+    p.theta_supply = fmod(v, 360) * (M_PI / 180);
   }
   long N;
   if (get_int(c, "case.N", 32, 1 << 20, 1024, &N)) return VEHL_EINVAL;
@@ -592,7 +598,7 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   vehl_solver_opts o = vehl_solver_opts_default();
   long li;
   if (get_num(c, "solver.tol", o.tol, &o.tol, NULL)) return VEHL_EINVAL;
-  NEED(o.tol > 0, "solver.tol", o.tol, "> 0");
+  NEED(o.tol > 0 && o.tol <= VEHL_TOL_MAX, "solver.tol", o.tol, "in (0, 1e-6]");
   if (get_int(c, "solver.max_iter", 1, 100000, (long)o.max_iter, &li)) return VEHL_EINVAL;
   o.max_iter = (size_t)li;
   if (get_int(c, "solver.max_steps", 1, 100000, (long)o.max_steps, &li)) return VEHL_EINVAL;
@@ -605,6 +611,7 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   /* the library's own checks (zero entrainment, dry with two rigid bodies, ...) */
   vehl_clear_error();
   if (vehl_params_check(&p)) return fail(c, "invalid parameters: %s", vehl_last_error());
+  if (vehl_solver_opts_check(&o)) return fail(c, "invalid solver options: %s", vehl_last_error());
   *P = p;
   *O = o;
   *tau_out = tau;
