@@ -48,6 +48,44 @@ fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 	  echo "fuzz: exit $$st, findings in $(B)/fuzz-artifacts: $$(ls $(B)/fuzz-artifacts | wc -l)"; \
 	  exit $$st
 
+# ---- fuzzing the argument parser, a tiny solve and the HDF5 writer (issue 10): the input is an
+# INI text, a NUL, then arguments one a line (src/tools/fuzz_solve.c). vehl_io.c is compiled in
+# with H5Fcreate renamed to the harness's core-driver open (backing store off): nothing is
+# written to disk. Seeds: the examples, and the examples with arguments of every kind.
+FUZZ_SOLVE_SRC = src/tools/fuzz_solve.c src/tools/vehl_args.c src/tools/vehl_config.c $(LIBSRC)
+FUZZ_SOLVE_FLAGS = -std=c11 -D_GNU_SOURCE -g -O1 -DH5Fcreate=fuzz_h5fcreate -Isrc -Isrc/tools \
+  $(INIH_CFLAGS) $(shell pkg-config --cflags gsl fftw3 hdf5 lapacke 2>/dev/null)
+$(B)/fuzz_solve: $(FUZZ_SOLVE_SRC) $(CLI_HDR) | $(B)/.dir
+	$(FUZZ_CC) $(FUZZ_SOLVE_FLAGS) -fsanitize=fuzzer,address,undefined \
+	  -fno-sanitize-recover=undefined $(FUZZ_SOLVE_SRC) $(LDLIBS) $(INIH_LIBS) -o $@
+FUZZ_SOLVE_ARGS = '' '-o\nx.h5' '--mode=dry' '--mode=dry\n--F=5' '--tol=1e-6\n-q' \
+  '--load_angle=720\n--check' '--w_J\n-0.6' '--\nx.ini' '--sweep.parameter=w_J\n--values=-0.4,-0.6' \
+  '--theta_supply=45\n-o\ny.h5' '--cavitation=none' '--kernel=half-plane\n--n1=physical'
+$(B)/fuzz-solve-corpus/.seeded: $(wildcard examples/*.ini) | $(B)/.dir
+	mkdir -p $(B)/fuzz-solve-corpus
+	k=0; for f in examples/*.ini; do for a in $(FUZZ_SOLVE_ARGS); do k=$$((k+1)); \
+	  { cat $$f; printf '\0'; printf -- "$$a"; } > $(B)/fuzz-solve-corpus/seed$$k; done; done
+	touch $@
+fuzz-solve: $(B)/fuzz_solve $(B)/fuzz_config.dict $(B)/fuzz-solve-corpus/.seeded
+	mkdir -p $(B)/fuzz-solve-artifacts
+	$(B)/fuzz_solve -max_total_time=$(FUZZ_TIME) -max_len=4096 -timeout=20 -rss_limit_mb=2048 \
+	  -dict=$(B)/fuzz_config.dict -artifact_prefix=$(B)/fuzz-solve-artifacts/ \
+	  -print_final_stats=1 $(B)/fuzz-solve-corpus > $(B)/fuzz-solve.log 2>&1; st=$$?; \
+	  grep -E '^(#[0-9]+ +DONE|INFO: seed|stat::number|stat::new|==[0-9]+==ERROR|SUMMARY)' $(B)/fuzz-solve.log; \
+	  echo "fuzz-solve: exit $$st, findings in $(B)/fuzz-solve-artifacts: $$(ls $(B)/fuzz-solve-artifacts | wc -l)"; \
+	  exit $$st
+# line coverage of src/ from a replay of the corpus (clang source-based coverage)
+$(B)/fuzz_solve_cov: $(FUZZ_SOLVE_SRC) $(CLI_HDR) | $(B)/.dir
+	$(FUZZ_CC) $(FUZZ_SOLVE_FLAGS) -fsanitize=fuzzer -fprofile-instr-generate -fcoverage-mapping \
+	  $(FUZZ_SOLVE_SRC) $(LDLIBS) $(INIH_LIBS) -o $@
+fuzz-solve-cov: $(B)/fuzz_solve_cov
+	rm -f $(B)/fuzz-solve-*.profraw
+	LLVM_PROFILE_FILE=$(B)/fuzz-solve-%p.profraw $(B)/fuzz_solve_cov -runs=0 $(B)/fuzz-solve-corpus \
+	  > $(B)/fuzz-solve-cov.log 2>&1
+	llvm-profdata merge -sparse $(B)/fuzz-solve-*.profraw -o $(B)/fuzz-solve.profdata
+	llvm-cov report $(B)/fuzz_solve_cov -instr-profile=$(B)/fuzz-solve.profdata $(FUZZ_SOLVE_SRC) \
+	  | tee $(B)/fuzz-solve-cov.txt
+
 # ---- valgrind: a representative subset of the tests (operators, the coupled EHL solve and its
 # error paths; `dry` alone takes over 10 CPU minutes under memcheck) and the command line on small
 # cases: a solve with output, a sweep, a rejected input
@@ -77,4 +115,4 @@ install: $(LIB) $(B)/vehl
 	  'Cflags: -I$${includedir}' 'Libs: -L$${libdir} -lvehl -lhdf5_hl -lopenblas -lm' \
 	  > $(DESTDIR)$(PREFIX)/lib/pkgconfig/vehl.pc
 
-.PHONY: fuzz valgrind install
+.PHONY: fuzz fuzz-solve fuzz-solve-cov valgrind install

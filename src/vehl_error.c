@@ -2,14 +2,18 @@
 # vehl_error.c: the error handler and status strings
 
 The default handler keeps the last message in thread-local storage, so a caller (the command
-line, a test) can print or assert it; it never aborts.
+line, a test) can print or assert it; it never aborts. Threads: the last message is per thread;
+an installed handler is one for the process and is called from whichever thread reports.
 */
 #include "vehl_error.h"
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdio.h>
 
 static _Thread_local char last_msg[1024];
-static vehl_error_handler_t *handler = NULL;
+/* the handler is process-wide (one for all threads, like GSL's): an atomic pointer, so that
+   setting it while other threads report errors is defined; the message is per thread */
+static vehl_error_handler_t *_Atomic handler = NULL;
 
 static void default_handler(const char *reason, const char *file, int line, int status)
 {
@@ -19,9 +23,7 @@ static void default_handler(const char *reason, const char *file, int line, int 
 
 vehl_error_handler_t *vehl_set_error_handler(vehl_error_handler_t *h)
 {
-  vehl_error_handler_t *old = handler;
-  handler = h;
-  return old;
+  return atomic_exchange(&handler, h);
 }
 
 const char *vehl_last_error(void) { return last_msg; }
@@ -30,7 +32,8 @@ void vehl_clear_error(void) { last_msg[0] = '\0'; }
 void vehl_error(const char *reason, const char *file, int line, int status)
 {
   default_handler(reason, file, line, status);
-  if (handler) handler(reason, file, line, status);
+  vehl_error_handler_t *h = atomic_load(&handler);
+  if (h) h(reason, file, line, status);
 }
 
 void vehl_errorf(const char *file, int line, int status, const char *fmt, ...)

@@ -29,7 +29,9 @@ enum {
 
 typedef void vehl_error_handler_t(const char *reason, const char *file, int line, int status);
 
-/* Install a handler; returns the previous one. NULL restores the default (records only). */
+/* Install a handler; returns the previous one. NULL restores the default (records only). The
+   handler is process-wide and may be called from any thread that reports an error; the message
+   of vehl_last_error() is the calling thread's own. */
 vehl_error_handler_t *vehl_set_error_handler(vehl_error_handler_t *h);
 /* The default handler stores the message; this returns the last one ("" if none). */
 const char *vehl_last_error(void);

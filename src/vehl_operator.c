@@ -3,14 +3,18 @@
 
 Plan once, apply many: `vehl_operator_build` computes the N/2+1 eigenvalues; `apply` is one
 real-to-complex FFT, a diagonal product and one inverse FFT (FFTW_ESTIMATE plans, so reruns
-are bit-identical).
+are bit-identical). Plans are made under a process-wide mutex (FFTW's planner is not
+thread-safe); applying them is.
 */
 #include "vehl_operator.h"
 #include "vehl_error.h"
 #include <fftw3.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+
+static pthread_mutex_t plan_lock = PTHREAD_MUTEX_INITIALIZER;
 
 struct vehl_operator {
   size_t N;
@@ -67,18 +71,30 @@ vehl_operator *vehl_operator_alloc(size_t N)
   op->cbuf = fftw_alloc_complex(N / 2 + 1);
   if (!op->lambda || !op->lambda_edge || !op->col || !op->rbuf || !op->cbuf) {
     vehl_operator_free(op);
+    vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "operator: out of memory (N = %zu)", N);
     return NULL;
   }
+  /* FFTW's planner is process-wide state and not thread-safe (fftw_execute is): plans are made
+     and destroyed under one mutex, so workspaces may live on several threads */
+  pthread_mutex_lock(&plan_lock);
   op->fwd = fftw_plan_dft_r2c_1d((int)N, op->rbuf, op->cbuf, FFTW_ESTIMATE);
   op->bwd = fftw_plan_dft_c2r_1d((int)N, op->cbuf, op->rbuf, FFTW_ESTIMATE);
+  pthread_mutex_unlock(&plan_lock);
+  if (!op->fwd || !op->bwd) {
+    vehl_operator_free(op);
+    vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "N = %zu: FFTW could not make a plan", N);
+    return NULL;
+  }
   return op;
 }
 
 void vehl_operator_free(vehl_operator *op)
 {
   if (!op) return;
+  pthread_mutex_lock(&plan_lock);
   if (op->fwd) fftw_destroy_plan(op->fwd);
   if (op->bwd) fftw_destroy_plan(op->bwd);
+  pthread_mutex_unlock(&plan_lock);
   fftw_free(op->rbuf);
   fftw_free(op->cbuf);
   free(op->lambda);

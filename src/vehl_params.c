@@ -88,7 +88,7 @@ int vehl_params_check(const vehl_params *par)
   if (isinf(par->theta_supply) || fabs(par->theta_supply) > VEHL_ANGLE_MAX)
     VEHL_ERRORF(VEHL_EINVAL, "theta_supply = %g rad: must be finite with |theta_supply| <= %g rad "
                 "(or NaN for the default)", par->theta_supply, VEHL_ANGLE_MAX);
-  if (par->N < 32 || par->N > (1u << 20))
+  if (par->N < 32 || par->N > VEHL_N_MAX)
     VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the number of elements must lie in [32, 1048576]", par->N);
   if (par->bearing_kernel != VEHL_KERNEL_BEARING && par->bearing_kernel != VEHL_KERNEL_HALFPLANE)
     VEHL_ERRORF(VEHL_EINVAL, "bearing_kernel = %d: must be ring (0) or half-plane (2)",

@@ -47,6 +47,7 @@ typedef struct {
 /* largest accepted tolerance on the scaled residual [-] and largest |angle| [rad] */
 #define VEHL_TOL_MAX 1e-6
 #define VEHL_ANGLE_MAX 1e4
+#define VEHL_N_MAX (1u << 20) /* most elements (workspace, result, parameter check) */
 
 typedef struct {
   double tol;           /* tolerance on the scaled residual (inf-norm, pressure / (W / 2 R_B)),

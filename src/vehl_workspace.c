@@ -22,12 +22,16 @@ double vehl_wrap_angle(double a)
 
 vehl_workspace *vehl_workspace_alloc(size_t N)
 {
-  if (N < 32) {
-    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "N = %zu: at least 32 elements", N);
+  if (N < 32 || N > VEHL_N_MAX) { /* the bound also keeps N * sizeof(double) from wrapping */
+    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "N = %zu: the number of elements must lie in "
+                "[32, %zu]", N, (size_t)VEHL_N_MAX);
     return NULL;
   }
   vehl_workspace *w = calloc(1, sizeof *w);
-  if (!w) return NULL;
+  if (!w) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "workspace: out of memory (N = %zu)", N);
+    return NULL;
+  }
   w->N = N;
   w->opB = vehl_operator_alloc(N);
   w->opJ = vehl_operator_alloc(N);
@@ -57,6 +61,7 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
       !w->tmp || !w->tmp2 || !w->act || !w->act_prev || !w->idx ||
       !w->lcpw) {
     vehl_workspace_free(w);
+    vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "workspace: out of memory (N = %zu)", N);
     return NULL;
   }
   w->dth = 2 * M_PI / (double)N;
@@ -208,13 +213,22 @@ size_t vehl_solver_krylov_iterations(const vehl_workspace *w) { return w->krylov
 
 vehl_result *vehl_result_alloc(size_t N)
 {
+  if (N < 1 || N > VEHL_N_MAX) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EINVAL, "result: N = %zu must lie in [1, %zu]", N,
+                (size_t)VEHL_N_MAX);
+    return NULL;
+  }
   vehl_result *r = calloc(1, sizeof *r);
-  if (!r) return NULL;
+  if (!r) { vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "result: out of memory (N = %zu)", N); return NULL; }
   r->N = N;
   double **arr[] = {&r->theta, &r->p, &r->h, &r->uB, &r->uJ, &r->tauB, &r->tauJ};
   for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) {
     *arr[k] = calloc(N, sizeof(double));
-    if (!*arr[k]) { vehl_result_free(r); return NULL; }
+    if (!*arr[k]) {
+      vehl_result_free(r);
+      vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "result: out of memory (N = %zu)", N);
+      return NULL;
+    }
   }
   return r;
 }

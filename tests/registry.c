@@ -10,6 +10,7 @@ void test_reynolds(void);
 void test_digitised(void);
 void test_regression(void);
 void test_cli(void), test_install(void);
+void test_badinput(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -21,6 +22,7 @@ const test_entry vehl_tests[] = {
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"cli", test_cli},
+  {"badinput", test_badinput},
   {"install", test_install},
   {0, 0}
 };

@@ -11,6 +11,7 @@ means exactly what it means in the file (W = F E_ref R_B, omega = w / tau), poin
 #include <ini.h>
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -369,6 +370,9 @@ static int get_num(const vehl_config *c, const char *key, double def, double *ou
   if (end == e->val || *end)
     return fail(c, "%s: %s = %s: not a number", e->where, key, e->val);
   if (!isfinite(v)) return fail(c, "%s: %s = %s: must be finite", e->where, key, e->val);
+  if (errno == ERANGE && fabs(v) < DBL_MIN) /* strtod rounded it to 0 or a subnormal */
+    return fail(c, "%s: %s = %s: too small in magnitude (below %g, it would be taken as %g)",
+                e->where, key, e->val, DBL_MIN, v);
   *out = v;
   return 0;
 }
