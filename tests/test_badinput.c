@@ -106,7 +106,7 @@ static const row rows[] = {
   {"tolerance", NULL, HS " --tol=2e-6", 2, "solver.tol = 2e-06: must be in (0, 1e-6]"},
   {"tolerance", NULL, HS " --tol=-1e-9", 2, "solver.tol = -1e-09: must be in (0, 1e-6]"},
   {"tolerance", "[solver]\ntol = 1e-3\n", "--N=128", 2, "bad.ini:2: solver.tol = 0.001: must be in"},
-  {"tolerance", NULL, HS " --tol=1e-300", 1, "iteration limit"},
+  {"tolerance", NULL, HS " --tol=1e-300", 1, "(tol 1.0e-300)"},
   {"tolerance", NULL, HS " --tol=1e-6", 0, ""},
   /* angles: reduced in degrees, absurd magnitudes refused */
   {"angles", NULL, HS " --load_angle=1e17", 2, "case.load_angle = 1e+17: must be in [-1e6, 1e6] deg"},

@@ -395,7 +395,7 @@ static void test_bad(void)
      "a log range needs both non-zero and of the same sign"},
     {"[sweep]\nparameter = c\nvalues = 5e-4 0.1\n", "", 2,
      "sweep point 2 (case.c = 0.1): case.c = 0.1 m: the clearance must be small"},
-    {NULL, "examples/hs.ini --tol=0", 2, "solver.tol = 0: must be > 0"},
+    {NULL, "examples/hs.ini --tol=0", 2, "solver.tol = 0: must be in (0, 1e-6]"},
     {NULL, "examples/hs.ini --h_min_valid=1", 2, "solver.h_min_valid = 1: must be in [0, 1)"},
     {NULL, "examples/hs.ini --max_iter=0", 2, "solver.max_iter = 0: must lie in [1, 100000]"},
     {NULL, "examples/hs.ini --housing_radius=0.3", 2, "housing_radius applies only with n1 = physical"},
