@@ -13,7 +13,7 @@ an installed handler is one for the process and is called from whichever thread 
 static _Thread_local char last_msg[1024];
 /* the handler is process-wide (one for all threads, like GSL's): an atomic pointer, so that
    setting it while other threads report errors is defined; the message is per thread */
-static vehl_error_handler_t *_Atomic handler = NULL;
+static vehl_error_handler_t *_Atomic handler; /* NULL (static storage) */
 
 static void default_handler(const char *reason, const char *file, int line, int status)
 {

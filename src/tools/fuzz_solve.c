@@ -26,6 +26,8 @@ c (dry), an eccentricity within e_max_valid R_B; a non-zero status has a message
 #include <string.h>
 
 #undef H5Fcreate
+/* hdf5.h declared the renamed function: declare the real one */
+hid_t H5Fcreate(const char *name, unsigned flags, hid_t fcpl, hid_t fapl);
 hid_t fuzz_h5fcreate(const char *name, unsigned flags, hid_t fcpl, hid_t fapl);
 hid_t fuzz_h5fcreate(const char *name, unsigned flags, hid_t fcpl, hid_t fapl)
 {
