@@ -99,6 +99,8 @@ valgrind: $(B)/run_tests $(B)/vehl
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --bearing.nu=0.7 2> /dev/null; test $$? -eq 2
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --max_iter=1 -o $(B)/valgrind.h5 \
 	  > /dev/null 2>&1; test $$? -eq 1
+	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --mode=dry --F=1e-12 -o $(B)/valgrind.h5 \
+	  > /dev/null 2>&1; test $$? -eq 1
 
 # ---- install: library, headers, program, pkg-config file
 PREFIX ?= /usr/local

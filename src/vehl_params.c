@@ -59,6 +59,8 @@ vehl_solver_opts vehl_solver_opts_default(void)
   return o;
 }
 
+static double W_mean_pressure(const vehl_params *par) { return par->W / (2 * par->R_B); }
+
 #define CHECK_POS(field, unit)                                                              \
   if (!isfinite(par->field) || par->field <= 0)                                             \
   VEHL_ERRORF(VEHL_EINVAL, #field " = %g " unit ": must be finite and > 0", par->field)
@@ -120,6 +122,16 @@ int vehl_params_check(const vehl_params *par)
   if (st) return st;
   st = vehl_material_check(&par->journal, "journal");
   if (st) return st;
+  /* a mean pressure above the softest body's rubbery modulus means strains of order one: outside
+     linear (visco)elasticity whatever the solve finds (measured: F = 0.5 in dry mode already
+     pushes the journal 0.49 R_B; F = 1e300 burnt a minute of continuation before stopping) */
+  const double E0min = fmin(vehl_material_E0(&par->bearing), vehl_material_E0(&par->journal));
+  if (!par->prescribe_e && isfinite(E0min) && W_mean_pressure(par) > E0min) /* W: a load */
+    VEHL_ERRORF(VEHL_EINVAL,
+                "W = %g N/m: the mean pressure W/(2 R_B) = %g Pa exceeds the softest body's "
+                "rubbery modulus E0 = %g Pa (strains of order one, outside linear "
+                "viscoelasticity); need W <= 2 R_B E0 = %g N/m", par->W, W_mean_pressure(par),
+                E0min, 2 * par->R_B * E0min);
   const double RJ = par->R_B - par->c;
   const double ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
   const double umax = fmax(fabs(par->omega_B * par->R_B), fabs(par->omega_J * RJ));
