@@ -118,7 +118,8 @@ static const row rows[] = {
   {"angles", NULL, HS " --load_angle=270", 0, ""},
   {"angles", NULL, HS " --theta_supply=450", 0, ""},
   /* dry mode: every validity check */
-  {"dry validity", NULL, DRY " --F=5", 1, "exceeds the linearised contact model's e_max_valid = 0.05"},
+  {"dry validity", NULL, DRY " --F=5", 2, "W = 500000 N/m: the mean pressure W/(2 R_B) = 2.5e+06 Pa exceeds"},
+  {"dry validity", NULL, DRY " --F=1.5", 1, "exceeds the linearised contact model's e_max_valid = 0.05"},
   {"dry validity", NULL, DRY " --e_max_valid=0.005", 1, "eccentricity e/R_B = 0.00773"},
   {"dry validity", NULL, DRY " --F=1e-12", 1, "dry contact: the contact spans 2 arcs of N = 128"},
   {"dry validity", NULL, DRY " --F=1e-6", 1, "not resolved by the grid"},
