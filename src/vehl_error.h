@@ -16,7 +16,8 @@ enum {
   VEHL_ENOFILM = 3,    /* stopped: the film cannot carry the load (film collapse towards
                           contact, below the lubrication model's validity) */
   VEHL_ECONTACT = 4,   /* stopped: dry mode found no admissible contact */
-  VEHL_EOUTOFMODEL = 5,/* stopped: eccentricity or deformation outside the small-gap model */
+  VEHL_EOUTOFMODEL = 5,/* stopped: eccentricity or deformation outside the small-gap model, or
+                          a dry contact the grid does not resolve (or with a negative gap) */
   VEHL_EDIVERGE = 6,   /* stopped: the iteration diverged (fixed point) */
   VEHL_CONTINUE = 7,   /* not converged yet (returned by the test functions) */
   VEHL_EINVAL = -1,    /* invalid argument */
@@ -28,7 +29,9 @@ enum {
 
 typedef void vehl_error_handler_t(const char *reason, const char *file, int line, int status);
 
-/* Install a handler; returns the previous one. NULL restores the default (records only). */
+/* Install a handler; returns the previous one. NULL restores the default (records only). The
+   handler is process-wide and may be called from any thread that reports an error; the message
+   of vehl_last_error() is the calling thread's own. */
 vehl_error_handler_t *vehl_set_error_handler(vehl_error_handler_t *h);
 /* The default handler stores the message; this returns the last one ("" if none). */
 const char *vehl_last_error(void);

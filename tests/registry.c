@@ -18,6 +18,7 @@ void test_examples(void);
 void test_cli(void), test_install(void), test_uninstall(void);
 void test_study(void);
 void test_arclength(void);
+void test_badinput(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -34,6 +35,7 @@ const test_entry vehl_tests[] = {
   {"io", test_io},
   {"arclength", test_arclength},
   {"cli", test_cli},
+  {"badinput", test_badinput},
   {"study", test_study},
   {"examples", test_examples},
   {0, 0}
