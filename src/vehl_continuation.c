@@ -104,7 +104,8 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     if (Wp > 0) { /* secant predictor */
       double s = log(Wn / Wc) / log(Wc / Wp);
       for (size_t i = 0; i < N + 2; i++) w->x[i] += s * (w->x[i] - prev[i]);
-      for (size_t i = 0; i < N; i++) if (w->x[i] < 0) w->x[i] = 0;
+      if (!vehl_ws_jfo(w)) /* JFO: x < 0 is a film fraction, kept */
+        for (size_t i = 0; i < N; i++) if (w->x[i] < 0) w->x[i] = 0;
     }
     vehl_ws_set_load(w, Wn, angle);
     vehl_ws_refresh(w);
@@ -172,6 +173,9 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
 {
   if (!w) VEHL_ERROR("workspace is NULL", VEHL_EINVAL);
   if (res && res->N != w->N) VEHL_ERROR("result allocated for another N", VEHL_EINVAL);
+  if (par && par->mode == VEHL_MODE_EHL && par->cavitation == VEHL_CAV_JFO && !w->jfo_inner &&
+      !w->seq_inner)
+    return vehl_ws_jfo_solve(w, par, opt, res); /* issue 14: JFO starts from Reynolds */
   int st = vehl_ws_plan(w, par, opt);
   if (st) return st;
   if (par->prescribe_e) {
@@ -272,7 +276,8 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   memcpy(w->x, save, (N + 2) * sizeof(double));
   free(save);
   /* keep the old pressure scale: pt scales with 1/p_s */
-  for (size_t i = 0; i < N; i++) w->x[i] *= Wprev / par->W;
+  for (size_t i = 0; i < N; i++)
+    if (!vehl_ws_jfo(w) || w->x[i] > 0) w->x[i] *= Wprev / par->W; /* JFO: theta unscaled */
   vehl_ws_refresh(w);
   /* a warm start that converges does so in a handful of iterations: a short budget, then the
      sequenced cold solve */

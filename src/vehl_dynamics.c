@@ -60,7 +60,8 @@ int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
     VEHL_ERROR("dynamics: the workspace holds no converged steady state (solve it first)",
                VEHL_EINVAL);
   const vehl_params *P = &w->par;
-  if (P->mode != VEHL_MODE_EHL || P->cavitation == VEHL_CAV_GUMBEL)
+  if (P->mode != VEHL_MODE_EHL || P->cavitation == VEHL_CAV_GUMBEL ||
+      P->cavitation == VEHL_CAV_JFO) /* JFO: no linearisation of the film fraction (issue 14) */
     VEHL_ERROR("dynamics: EHL with Reynolds or no cavitation only", VEHL_EINVAL);
   if (!isfinite(Omega))
     VEHL_ERRORF(VEHL_EINVAL, "Omega = %g rad/s: the frequency must be finite", Omega);

@@ -22,6 +22,7 @@ int vehl_ws_newton_direction(vehl_workspace *w)
   const int ehl = w->par.mode == VEHL_MODE_EHL;
   const double f = w->ps / w->par.c; /* Mt = f * Mext */
   const int soft = !vehl_operator_is_zero(w->opM);
+  if (vehl_ws_jfo(w)) return vehl_ws_jfo_direction(w); /* film-fraction unknowns, dense only */
   size_t n = 0;
   for (size_t i = 0; i < N; i++) {
     if (ehl && i == w->rey.supply) w->act[i] = 1;
@@ -260,13 +261,14 @@ double vehl_solver_jacobian_defect(vehl_workspace *w, double t)
   double *rs = malloc(N * sizeof(double)), *dsave = malloc(N * sizeof(double));
   memcpy(rs, w->r, N * sizeof(double));
   memcpy(dsave, w->d, N * sizeof(double));
-  for (size_t i = 0; i < N; i++) G0[i] = w->act[i] ? w->x[i] : w->r[i];
+  const double g0 = vehl_ws_jfo(w) ? w->rey.p_groove : 0.0; /* JFO groove: x - p_groove */
+  for (size_t i = 0; i < N; i++) G0[i] = w->act[i] ? w->x[i] - g0 : w->r[i];
   G0[N] = w->phi[N];
   G0[N + 1] = w->phi[N + 1];
   for (size_t i = 0; i < N + 2; i++) x1[i] = w->x[i] + t * w->dx[i];
   vehl_ws_film(w, x1, h1);
   vehl_ws_residual(w, x1, h1, phi, 1, NULL);
-  for (size_t i = 0; i < N; i++) G1[i] = w->act[i] ? x1[i] : w->r[i];
+  for (size_t i = 0; i < N; i++) G1[i] = w->act[i] ? x1[i] - g0 : w->r[i];
   G1[N] = phi[N];
   G1[N + 1] = phi[N + 1];
   double num = 0, den = 0;

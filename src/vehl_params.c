@@ -97,9 +97,9 @@ int vehl_params_check(const vehl_params *par)
     VEHL_ERRORF(VEHL_EINVAL, "housing_radius = %g m: must be finite and > R_B = %g m",
                 par->housing_radius, par->R_B);
   if (par->cavitation != VEHL_CAV_REYNOLDS && par->cavitation != VEHL_CAV_NONE &&
-      par->cavitation != VEHL_CAV_GUMBEL)
-    VEHL_ERRORF(VEHL_EINVAL, "cavitation = %d: must be reynolds (0), none (1) or gumbel (2)",
-                (int)par->cavitation);
+      par->cavitation != VEHL_CAV_GUMBEL && par->cavitation != VEHL_CAV_JFO)
+    VEHL_ERRORF(VEHL_EINVAL, "cavitation = %d: must be reynolds (0), none (1), gumbel (2) or "
+                "jfo (3)", (int)par->cavitation);
   if (par->prescribe_e) {
     if (!isfinite(par->ex) || !isfinite(par->ey))
       VEHL_ERRORF(VEHL_EINVAL, "ex, ey = %g, %g m: the prescribed journal centre must be finite",
@@ -113,6 +113,27 @@ int vehl_params_check(const vehl_params *par)
       (!par->prescribe_e || par->bearing.kind != VEHL_RIGID || par->journal.kind != VEHL_RIGID))
     VEHL_ERROR("cavitation = gumbel: only for rigid bodies with a prescribed eccentricity",
                VEHL_EINVAL);
+  /* ---- issue 14: JFO cavitation and the supply groove (block kept apart for merges) ---- */
+  if (!isfinite(par->supply_width) || par->supply_width < 0 || par->supply_width >= 2 * M_PI)
+    VEHL_ERRORF(VEHL_EINVAL, "supply_width = %g rad: the groove width must lie in [0, 2 pi)",
+                par->supply_width);
+  if (!isfinite(par->supply_pressure) || par->supply_pressure < 0)
+    VEHL_ERRORF(VEHL_EINVAL, "supply_pressure = %g Pa: must be finite and >= 0 (gauge, above "
+                "the cavity pressure)", par->supply_pressure);
+  if (par->mode == VEHL_MODE_EHL && par->cavitation != VEHL_CAV_JFO &&
+      (par->supply_width != 0 || par->supply_pressure != 0))
+    VEHL_ERRORF(VEHL_EINVAL, "supply_width = %g rad, supply_pressure = %g Pa: a groove of finite "
+                "width or pressure needs cavitation = jfo (the Reynolds model has p = 0 on one "
+                "supply arc: width 0, pressure 0)", par->supply_width, par->supply_pressure);
+  if (par->cavitation == VEHL_CAV_JFO) {
+    if (par->N > VEHL_JFO_N_MAX)
+      VEHL_ERRORF(VEHL_EINVAL, "N = %zu: cavitation = jfo is solved by the dense Newton only, "
+                  "N must lie in [32, %d]", par->N, VEHL_JFO_N_MAX);
+    if (par->supply_width >= 2 * M_PI * (1 - 4.0 / (double)par->N))
+      VEHL_ERRORF(VEHL_EINVAL, "supply_width = %g rad: the groove leaves fewer than 4 film arcs "
+                  "of N = %zu", par->supply_width, par->N);
+  }
+  /* ---- end issue 14 ---- */
   int st = vehl_material_check(&par->bearing, "bearing");
   if (st) return st;
   st = vehl_material_check(&par->journal, "journal");

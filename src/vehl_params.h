@@ -40,6 +40,14 @@ typedef struct {
                            only the pressure scale; default supply at the maximum film */
   double ex, ey;        /* prescribed journal centre [m] (prescribe_e = 1) */
   size_t N;             /* number of equal arcs (elements) */
+  /* ---- supply groove (issue 14; used by cavitation = VEHL_CAV_JFO) ----
+     The groove is centred on the arc containing theta_supply and spans round(supply_width / dth)
+     arcs (at least one); on it the film is fully flooded (film fraction 1) at the pressure
+     supply_pressure. Defaults 0, 0: the one supply arc at p = 0, the Reynolds model's supply
+     condition (results bit-identical to the code before the groove existed). The Reynolds model
+     accepts only these defaults. */
+  double supply_width;  /* angular width of the groove [rad], >= 0 (0: one arc) */
+  double supply_pressure; /* groove pressure (gauge, above the cavity pressure 0) [Pa], >= 0 */
 } vehl_params;
 
 typedef struct {
@@ -52,6 +60,11 @@ typedef struct {
 } vehl_solver_opts;
 
 vehl_params vehl_params_default(void);      /* the paper's HS case of Fig. 3, N = 1024 */
+
+/* JFO is solved by the dense reduced Newton only (no Newton-Krylov path): the largest grid
+   accepted with cavitation = VEHL_CAV_JFO (measured: N = 2048 costs about 1 s per dense LU on
+   one core; 4096 would cost about 8 s per Newton step). */
+#define VEHL_JFO_N_MAX 2048
 
 typedef enum {
   VEHL_PAIR_HS = 0, /* rigid journal, soft (viscoelastic) bearing */

@@ -34,9 +34,10 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
   const double RB = P->R_B, RJ = P->R_B - P->c, c = P->c, dth = w->dth, ds = RB * dth;
   const double vB = P->omega_B * RB, vJ = P->omega_J * RJ;
   const int ehl = P->mode == VEHL_MODE_EHL;
+  const int jfo = vehl_ws_jfo(w);
   for (size_t i = 0; i < N; i++) {
     res->theta[i] = w->th[i];
-    res->p[i] = w->ps * w->x[i];
+    res->p[i] = w->ps * (jfo ? vehl_jfo_p(w->x[i]) : w->x[i]);
     if (P->cavitation == VEHL_CAV_GUMBEL && res->p[i] < 0) res->p[i] = 0;
     res->h[i] = c * w->h[i];
   }
@@ -72,7 +73,9 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
     size_t ip = (i + 1) % N, im = (i + N - 1) % N;
     double hi = res->h[i];
     int film_here = P->couette_full || !ehl || !w->act[i] || i == w->rey.supply || res->p[i] > 0;
-    double couette = (ehl && film_here) ? P->eta * (vB - vJ) / hi : 0.0;
+    /* JFO with couette = film: the Couette shear of the liquid fraction theta of the gap */
+    double fw = (jfo && !P->couette_full) ? vehl_jfo_theta(w->x[i]) : (film_here ? 1.0 : 0.0);
+    double couette = ehl ? fw * P->eta * (vB - vJ) / hi : 0.0;
     double dpp = (res->p[ip] - res->p[i]) / ds, dpm = (res->p[i] - res->p[im]) / ds;
     double hp = 0.5 * (hi + res->h[ip]), hm = 0.5 * (hi + res->h[im]);
     double pois = ehl ? -0.25 * (hp * dpp + hm * dpm) : 0.0; /* -(h/2) dp/ds, mean of the ends */
@@ -82,7 +85,7 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
       /* torque: Poiseuille at the end i+1/2 (counted once), Couette at the centre */
       TB += RB * (-0.5 * hp * dpp - couette) * ds;
       TJ += RJ * (-0.5 * hp * dpp + couette) * ds;
-      Dfilm += (P->eta * (vB - vJ) * (vB - vJ) / hi * (film_here ? 1 : 0) +
+      Dfilm += (P->eta * (vB - vJ) * (vB - vJ) / hi * fw +
                 hp * hp * hp / (12 * P->eta) * dpp * dpp) * ds;
       Ftx += -res->tauJ[i] * w->sn[i] * ds;
       Fty += res->tauJ[i] * w->cs[i] * ds;
@@ -171,5 +174,7 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
   }
   /* dry mode: contact half-angle (vehl_dry.c) */
   res->contact_half_angle = ehl ? 0 : vehl_ws_contact_half_angle(w, res, imax);
+  /* JFO: film fraction, fronts, fluxes and the mass balance replace the Reynolds ones */
+  if (jfo) return vehl_ws_jfo_post(w, res);
   return VEHL_SUCCESS;
 }

@@ -12,6 +12,7 @@ here the front travel costs O(N) per sweep.
 #include "vehl_error.h"
 #include <math.h>
 #include <string.h>
+#include <lapacke.h>
 
 vehl_reynolds vehl_reynolds_make(size_t N, double c, double R_B, double eta, double u_bar,
                                  double p_s, size_t supply, vehl_cavitation cav)
@@ -115,5 +116,106 @@ int vehl_reynolds_solve(const vehl_reynolds *R, const double *h, double *p, int 
   for (size_t i = 0; i < R->N; i++) act[i] = 0;
   act[R->supply] = 1;
   vehl_reynolds_lcp(R, h, act, p, work);
+  return VEHL_SUCCESS;
+}
+
+/* ---- JFO (mass-conserving cavitation) on a prescribed film, vehl_reynolds.h ---- */
+
+double vehl_reynolds_jfo_residual(const vehl_reynolds *R, const double *h, const double *x,
+                                  double *phi)
+{
+  double rinf = 0;
+  for (size_t i = 0; i < R->N; i++) {
+    double ri, di;
+    vehl_reynolds_jfo_arc(R, h, x, i, &ri, &di);
+    double v = vehl_reynolds_jfo_phi(R, i, x[i], ri, di);
+    if (phi) phi[i] = v;
+    rinf = (fabs(v) > rinf || isnan(v)) ? fabs(v) : rinf;
+  }
+  return rinf;
+}
+
+/* The Newton step: J dx = -F on the ring opened at the groove (groove rows: dx = p_groove - x).
+   The opened system is tridiagonal (the groove's rows are known and move to the right-hand
+   side); LAPACK dgtsv (partial pivoting: a film-fraction column has no diagonal dominance). */
+static int jfo_step(const vehl_reynolds *R, const double *h, const double *x, double *dx,
+                    double *work)
+{
+  const size_t N = R->N, s = R->supply, ng = R->ngroove ? R->ngroove : 1;
+  double *dl = work, *dg = work + N, *du = work + 2 * N, *b = work + 3 * N;
+  for (size_t j = 0; j < ng; j++) dx[(s + j) % N] = R->p_groove - x[(s + j) % N];
+  const size_t m = N - ng; /* unknowns j = ng .. N-1 */
+  for (size_t k = 0; k < m; k++) {
+    const size_t j = ng + k, i = (s + j) % N, ip = (i + 1) % N, im = (i + N - 1) % N;
+    double r, d, cx[3], chh[3];
+    vehl_reynolds_jfo_arc(R, h, x, i, &r, &d);
+    vehl_reynolds_jfo_row(R, h, x, i, cx, chh);
+    b[k] = -r;
+    dg[k] = cx[1];
+    if (k + 1 < m) du[k] = cx[0];
+    else b[k] -= cx[0] * dx[ip]; /* the next arc is the groove's first */
+    if (k > 0) dl[k - 1] = cx[2];
+    else b[k] -= cx[2] * dx[im]; /* the previous arc is the groove's last */
+  }
+  lapack_int info = m ? LAPACKE_dgtsv(LAPACK_COL_MAJOR, (lapack_int)m, 1, dl, dg, du, b,
+                                      (lapack_int)m) : 0;
+  if (info != 0) return VEHL_ESING;
+  for (size_t k = 0; k < m; k++) dx[(s + ng + k) % N] = b[k];
+  return VEHL_SUCCESS;
+}
+
+int vehl_reynolds_jfo_solve(const vehl_reynolds *R, const double *h, double *x, double tol,
+                            size_t max_iter, double *work, size_t *iters, double *resid)
+{
+  if (!R || !h || !x || !work) VEHL_ERROR("reynolds_jfo: NULL argument", VEHL_EINVAL);
+  const size_t N = R->N, ng = R->ngroove ? R->ngroove : 1;
+  if (N < 3) VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: N = %zu arcs, need at least 3", N);
+  if (ng >= N) VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: groove of %zu arcs leaves no film (N = %zu)",
+                           ng, N);
+  if (!(isfinite(R->K) && R->K != 0))
+    VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: K = %g must be finite and non-zero", R->K);
+  if (!(R->p_groove >= 0) || !isfinite(R->p_groove))
+    VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: groove pressure %g must be finite and >= 0",
+                R->p_groove);
+  if (!(tol > 0)) VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: tol = %g must be > 0", tol);
+  for (size_t i = 0; i < N; i++)
+    if (!(h[i] > 0) || !isfinite(h[i]))
+      VEHL_ERRORF(VEHL_EINVAL, "reynolds_jfo: film h[%zu] = %g must be finite and > 0", i, h[i]);
+  double *dx = work + 4 * N, *xt = work + 5 * N, *phi = work + 6 * N;
+  /* Full Newton steps (F is piecewise linear in x on a fixed film: a step lands on the exact
+     solution of its piece, and the sign pattern then settles); backtracking on |phi|_2 only when
+     a full step raises it (a front that would move past the kinks of max/min). */
+  double res = vehl_reynolds_jfo_residual(R, h, x, phi), m0 = 0;
+  for (size_t i = 0; i < N; i++) m0 += phi[i] * phi[i];
+  size_t it = 0;
+  for (; it < max_iter && !(res <= tol); it++) {
+    if (jfo_step(R, h, x, dx, work))
+      VEHL_ERRORF(VEHL_ESING, "reynolds_jfo: singular Newton system at step %zu", it);
+    double alpha = 1, mt = 0, rt = 0;
+    for (int ls = 0; ls < 20; ls++, alpha *= 0.5) {
+      for (size_t i = 0; i < N; i++) xt[i] = x[i] + alpha * dx[i];
+      rt = vehl_reynolds_jfo_residual(R, h, xt, phi);
+      mt = 0;
+      for (size_t i = 0; i < N; i++) mt += phi[i] * phi[i];
+      if (mt < m0 || ls == 0) break; /* full steps first; backtrack only below */
+    }
+    if (!(mt < m0) && it % 4 == 3) { /* every fourth step must decrease: backtrack */
+      alpha = 0.5;
+      for (int ls = 0; ls < 30 && !(mt < m0); ls++, alpha *= 0.5) {
+        for (size_t i = 0; i < N; i++) xt[i] = x[i] + alpha * dx[i];
+        rt = vehl_reynolds_jfo_residual(R, h, xt, phi);
+        mt = 0;
+        for (size_t i = 0; i < N; i++) mt += phi[i] * phi[i];
+      }
+    }
+    memcpy(x, xt, N * sizeof(double));
+    res = rt;
+    m0 = mt;
+  }
+  if (iters) *iters = it;
+  if (resid) *resid = res;
+  if (!(res <= tol))
+    VEHL_ERRORF(VEHL_EMAXITER, "reynolds_jfo: residual %.3e > tol %.1e after %zu Newton steps",
+                res, tol, it);
   return VEHL_SUCCESS;
 }

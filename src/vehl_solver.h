@@ -91,6 +91,19 @@ typedef struct {
   double theta_film_end; /* angle where the full film ends (first cavitated arc downstream of
                             the pressure peak) [rad]; NAN if there is no cavitation */
   double contact_half_angle; /* dry mode: half-angle of the contact arc [rad] (edge fit) */
+  /* ---- JFO cavitation (cavitation = VEHL_CAV_JFO, vehl_jfo.c); other models: film = 1,
+     the scalars NAN ---- */
+  double *film;    /* film fraction theta per arc [-], 0 <= theta <= 1 (1: full film) */
+  double theta_rupture; /* arc end where the full film ruptures (first cavity downstream of
+                           the groove, walking with the flow) [rad]; NAN: no cavity */
+  double theta_reform;  /* arc end where that cavity reforms (the groove's edge if it reaches
+                           it) [rad]; NAN: no cavity */
+  double cavitated_fraction; /* fraction of the circumference with theta < 1 [-] */
+  double film_fraction_min;  /* smallest film fraction [-] */
+  int cavities;         /* number of cavitated zones */
+  double q_through;     /* flux through the groove, the film's circulating flow [m^2/s] */
+  double q_groove;      /* net flow drawn from the groove, out minus in [m^2/s]: zero in a
+                           steady infinitely long bearing (no side leakage); the mass balance */
   vehl_stats stats;
 } vehl_result;
 
@@ -130,6 +143,15 @@ void vehl_solver_sequencing(vehl_workspace *ws, int on);
    dense LU of a coarser level. Off: the dense reduced LU on every grid. */
 void vehl_solver_krylov(vehl_workspace *ws, int on);
 size_t vehl_solver_krylov_iterations(const vehl_workspace *ws);
+
+/* The supply at the maximum film (Raimondi-Boyd's feed; issue 14): solve, move theta_supply to
+   the arc of the largest film, solve again (warm) until the supply sits on that arc (or two
+   adjacent arcs alternate: the last solution is kept). Any cavitation model; `rounds` (may be
+   NULL) receives the number of solves, `theta_s` (may be NULL) the supply angle of the last
+   solution (its arc's centre) [rad]. */
+int vehl_solve_supply_maxfilm(vehl_workspace *ws, const vehl_params *par,
+                              const vehl_solver_opts *opt, vehl_result *res, size_t *rounds,
+                              double *theta_s);
 
 /* Fill `res` from the current state (post-processing, Eqs. 16-19). */
 int vehl_solver_result(vehl_workspace *ws, vehl_result *res);

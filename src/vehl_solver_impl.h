@@ -62,6 +62,9 @@ struct vehl_workspace {
   double best_merit;
   size_t watch, set_resets;
   vehl_stats stats;
+  /* JFO (vehl_jfo.c): x_i is the universal variable (pt = max(x, 0), theta = 1 + min(x, 0)) */
+  double *jp;              /* scratch: the pressure max(x, 0) of a state (film, load rows) */
+  int jfo_inner;           /* 1: vehl_solve runs its own path (inside vehl_ws_jfo_solve) */
 };
 
 /* angle reduced to [0, 2 pi) */
@@ -92,6 +95,17 @@ void vehl_ws_guess_rigid(vehl_workspace *w, double eps);
 double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps);
 int vehl_ws_validity(vehl_workspace *w, int report);
 int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *where);
+
+/* vehl_jfo.c: JFO cavitation in the coupled problem (vehl_reynolds.h for the scheme) */
+int vehl_ws_jfo(const vehl_workspace *w);       /* 1 if the EHL problem uses JFO */
+const double *vehl_ws_pressure(vehl_workspace *w, const double *x); /* pt of x (x itself
+                                                                         unless JFO) */
+void vehl_ws_jfo_groove(vehl_workspace *w);     /* groove arcs and scaled pressure (plan, load) */
+int vehl_ws_jfo_direction(vehl_workspace *w);   /* the dense Newton step with theta unknowns */
+int vehl_ws_jfo_post(vehl_workspace *w, vehl_result *res); /* film fraction, fronts, fluxes */
+/* the JFO driver: from the Reynolds solution, else the continuation (vehl_solve calls it) */
+int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+                      vehl_result *res);
 
 /* vehl_dry.c */
 void vehl_ws_guess_dry_depth(vehl_workspace *w, double depth);

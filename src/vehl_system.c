@@ -17,7 +17,7 @@ The merit is half the squared 2-norm of the residual, the reported residual its 
 void vehl_ws_film(vehl_workspace *w, const double *x, double *hout)
 {
   const size_t N = w->N;
-  vehl_operator_apply(w->opM, x, hout); /* Mt without the p_s/c factor */
+  vehl_operator_apply(w->opM, vehl_ws_pressure(w, x), hout); /* Mt without the p_s/c factor */
   const double f = w->ps / w->par.c;
   for (size_t i = 0; i < N; i++)
     hout[i] = 1.0 - x[N] * w->cs[i] - x[N + 1] * w->sn[i] + f * hout[i];
@@ -36,7 +36,14 @@ double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, do
 {
   const size_t N = w->N;
   double merit = 0, rinf = 0;
-  if (w->par.mode == VEHL_MODE_EHL) {
+  if (vehl_ws_jfo(w)) { /* JFO: mass balance r/d off the groove, x - p_groove on it */
+    for (size_t i = 0; i < N; i++) {
+      double ri, di;
+      vehl_reynolds_jfo_arc(&w->rey, hf, x, i, &ri, &di);
+      if (store) { w->r[i] = ri; w->d[i] = di; }
+      phi[i] = vehl_reynolds_jfo_phi(&w->rey, i, x[i], ri, di);
+    }
+  } else if (w->par.mode == VEHL_MODE_EHL) {
     for (size_t i = 0; i < N; i++) {
       double ri, di;
       vehl_reynolds_arc(&w->rey, hf, x, i, &ri, &di);
@@ -51,7 +58,8 @@ double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, do
     }
   }
   double Lx = 0, Ly = 0;
-  for (size_t i = 0; i < N; i++) { Lx += x[i] * w->cs[i]; Ly += x[i] * w->sn[i]; }
+  const double *pt = vehl_ws_pressure(w, x);
+  for (size_t i = 0; i < N; i++) { Lx += pt[i] * w->cs[i]; Ly += pt[i] * w->sn[i]; }
   phi[N] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Lx - w->wx;
   phi[N + 1] = w->par.prescribe_e ? 0.0 : 0.5 * w->dth * Ly - w->wy;
   for (size_t i = 0; i < N + 2; i++) {

@@ -52,10 +52,11 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
   w->act_prev = calloc(N, sizeof(int));
   w->idx = malloc(N * sizeof(size_t));
   w->lcpw = malloc(VEHL_REYNOLDS_WORK(N) * sizeof(double));
+  w->jp = malloc(N * sizeof(double));
   if (!w->opB || !w->opJ || !w->opM || !w->th || !w->cs || !w->sn || !w->x || !w->xt || !w->xbest ||
       !w->dx || !w->h || !w->ht || !w->r || !w->d || !w->phi || !w->phit || !w->Mext ||
       !w->tmp || !w->tmp2 || !w->act || !w->act_prev || !w->idx ||
-      !w->lcpw) {
+      !w->lcpw || !w->jp) {
     vehl_workspace_free(w);
     return NULL;
   }
@@ -82,7 +83,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
   free(w->act); free(w->act_prev); free(w->idx); free(w->lcpw); free(w->A); free(w->b); free(w->ipiv);
   free(w->kc); free(w->kz); free(w->kMz); free(w->kV); free(w->cpos);
-  free(w->kx); free(w->kw); free(w->kt);
+  free(w->kx); free(w->kw); free(w->kt); free(w->jp);
   vehl_workspace_free(w->keep);
   free(w);
 }
@@ -123,6 +124,7 @@ void vehl_ws_set_load(vehl_workspace *w, double W, double angle)
   w->wy = sin(angle);
   if (w->par.mode == VEHL_MODE_EHL)
     w->rey.K = w->par.c * w->par.c * w->ps / (12 * w->par.eta * w->ubar * w->par.R_B);
+  if (w->par.mode == VEHL_MODE_EHL && w->par.cavitation == VEHL_CAV_JFO) vehl_ws_jfo_groove(w);
 }
 
 
@@ -154,6 +156,8 @@ int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_op
   if (isnan(ths))
     ths = par->prescribe_e ? atan2(par->ey, par->ex) + M_PI : par->load_angle + M_PI;
   w->rey.supply = (size_t)floor(vehl_wrap_angle(ths) / w->dth) % w->N;
+  w->rey.ngroove = 1;
+  w->rey.p_groove = 0;
   vehl_ws_set_load(w, par->W, par->load_angle);
   /* doubled Mt column for the Jacobian (without p_s/c; applied in assembly) */
   const double *col = vehl_operator_column(w->opM);
@@ -206,11 +210,14 @@ vehl_result *vehl_result_alloc(size_t N)
   vehl_result *r = calloc(1, sizeof *r);
   if (!r) return NULL;
   r->N = N;
-  double **arr[] = {&r->theta, &r->p, &r->h, &r->uB, &r->uJ, &r->tauB, &r->tauJ};
+  double **arr[] = {&r->theta, &r->p, &r->h, &r->uB, &r->uJ, &r->tauB, &r->tauJ, &r->film};
   for (size_t k = 0; k < sizeof arr / sizeof *arr; k++) {
     *arr[k] = calloc(N, sizeof(double));
     if (!*arr[k]) { vehl_result_free(r); return NULL; }
   }
+  for (size_t i = 0; i < N; i++) r->film[i] = 1.0;
+  r->theta_rupture = r->theta_reform = r->cavitated_fraction = r->film_fraction_min = NAN;
+  r->q_through = r->q_groove = NAN;
   return r;
 }
 
@@ -218,6 +225,7 @@ void vehl_result_free(vehl_result *r)
 {
   if (!r) return;
   free(r->theta); free(r->p); free(r->h); free(r->uB); free(r->uJ); free(r->tauB); free(r->tauJ);
+  free(r->film);
   free(r);
 }
 

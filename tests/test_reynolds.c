@@ -20,7 +20,7 @@ static double sommerfeld_error(size_t N, double eps, double *qdev)
 {
   const double K = 0.37; /* any positive K: pt = f/K */
   const size_t s = N / 3;
-  vehl_reynolds R = {N, 2 * M_PI / N, K, 1.0, s, VEHL_CAV_NONE};
+  vehl_reynolds R = {N, 2 * M_PI / N, K, 1.0, s, VEHL_CAV_NONE, 1, 0.0};
   double *h = calloc(N, sizeof(double)), *p = malloc(N * sizeof(double));
   double *w = malloc(VEHL_REYNOLDS_WORK(N) * sizeof(double));
   int *act = malloc(N * sizeof(int));
