@@ -9,6 +9,7 @@ void test_methods(void);
 void test_operator(void);
 void test_dynamics(void);
 void test_reynolds(void);
+void test_jfo(void);
 void test_liner(void);
 void test_digitised(void);
 void test_regression(void);
@@ -19,6 +20,7 @@ void test_study(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
+  {"jfo", test_jfo},
   {"liner", test_liner},
   {"rigid", test_rigid},
   {"dry", test_dry},
