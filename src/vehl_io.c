@@ -406,8 +406,18 @@ static size_t param_items(const vehl_params *P, item *it)
                         : "p = 0 on the arc containing theta_supply = load_angle + pi (opposite "
                           "the load line)";
   }
+  if (P->cavitation == VEHL_CAV_JFO) /* issue 14: the flooded groove */
+    sc = isnan(P->theta_supply)
+         ? (P->prescribe_e ? "JFO flooded groove (theta = 1, p = supply_pressure) centred on the arc "
+                             "containing theta_supply = opposite the line of centres"
+                           : "JFO flooded groove (theta = 1, p = supply_pressure) centred on the arc "
+                             "containing theta_supply = load_angle + pi (opposite the load line)")
+         : "JFO flooded groove (theta = 1, p = supply_pressure) centred on the arc containing "
+           "theta_supply (given)";
   num(it, &n, "theta_supply", ths, "rad");
   str(it, &n, "supply", sc);
+  num(it, &n, "supply_width", P->supply_width, "rad");
+  num(it, &n, "supply_pressure", P->supply_pressure, "Pa");
   num(it, &n, "N", (double)P->N, "1");
   str(it, &n, "mode", P->mode == VEHL_MODE_EHL ? "ehl" : "dry");
   str(it, &n, "bearing_kernel", P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
@@ -415,7 +425,8 @@ static size_t param_items(const vehl_params *P, item *it)
   if (P->n1 == VEHL_N1_PHYSICAL) num(it, &n, "housing_radius", P->housing_radius, "m");
   str(it, &n, "couette", P->couette_full ? "360" : "film");
   str(it, &n, "cavitation", P->cavitation == VEHL_CAV_REYNOLDS ? "reynolds"
-                            : P->cavitation == VEHL_CAV_NONE   ? "none" : "gumbel");
+                            : P->cavitation == VEHL_CAV_NONE   ? "none"
+                            : P->cavitation == VEHL_CAV_JFO    ? "jfo" : "gumbel");
   num(it, &n, "prescribe_e", (double)P->prescribe_e, "1");
   if (P->prescribe_e) {
     num(it, &n, "prescribed_ex", P->ex, "m");
@@ -469,6 +480,18 @@ int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
     const vehl_quantity *Q = &vehl_quantities[q];
     if ((Q->flags & VEHL_QF_DRY) && P->mode != VEHL_MODE_DRY) continue;
     st = vehl_io_attr_double(f, g, Q->name, vehl_quantity_get(r, q), Q->unit);
+  }
+  if (!st && P->mode == VEHL_MODE_EHL && P->cavitation == VEHL_CAV_JFO) { /* issue 14 */
+    st = vehl_io_write_array(f, g, "film_fraction", r->film, N, "1");
+    st |= vehl_io_attr_double(f, g, "theta_rupture", r->theta_rupture, "rad");
+    st |= vehl_io_attr_double(f, g, "theta_reformation", r->theta_reform, "rad");
+    st |= vehl_io_attr_double(f, g, "cavitated_fraction", r->cavitated_fraction, "1");
+    st |= vehl_io_attr_double(f, g, "film_fraction_min", r->film_fraction_min, "1");
+    st |= vehl_io_attr_double(f, g, "cavities", (double)r->cavities, "1");
+    st |= vehl_io_attr_double(f, g, "q_through_groove", r->q_through, "m^2/s");
+    st |= vehl_io_attr_double(f, g, "q_groove_net", r->q_groove, "m^2/s");
+    st |= vehl_io_attr_string(f, g, "q_groove_note", "infinitely long bearing, no side leakage: "
+                              "the net flow drawn through the groove is zero in a steady state");
   }
   return st ? VEHL_EIO : VEHL_SUCCESS;
 }

@@ -100,6 +100,18 @@ static void summary(const vehl_params *p, const vehl_result *r)
     printf("%s = %.10g%s%s\n", Q->name, shown(q, vehl_quantity_get(r, q)), *u ? " " : "", u);
     if (q == VEHL_Q_H_MIN) printf("h_min/c = %.10g\n", r->h_min / p->c);
   }
+  if (p->cavitation == VEHL_CAV_JFO) { /* issue 14: the film-fraction facts */
+    printf("cavitation = jfo (mass-conserving; flooded groove %.4g deg wide at %.4g Pa)\n",
+           p->supply_width * 180 / M_PI, p->supply_pressure);
+    printf("theta_rupture = %.10g deg\n", r->theta_rupture * 180 / M_PI);
+    printf("theta_reformation = %.10g deg\n", r->theta_reform * 180 / M_PI);
+    printf("cavitated_fraction = %.10g\n", r->cavitated_fraction);
+    printf("film_fraction_min = %.10g\n", r->film_fraction_min);
+    printf("cavities = %d\n", r->cavities);
+    printf("q_through_groove = %.10g m^2/s\n", r->q_through);
+    printf("q_groove_net = %.3g m^2/s (no side leakage: zero in a steady state; mass balance)\n",
+           r->q_groove);
+  }
   printf("iterations = %zu\n", r->stats.iterations);
   printf("residual = %.3g\n", r->stats.residual);
 }

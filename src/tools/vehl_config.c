@@ -48,8 +48,17 @@ static const keydef case_keys[] = {
   {"n1", T_ENUM, "-", "paper", "paper | physical", "convention of the n = 1 term"},
   {"housing_radius", T_NUM, "m", "2 R_B", "> R_B", "bearing outer radius (n1 = physical)"},
   {"couette", T_ENUM, "-", "360", "360 | film", "Couette shear over 360 deg or the film only"},
-  {"cavitation", T_ENUM, "-", "reynolds", "reynolds | none", "cavitation model"},
+  {"cavitation", T_ENUM, "-", "reynolds", "reynolds | none | jfo",
+   "cavitation model (jfo: mass-conserving, with the [supply] groove)"},
   {"mode", T_ENUM, "-", "ehl", "ehl | dry", "lubricated or dry contact"},
+  {0, 0, 0, 0, 0, 0}};
+
+/* [supply]: the supply groove (issue 14); width and pressure need cavitation = jfo */
+static const keydef supply_keys[] = {
+  {"angle", T_NUM, "deg", "opposite", "finite or 'opposite'",
+   "groove centre (same as case.theta_supply); default opposite the load"},
+  {"width", T_NUM, "deg", "0", "[0, 360), 0: one arc", "angular width of the flooded groove"},
+  {"pressure", T_NUM, "Pa", "0", ">= 0", "supply pressure (gauge) on the groove"},
   {0, 0, 0, 0, 0, 0}};
 
 static const keydef solver_keys[] = {
@@ -140,6 +149,7 @@ static const keydef *section_keys(const char *sec)
   if (!strcmp(sec, "sweep")) return sweep_keys;
   if (!strcmp(sec, "bearing") || !strcmp(sec, "journal")) return mat_keys;
   if (!strcmp(sec, "study")) return study_keys;
+  if (!strcmp(sec, "supply")) return supply_keys;
   return NULL;
 }
 
@@ -236,7 +246,7 @@ static int put(vehl_config *c, const char *sec, const char *name, const char *va
   if (!*sec) sec = "case"; /* keys before any section belong to [case] */
   if (!section_keys(sec))
     return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep, "
-                "study)",
+                "study, supply)",
                 where, sec);
   if (!find_def(sec, name) && !strcmp(sec, "study"))
     return fail(c, "%s: [study] %s: not a number key of [case], [bearing] or [journal] (a swept "
@@ -593,7 +603,7 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   p.N = (size_t)N;
   int e;
   static const char *kern[] = {"ring", "half-plane", 0}, *n1[] = {"paper", "physical", 0},
-                    *cou[] = {"360", "film", 0}, *cav[] = {"reynolds", "none", 0},
+                    *cou[] = {"360", "film", 0}, *cav[] = {"reynolds", "none", "jfo", 0},
                     *mode[] = {"ehl", "dry", 0};
   if (get_enum(c, "case.kernel", kern, 0, &e)) return VEHL_EINVAL;
   p.bearing_kernel = e ? VEHL_KERNEL_HALFPLANE : VEHL_KERNEL_BEARING;
@@ -609,7 +619,28 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   if (get_enum(c, "case.couette", cou, 0, &e)) return VEHL_EINVAL;
   p.couette_full = e == 0;
   if (get_enum(c, "case.cavitation", cav, 0, &e)) return VEHL_EINVAL;
-  p.cavitation = e ? VEHL_CAV_NONE : VEHL_CAV_REYNOLDS;
+  p.cavitation = e == 2 ? VEHL_CAV_JFO : e ? VEHL_CAV_NONE : VEHL_CAV_REYNOLDS;
+  /* [supply] (issue 14): the groove's centre, width and pressure */
+  {
+    entry *sa = lookup(c, "supply.angle");
+    if (sa && ts)
+      return fail(c, "%s: supply.angle and case.theta_supply (%s) give the same angle: give one",
+                  where_of(c, "supply.angle"), where_of(c, "case.theta_supply"));
+    if (sa && !strcmp(sa->val, "opposite")) p.theta_supply = NAN;
+    else if (sa) {
+      if (get_num(c, "supply.angle", NAN, &v, NULL)) return VEHL_EINVAL;
+      p.theta_supply = v * M_PI / 180;
+    }
+    if (get_num(c, "supply.width", 0, &v, NULL)) return VEHL_EINVAL;
+    NEED(v >= 0 && v < 360, "supply.width", v, "[0, 360) deg");
+    p.supply_width = v * M_PI / 180;
+    if (get_num(c, "supply.pressure", 0, &p.supply_pressure, NULL)) return VEHL_EINVAL;
+    NEED(p.supply_pressure >= 0, "supply.pressure", p.supply_pressure, ">= 0 Pa");
+    if ((p.supply_width > 0 || p.supply_pressure > 0) && p.cavitation != VEHL_CAV_JFO)
+      return fail(c, "%s: supply.width / supply.pressure need cavitation = jfo (the Reynolds model "
+                  "has p = 0 on one supply arc)", where_of(c, lookup(c, "supply.width")
+                                                          ? "supply.width" : "supply.pressure"));
+  }
   if (get_enum(c, "case.mode", mode, 0, &e)) return VEHL_EINVAL;
   p.mode = e ? VEHL_MODE_DRY : VEHL_MODE_EHL;
 
@@ -950,4 +981,5 @@ void vehl_config_help(FILE *out)
   help_table(out, "solver", solver_keys);
   help_table(out, "sweep", sweep_keys);
   help_table(out, "study", study_keys);
+  help_table(out, "supply", supply_keys);
 }
