@@ -1,6 +1,7 @@
 # figures/common.gp: what every figure script shares (loaded after `data`, `out`, `h5cols` are set).
 #   attr(g, name)     one attribute of group g in `data`, as a string (h5cols --attr)
-#   conv_supply(g)    the supply (inlet) convention of group g, for the footnote (MODEL.md s. 7)
+#   conv_supply(g)    the supply (inlet) convention and cavitation model of group g, for the
+#                     footnote (MODEL.md s. 7; JFO groups: conv_groove)
 #   conv_n1(g)        the n = 1 log-term convention of group g
 #   finish(fmt)       move the finished file into place; a PDF gets a fixed CreationDate
 #                     (SOURCE_DATE_EPOCH, default 0) so that reruns are byte-identical
@@ -8,9 +9,13 @@
 #                     eval it after choosing the terminal)
 # Okabe-Ito colour-blind-safe colours: okabe(k), k = 1..8
 attr(g, name) = system(sprintf("%s --attr %s %s %s 2>/dev/null", h5cols, data, g, name))
-conv_supply(g) = (attr(g, "theta_supply") eq "nan" || attr(g, "theta_supply") eq "") ? \
+conv_supply(g) = (attr(g, "cavitation") eq "jfo") ? conv_groove(g) : \
+  (attr(g, "theta_supply") eq "nan" || attr(g, "theta_supply") eq "") ? \
   "supply p = 0 opposite the load ({/Symbol q} = 90 deg), Reynolds cavitation" : \
   sprintf("supply p = 0 at {/Symbol q} = %.0f deg, Reynolds cavitation", real(attr(g, "theta_supply"))*180/pi)
+# the JFO groove (issue 14): flooded, at theta_supply, width and pressure from the file
+conv_groove(g) = sprintf("flooded groove at {/Symbol q} = %.1f deg (width %.0f deg, %.0f Pa), JFO mass-conserving cavitation", \
+  real(attr(g, "theta_supply"))*180/pi, real(attr(g, "supply_width"))*180/pi, real(attr(g, "supply_pressure")))
 conv_n1(g) = (attr(g, "n1") eq "physical") ? "n = 1 term physical (bonded liner)" : \
   "n = 1 log term with lengths in metres (paper's convention)"
 conv_chiJ = "{/Symbol c}_J: journal torque about the journal centre O'"
