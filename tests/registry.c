@@ -9,6 +9,7 @@ void test_methods(void);
 void test_operator(void);
 void test_dynamics(void);
 void test_reynolds(void);
+void test_jfo(void);
 void test_liner(void);
 void test_linersolve(void);
 void test_digitised(void);
@@ -22,6 +23,7 @@ void test_badinput(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
+  {"jfo", test_jfo},
   {"liner", test_liner},
   {"linersolve", test_linersolve},
   {"rigid", test_rigid},
