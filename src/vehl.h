@@ -17,6 +17,7 @@ MODEL.md. Modules, from the floor up (no arrows back):
 | vehl_solver | the coupled EHL / dry solve and its post-processing (Eqs. 16-19) |
 | vehl_baseline | the paper's method (Aitken fixed point), for the benchmark |
 | vehl_adapt | the smallest grid that meets a target accuracy |
+| vehl_model | the model a target accuracy needs: grid, tolerance, Prony terms, rigid bodies |
 | vehl_sweep | parameter sweeps with warm starts |
 | vehl_io | HDF5 output with provenance |
 | vehl_dynamics | dynamic stiffness and damping K(Omega), C(Omega) |
@@ -40,6 +41,7 @@ libvehl.so.MAJOR.MINOR while MAJOR is 0).
 #include "vehl_sweep.h"
 #include "vehl_dense.h"
 #include "vehl_adapt.h"
+#include "vehl_model.h"
 #include "vehl_study.h"
 #include "vehl_dynamics.h"
 #define VEHL_VERSION_MAJOR 0
