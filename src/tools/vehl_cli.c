@@ -104,6 +104,38 @@ static void summary(const vehl_params *p, const vehl_result *r)
   printf("residual = %.3g\n", r->stats.residual);
 }
 
+/* [case] accuracy: vehl_solve_accuracy picks N, the tolerance, the Prony terms and the rigid
+   bodies; the summary and the file's solution group carry its model card (vehl_model.h).
+   Returns 1 if the solve stopped (an estimate above its target included). */
+static int accuracy_solve(const vehl_run *run, vehl_file *f, int *io)
+{
+  vehl_accuracy a = vehl_accuracy_default();
+  a.rtol = run->accuracy;
+  for (int q = 0; q < VEHL_MODEL_NQ; q++) a.q_rtol[q] = run->accuracy_q[q];
+  vehl_result *r = NULL;
+  vehl_model_card card;
+  vehl_clear_error();
+  int st = vehl_solve_accuracy(&run->par, &run->opt, &a, &r, &card);
+  if (st) {
+    fprintf(stderr, "vehl: solve stopped: %s (status %d)%s%s\n", vehl_strerror(st), st,
+            vehl_last_error()[0] ? ": " : "", vehl_last_error());
+    printf("status = %d (%s)\n", st, vehl_strerror(st));
+    if (r) vehl_model_card_print(stdout, "model.", &card);
+    vehl_result_free(r);
+    return 1;
+  }
+  vehl_params p = run->par;
+  p.N = card.N;
+  summary(&p, r);
+  vehl_model_card_print(stdout, "model.", &card);
+  if (f) {
+    *io |= vehl_io_write_solution(f, "/solution", &p, r);
+    *io |= vehl_model_card_write(f, "/solution", &card);
+  }
+  vehl_result_free(r);
+  return 0;
+}
+
 /* the sweep table: x, status and the VEHL_QF_ROW quantities */
 static void sweep_header(const vehl_run *run)
 {
@@ -277,7 +309,9 @@ int main(int argc, char **argv)
     }
   }
   int stopped = 0, io = 0;
-  if (!run.n) {
+  if (!run.n && run.accuracy > 0) { /* issue 18: the package picks the model */
+    stopped = accuracy_solve(&run, f, &io);
+  } else if (!run.n) {
     vehl_clear_error();
     int st = vehl_solve(ws, &run.par, &run.opt, res);
     if (st) {

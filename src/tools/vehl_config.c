@@ -50,6 +50,16 @@ static const keydef case_keys[] = {
   {"couette", T_ENUM, "-", "360", "360 | film", "Couette shear over 360 deg or the film only"},
   {"cavitation", T_ENUM, "-", "reynolds", "reynolds | none", "cavitation model"},
   {"mode", T_ENUM, "-", "ehl", "ehl | dry", "lubricated or dry contact"},
+  /* issue 18: the package picks the model (vehl_model.h); a single solve only */
+  {"accuracy", T_NUM, "-", "off", "(0, 0.5]",
+   "relative target of the reported quantities: the package picks N, tolerance, model"},
+  {"accuracy_eps", T_NUM, "-", "accuracy", "(0, 0.5]", "target of eps (with accuracy)"},
+  {"accuracy_h_min", T_NUM, "-", "accuracy", "(0, 0.5]", "target of h_min (with accuracy)"},
+  {"accuracy_p_max", T_NUM, "-", "accuracy", "(0, 0.5]", "target of p_max (with accuracy)"},
+  {"accuracy_chi_B", T_NUM, "-", "accuracy", "(0, 0.5]", "target of chi_B (with accuracy)"},
+  {"accuracy_chi_J", T_NUM, "-", "accuracy", "(0, 0.5]", "target of chi_J (with accuracy)"},
+  {"accuracy_chi_vB", T_NUM, "-", "accuracy", "(0, 0.5]", "target of chi_vB (with accuracy)"},
+  {"accuracy_chi_vJ", T_NUM, "-", "accuracy", "(0, 0.5]", "target of chi_vJ (with accuracy)"},
   {0, 0, 0, 0, 0, 0}};
 
 static const keydef solver_keys[] = {
@@ -814,15 +824,45 @@ static int resolve_study(const vehl_config *c, vehl_run *run)
   return 0;
 }
 
+/* [case] accuracy and its per-quantity targets (issue 18): run->accuracy, run->accuracy_q */
+static int resolve_accuracy(const vehl_config *c, vehl_run *run)
+{
+  int given = 0, g;
+  if (get_num(c, "case.accuracy", 0, &run->accuracy, &given)) return VEHL_EINVAL;
+  if (given) NEED(run->accuracy > 0 && run->accuracy <= 0.5, "case.accuracy", run->accuracy,
+                  "in (0, 0.5]");
+  for (int q = 0; q < VEHL_MODEL_NQ; q++) {
+    char k[64];
+    snprintf(k, sizeof k, "case.accuracy_%s", vehl_model_qname[q]);
+    if (get_num(c, k, 0, &run->accuracy_q[q], &g)) return VEHL_EINVAL;
+    if (!g) continue;
+    if (!given) return fail(c, "%s: %s applies only with case.accuracy", where_of(c, k), k);
+    NEED(run->accuracy_q[q] > 0 && run->accuracy_q[q] <= 0.5, k, run->accuracy_q[q],
+         "in (0, 0.5]");
+  }
+  if (given && lookup(c, "case.N"))
+    return fail(c, "%s: case.N and case.accuracy: give one (with an accuracy the package picks "
+                "N)", where_of(c, "case.N"));
+  return 0;
+}
+
 int vehl_config_resolve(const vehl_config *c, vehl_run *run)
 {
   if (!c || !run) return VEHL_EINVAL;
   memset(run, 0, sizeof *run);
   if (c->err[0]) return VEHL_EINVAL; /* an earlier read failed */
   if (resolve_point(c, &run->par, &run->opt, &run->tau, &run->E_ref)) return VEHL_EINVAL;
+  if (resolve_accuracy(c, run)) return VEHL_EINVAL;
   int any = 0, study = 0;
   for (size_t i = 0; i < c->n; i++) any |= !strncmp(c->e[i].key, "sweep.", 6);
   for (size_t i = 0; i < c->n; i++) study |= !strncmp(c->e[i].key, "study.", 6);
+  const entry *sp = lookup(c, "sweep.parameter");
+  if (sp && !strncmp(sp->val, "accuracy", 8))
+    return fail(c, "%s: sweep.parameter = %s: an accuracy target is not a parameter of the case",
+                sp->where, sp->val);
+  if (run->accuracy > 0 && (any || study))
+    return fail(c, "%s: case.accuracy applies to a single solve, not to a [%s]",
+                where_of(c, "case.accuracy"), any ? "sweep" : "study");
   if (any && study)
     return fail(c, "%s: [sweep] and [study] together: a sweep is a study of one key; give one "
                 "of them", where_of(c, "sweep.parameter"));

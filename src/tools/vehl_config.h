@@ -35,6 +35,9 @@ typedef struct {
   vehl_params *points;      /* resolved and checked parameters of every point (n) */
   vehl_study *study;        /* a [study]: the grid (axes set, every point checked); else NULL.
                                Its points' parameters: vehl_config_study_point */
+  double accuracy;          /* [case] accuracy: relative target, the package picks the model
+                               (vehl_solve_accuracy); 0: off (par.N and opt.tol as given) */
+  double accuracy_q[VEHL_MODEL_NQ]; /* per-quantity targets (vehl_model.h order); 0: accuracy */
 } vehl_run;
 
 vehl_config *vehl_config_alloc(void);
