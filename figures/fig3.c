@@ -11,7 +11,10 @@ is at the high-angle end of the contact, its outlet at the low-angle end.
 The figure asks for an accuracy, not a grid: each case is solved on the smallest N whose
 estimated relative error of eps, h_min, p_max, chi_B, chi_J, chi_v is below TARGET
 (vehl_solve_adaptive; the chosen N and the estimate are stored). A fixed N on the command line
-overrides it.
+overrides it. With `accuracy = ...` in [case] of fig3.ini (and no N there) the package picks the
+whole model for that target instead (vehl_solve_accuracy: N, Newton tolerance, Prony terms, rigid
+bodies) and each group carries its model card (model_* attributes); without it the path above
+is unchanged.
 
 Every parameter (load, speeds, the soft solid, pairings, target) is in figures/fig3.ini.
 Usage: fig3 fig3.ini OUT.h5 [N]
@@ -59,9 +62,20 @@ int main(int argc, char **argv)
     if (Nfix) par.N = Nfix;
     vehl_result *r = NULL;
     vehl_adapt_info info;
-    st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+    vehl_model_card card;
+    if (run.accuracy > 0 && !Nfix) { /* [case] accuracy: the package picks the model (issue 18) */
+      vehl_accuracy a = vehl_accuracy_default();
+      a.rtol = run.accuracy;
+      for (int q = 0; q < VEHL_MODEL_NQ; q++) a.q_rtol[q] = run.accuracy_q[q];
+      st = vehl_solve_accuracy(&par, &opt, &a, &r, &card);
+      info.N = card.N;
+      info.est_error = 0;
+      for (int q = 0; q < VEHL_MODEL_NQ; q++) info.est_error = fmax(info.est_error, card.err[q]);
+    } else
+      st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
     par.N = info.N;
     if (!st) st = vehl_io_write_solution(f, group[k], &par, r);
+    if (!st && run.accuracy > 0 && !Nfix) st = vehl_model_card_write(f, group[k], &card);
     if (!st && !Nfix) {
       vehl_io_attr_double(f, group[k], "target_rtol", TARGET, "1");
       vehl_io_attr_double(f, group[k], "estimated_rel_error", info.est_error, "1");
@@ -73,7 +87,7 @@ int main(int argc, char **argv)
            group[k] + 1, r->eps, r->attitude * 180 / M_PI, r->h_min / par.c, r->p_max / run.E_ref,
            r->theta_p_max * 180 / M_PI, r->chi_B, r->chi_J, r->chi_vB, r->chi_vB_no_n1, r->chi_vJ);
     printf("fig3 %s: N = %zu (estimated relative error %.1e, target %.0e)\n", group[k] + 1, par.N,
-           Nfix ? NAN : info.est_error, TARGET);
+           Nfix ? NAN : info.est_error, run.accuracy > 0 && !Nfix ? run.accuracy : TARGET);
     vehl_result_free(r);
   }
   vehl_io_attr_double(f, "/", "E0", run.E_ref, "Pa");

@@ -21,6 +21,9 @@ from the chosen model's N0 solve, each grid solved only as far as the target nee
                            the sequenced cold solve (Newton-Krylov, vehl_continuation.c) is faster */
 #define TOL_START 1e-4  /* scaled residual at which the algebraic control takes over */
 #define ALG_ITER_MAX 30 /* Newton iterations of the algebraic control per grid */
+/* the Richardson estimate is multiplied by this: before the asymptotic range it was measured to
+   underestimate the error by up to 10 % (make bench-accuracy, the fine-grid references) */
+#define RICHARDSON_SAFETY 1.25
 
 const char *const vehl_model_qname[NQ] = {"eps", "h_min", "p_max", "chi_B", "chi_J", "chi_vB",
                                           "chi_vJ"};
@@ -333,8 +336,8 @@ static double richardson(const grid *g0, const grid *g1, const grid *g2, double 
       }
     }
     const double f = pow(2, p);
-    ef[j] = d21[j] / (f - 1);
-    if (g0) ef[j] = fmax(ef[j], d10[j] / (f * (f - 1))); /* guards a crossing of the limit */
+    ef[j] = RICHARDSON_SAFETY * d21[j] / (f - 1);
+    if (g0) ef[j] = fmax(ef[j], RICHARDSON_SAFETY * d10[j] / (f * (f - 1))); /* a crossing */
     fac[j] = f;
     pmin = fmin(pmin, p);
   }
