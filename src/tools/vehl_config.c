@@ -825,9 +825,21 @@ static int resolve_study(const vehl_config *c, vehl_run *run)
 }
 
 /* [case] accuracy and its per-quantity targets (issue 18): run->accuracy, run->accuracy_q */
-static int resolve_accuracy(const vehl_config *c, vehl_run *run)
+static int resolve_accuracy(const vehl_config *c, vehl_run *run, int sweep, int study)
 {
   int given = 0, g;
+  const entry *sp = lookup(c, "sweep.parameter");
+  if (sp && !strncmp(sp->val, "accuracy", 8))
+    return fail(c, "%s: sweep.parameter = %s: an accuracy target is not a parameter of the case",
+                sp->where, sp->val);
+  for (size_t i = 0; i < c->n; i++)
+    if (!strncmp(c->e[i].key, "study.accuracy", 14) ||
+        !strncmp(c->e[i].key, "study.case.accuracy", 19))
+      return fail(c, "%s: %s: an accuracy target is not a parameter of the case", c->e[i].where,
+                  c->e[i].key);
+  if (lookup(c, "case.accuracy") && (sweep || study))
+    return fail(c, "%s: case.accuracy applies to a single solve, not to a [%s]",
+                where_of(c, "case.accuracy"), sweep ? "sweep" : "study");
   if (get_num(c, "case.accuracy", 0, &run->accuracy, &given)) return VEHL_EINVAL;
   if (given) NEED(run->accuracy > 0 && run->accuracy <= 0.5, "case.accuracy", run->accuracy,
                   "in (0, 0.5]");
@@ -852,17 +864,11 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
   memset(run, 0, sizeof *run);
   if (c->err[0]) return VEHL_EINVAL; /* an earlier read failed */
   if (resolve_point(c, &run->par, &run->opt, &run->tau, &run->E_ref)) return VEHL_EINVAL;
-  if (resolve_accuracy(c, run)) return VEHL_EINVAL;
   int any = 0, study = 0;
   for (size_t i = 0; i < c->n; i++) any |= !strncmp(c->e[i].key, "sweep.", 6);
   for (size_t i = 0; i < c->n; i++) study |= !strncmp(c->e[i].key, "study.", 6);
-  const entry *sp = lookup(c, "sweep.parameter");
-  if (sp && !strncmp(sp->val, "accuracy", 8))
-    return fail(c, "%s: sweep.parameter = %s: an accuracy target is not a parameter of the case",
-                sp->where, sp->val);
-  if (run->accuracy > 0 && (any || study))
-    return fail(c, "%s: case.accuracy applies to a single solve, not to a [%s]",
-                where_of(c, "case.accuracy"), any ? "sweep" : "study");
+  if (resolve_accuracy(c, run, any, study)) return VEHL_EINVAL;
+
   if (any && study)
     return fail(c, "%s: [sweep] and [study] together: a sweep is a study of one key; give one "
                 "of them", where_of(c, "sweep.parameter"));
