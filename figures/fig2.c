@@ -10,7 +10,9 @@ and load balance with the bearing kernel swapped for Flamant's half-plane along 
 (chord distance, reference length R_B; g_n = 2(1-nu^2)/|n|, g_0 = 0; MODEL.md s. 3).
 
 The figure asks for an accuracy (TARGET, relative error of eps, h_min, p_max, chi_B, chi_J),
-not a grid: each kernel's solve picks the smallest N that meets it (vehl_solve_adaptive); the
+not a grid: each kernel's solve picks the smallest N that meets it (vehl_solve_adaptive; with
+`accuracy = ...` in [case] of fig2.ini and no N there, vehl_solve_accuracy picks the whole model
+and each group carries its model card); the
 chosen N and the estimate are stored. A fixed N on the command line overrides it.
 
 Every parameter (load, speeds, materials, kernels, target) is in figures/fig2.ini.
@@ -53,6 +55,9 @@ int main(int argc, char **argv)
     group[k] = ring ? "/ring" : "/halfplane";
   }
   vehl_solver_opts opt = run.opt;
+  const double run_accuracy = run.accuracy;
+  double run_accuracy_q[VEHL_MODEL_NQ];
+  memcpy(run_accuracy_q, run.accuracy_q, sizeof run_accuracy_q);
   vehl_run_free(&run);
   vehl_figini_free(ini);
 
@@ -63,17 +68,28 @@ int main(int argc, char **argv)
     par.bearing_kernel = kernel[k];
     vehl_result *r = NULL;
     vehl_adapt_info info;
-    st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+    vehl_model_card card;
+    if (run_accuracy > 0 && !Nfix) { /* [case] accuracy: the package picks the model (issue 18) */
+      vehl_accuracy a = vehl_accuracy_default();
+      a.rtol = run_accuracy;
+      for (int q = 0; q < VEHL_MODEL_NQ; q++) a.q_rtol[q] = run_accuracy_q[q];
+      st = vehl_solve_accuracy(&par, &opt, &a, &r, &card);
+      info.N = card.N;
+      info.est_error = 0;
+      for (int q = 0; q < VEHL_MODEL_NQ; q++) info.est_error = fmax(info.est_error, card.err[q]);
+    } else
+      st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
     if (st) break;
     par.N = info.N;
     st = vehl_io_write_solution(f, group[k], &par, r);
+    if (!st && run_accuracy > 0 && !Nfix) st = vehl_model_card_write(f, group[k], &card);
     vehl_io_attr_double(f, group[k], "target_rtol", TARGET, "1");
     vehl_io_attr_double(f, group[k], "estimated_rel_error", info.est_error, "1");
     printf("fig2 %-10s eps = %.4f  attitude = %6.2f deg  h_min/c = %.4f  p_max/E0 = %.4e  "
            "(%zu Newton iterations)\n", group[k] + 1, r->eps, r->attitude * 180 / M_PI,
            r->h_min / par.c, r->p_max / E0, r->stats.iterations);
     printf("fig2 %-10s N = %zu (estimated relative error %.1e, target %.0e)\n", group[k] + 1,
-           par.N, info.est_error, TARGET);
+           par.N, info.est_error, run_accuracy > 0 && !Nfix ? run_accuracy : TARGET);
     vehl_result_free(r);
   }
   vehl_io_attr_double(f, "/", "E0", E0, "Pa");

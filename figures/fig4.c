@@ -9,7 +9,9 @@ journal clockwise. The contact arc is taken where p > 10 % of p_max around the p
 is long and carries little load). The driver
 stores the four edge angles and the displacement there, so the plot and the checks read them.
 
-The grid is chosen for a target accuracy (TARGET, vehl_solve_adaptive) unless N is given.
+The grid is chosen for a target accuracy (TARGET, vehl_solve_adaptive) unless N is given; with
+`accuracy = ...` in [case] of fig4.ini (and no N there) vehl_solve_accuracy picks the whole model
+(issue 18) and /SS carries its model card.
 
 Every parameter (load, speeds, materials, target, contact threshold, K) is in figures/fig4.ini.
 Usage: fig4 fig4.ini OUT.h5 [N]
@@ -19,6 +21,7 @@ Usage: fig4 fig4.ini OUT.h5 [N]
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int main(int argc, char **argv)
 {
@@ -36,15 +39,30 @@ int main(int argc, char **argv)
   vehl_params par = run.par;
   if (Nfix) par.N = Nfix;
   vehl_solver_opts opt = run.opt;
+  const double run_accuracy = run.accuracy;
+  double run_accuracy_q[VEHL_MODEL_NQ];
+  memcpy(run_accuracy_q, run.accuracy_q, sizeof run_accuracy_q);
   vehl_run_free(&run);
   vehl_result *r = NULL;
   vehl_adapt_info info;
   vehl_file *f = vehl_io_create(argv[2], "fig4");
   if (!f) { fprintf(stderr, "fig4: %s\n", vehl_last_error()); return 1; }
-  int st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+  vehl_model_card card;
+  int st;
+  if (run_accuracy > 0 && !Nfix) { /* [case] accuracy: the package picks the model (issue 18) */
+    vehl_accuracy a = vehl_accuracy_default();
+    a.rtol = run_accuracy;
+    for (int q = 0; q < VEHL_MODEL_NQ; q++) a.q_rtol[q] = run_accuracy_q[q];
+    st = vehl_solve_accuracy(&par, &opt, &a, &r, &card);
+    info.N = card.N;
+    info.est_error = 0;
+    for (int q = 0; q < VEHL_MODEL_NQ; q++) info.est_error = fmax(info.est_error, card.err[q]);
+  } else
+    st = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
   const size_t N = info.N;
   par.N = N;
   if (!st) st = vehl_io_write_solution(f, "/SS", &par, r);
+  if (!st && run_accuracy > 0 && !Nfix) st = vehl_model_card_write(f, "/SS", &card);
   if (!st) {
     vehl_io_attr_double(f, "/SS", "target_rtol", TARGET, "1");
     vehl_io_attr_double(f, "/SS", "estimated_rel_error", info.est_error, "1");
