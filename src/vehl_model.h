@@ -18,9 +18,13 @@ of the model from it and justifies each choice with an estimate it checks:
 - rigid bodies: a deformable body whose largest radial displacement on the first (full-model)
   grid stays below `share_model` x target x h_min is treated as rigid, checked the same way
   against that deformable solve;
-- the grid N: doubling from N0 with warm starts; the Richardson estimate per quantity (observed
-  order from three grids, clamped to [1, 3]; 1.2, the smallest order the convergence study
-  measured, from two), each grid's estimate of the algebraic error added;
+- the grid N: doubling from N0 (warm starts up to 2048, the sequenced Newton-Krylov solve above);
+  no choice before three grids. The Richardson estimate per quantity uses its observed order
+  (clamped to [1, 3]; 1 when the two differences alternate in sign; 1.2, the smallest order the
+  convergence study measured, when they are at the algebraic noise), is at least the previous
+  pair's difference extrapolated one halving further (a crossing of the limit), and is
+  multiplied by 1.25 (measured underestimates before the asymptotic range, bench-accuracy). The
+  middle grid is chosen when its estimate meets the target, else the finest;
 - the algebraic tolerance: each grid's Newton iterations stop when the estimated algebraic
   error of every quantity (its change over the last iteration times rho/(1 - rho), rho the
   contraction of the residual over that iteration, or the change itself when rho > 1/2) is
