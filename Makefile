@@ -116,6 +116,7 @@ clean:
 #   freefem  the FreeFem++ cross-check of the liner compliance (check-freefem)
 #   mpi      vehl-mpi, check-mpi, bench-study, map (only these need mpicc)
 #   liner    liner-convergence: the liner's grid-doubling study (issue 15, on request)
+#   accuracy bench-accuracy: the model a target picks against fine-grid references (issue 18)
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
@@ -123,3 +124,4 @@ include mk/paper.mk
 include mk/freefem.mk
 include mk/mpi.mk
 include mk/liner.mk
+include mk/accuracy.mk

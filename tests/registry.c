@@ -20,6 +20,7 @@ void test_cli(void), test_install(void), test_uninstall(void);
 void test_study(void);
 void test_arclength(void);
 void test_badinput(void);
+void test_adapt(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -39,6 +40,7 @@ const test_entry vehl_tests[] = {
   {"cli", test_cli},
   {"badinput", test_badinput},
   {"study", test_study},
+  {"adapt", test_adapt},
   {"examples", test_examples},
   {0, 0}
 };

@@ -62,17 +62,30 @@ static void on_signal(int sig)
   _exit(128 + sig);
 }
 
+static const int caught[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2,
+                             SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF};
+
+/* block (1) or unblock (0) the caught signals: the temporary file is created by vehl_io_create
+   (a unique name, mkstemp), so a signal arriving between its creation and the handler learning
+   its name must wait until the name is known */
+static void hold_signals(int on)
+{
+  sigset_t s;
+  sigemptyset(&s);
+  for (size_t k = 0; k < sizeof caught / sizeof *caught; k++) sigaddset(&s, caught[k]);
+  sigprocmask(on ? SIG_BLOCK : SIG_UNBLOCK, &s, NULL);
+}
+
 static void catch_signals(void)
 {
-  static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2,
-                             SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF};
-  for (size_t k = 0; k < sizeof sigs / sizeof *sigs; k++) {
+  const int *sigs = caught;
+  for (size_t k = 0; k < sizeof caught / sizeof *caught; k++) {
     struct sigaction old, sa;
     if (sigaction(sigs[k], NULL, &old) == 0 && old.sa_handler == SIG_IGN) continue;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    for (size_t j = 0; j < sizeof sigs / sizeof *sigs; j++) sigaddset(&sa.sa_mask, sigs[j]);
+    for (size_t j = 0; j < sizeof caught / sizeof *caught; j++) sigaddset(&sa.sa_mask, sigs[j]);
     sigaction(sigs[k], &sa, NULL);
   }
 }
@@ -144,6 +157,38 @@ static void summary(const vehl_params *p, const vehl_result *r)
   }
   printf("iterations = %zu\n", r->stats.iterations);
   printf("residual = %.3g\n", r->stats.residual);
+}
+
+/* [case] accuracy: vehl_solve_accuracy picks N, the tolerance, the Prony terms and the rigid
+   bodies; the summary and the file's solution group carry its model card (vehl_model.h).
+   Returns 1 if the solve stopped (an estimate above its target included). */
+static int accuracy_solve(const vehl_run *run, vehl_file *f, int *io)
+{
+  vehl_accuracy a = vehl_accuracy_default();
+  a.rtol = run->accuracy;
+  for (int q = 0; q < VEHL_MODEL_NQ; q++) a.q_rtol[q] = run->accuracy_q[q];
+  vehl_result *r = NULL;
+  vehl_model_card card;
+  vehl_clear_error();
+  int st = vehl_solve_accuracy(&run->par, &run->opt, &a, &r, &card);
+  if (st) {
+    fprintf(stderr, "vehl: solve stopped: %s (status %d)%s%s\n", vehl_strerror(st), st,
+            vehl_last_error()[0] ? ": " : "", vehl_last_error());
+    printf("status = %d (%s)\n", st, vehl_strerror(st));
+    if (r) vehl_model_card_print(stdout, "model.", &card);
+    vehl_result_free(r);
+    return 1;
+  }
+  vehl_params p = run->par;
+  p.N = card.N;
+  summary(&p, r);
+  vehl_model_card_print(stdout, "model.", &card);
+  if (f) {
+    *io |= vehl_io_write_solution(f, "/solution", &p, r);
+    *io |= vehl_model_card_write(f, "/solution", &card);
+  }
+  vehl_result_free(r);
+  return 0;
 }
 
 /* the sweep table: x, status and the VEHL_QF_ROW quantities */
@@ -264,12 +309,15 @@ int main(int argc, char **argv)
   vehl_file *f = NULL;
   if (output) {
     catch_signals();
+    hold_signals(1);
     f = vehl_io_create(output, "vehl");
     if (f) {
       /* the unique temporary name (mkstemp in vehl_io): removed by any terminating signal */
       snprintf(tmp_path, sizeof tmp_path, "%s", vehl_io_tmp_path(f));
       have_tmp = 1;
-    } else {
+    }
+    hold_signals(0);
+    if (!f) {
       fprintf(stderr, "vehl: %s\n", vehl_last_error());
       free(dump);
       vehl_run_free(&run);
@@ -280,7 +328,9 @@ int main(int argc, char **argv)
     }
   }
   int stopped = 0, io = 0;
-  if (!run.n) {
+  if (!run.n && run.accuracy > 0) { /* issue 18: the package picks the model */
+    stopped = accuracy_solve(&run, f, &io);
+  } else if (!run.n) {
     vehl_clear_error();
     int st = vehl_solve(ws, &run.par, &run.opt, res);
     if (st) {
