@@ -54,8 +54,13 @@ static void usage(FILE *out)
    `cmd &` in a script: SIGINT) stays ignored. */
 static char tmp_path[1100];
 static volatile sig_atomic_t have_tmp;
+/* while vehl_io_create makes the file (a unique name, mkstemp) its name is not known yet: a
+   signal then is only recorded, and acted on once the name is (the handler may run on any
+   thread of the process, e.g. a BLAS worker, so blocking it on this thread is not enough) */
+static volatile sig_atomic_t creating, pending;
 static void on_signal(int sig)
 {
+  if (creating) { pending = sig; return; }
   if (have_tmp) unlink(tmp_path);
   signal(sig, SIG_DFL);
   raise(sig);
@@ -64,17 +69,6 @@ static void on_signal(int sig)
 
 static const int caught[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2,
                              SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF};
-
-/* block (1) or unblock (0) the caught signals: the temporary file is created by vehl_io_create
-   (a unique name, mkstemp), so a signal arriving between its creation and the handler learning
-   its name must wait until the name is known */
-static void hold_signals(int on)
-{
-  sigset_t s;
-  sigemptyset(&s);
-  for (size_t k = 0; k < sizeof caught / sizeof *caught; k++) sigaddset(&s, caught[k]);
-  sigprocmask(on ? SIG_BLOCK : SIG_UNBLOCK, &s, NULL);
-}
 
 static void catch_signals(void)
 {
@@ -308,15 +302,16 @@ int main(int argc, char **argv)
   }
   vehl_file *f = NULL;
   if (output) {
+    creating = 1;
     catch_signals();
-    hold_signals(1);
     f = vehl_io_create(output, "vehl");
     if (f) {
       /* the unique temporary name (mkstemp in vehl_io): removed by any terminating signal */
       snprintf(tmp_path, sizeof tmp_path, "%s", vehl_io_tmp_path(f));
       have_tmp = 1;
     }
-    hold_signals(0);
+    creating = 0;
+    if (pending) on_signal(pending); /* a signal that came while the file was being made */
     if (!f) {
       fprintf(stderr, "vehl: %s\n", vehl_last_error());
       free(dump);
