@@ -5,8 +5,9 @@
 
 INIH_CFLAGS := $(shell pkg-config --cflags inih 2>/dev/null)
 INIH_LIBS := $(shell pkg-config --libs inih 2>/dev/null || echo -linih)
-CLI_SRC = src/tools/vehl_cli.c src/tools/vehl_config.c src/tools/vehl_study_run.c
-CLI_HDR = src/tools/vehl_config.h src/tools/vehl_study_run.h $(wildcard src/*.h)
+CLI_SRC = src/tools/vehl_cli.c src/tools/vehl_config.c src/tools/vehl_study_run.c \
+  src/tools/vehl_dyncli.c
+CLI_HDR = src/tools/vehl_config.h src/tools/vehl_study_run.h src/tools/vehl_dyncli.h $(wildcard src/*.h)
 
 $(B)/vehl: $(CLI_SRC) $(CLI_HDR) $(LIB) | $(B)/.dir
 	$(CC) $(CFLAGS) -Isrc/tools $(INIH_CFLAGS) $(CLI_SRC) $(LIB) $(LDFLAGS) $(LDLIBS) $(INIH_LIBS) -o $@

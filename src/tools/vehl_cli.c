@@ -16,6 +16,7 @@ writing the result.
 */
 #include "vehl_config.h"
 #include "vehl_study_run.h"
+#include "vehl_dyncli.h"
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -36,6 +37,9 @@ static void usage(FILE *out)
           "Options:\n"
           "  -o, --output FILE   write the full result to FILE (HDF5; via a unique\n"
           "                      temporary FILE.tmp-XXXXXX renamed at the end)\n"
+          "      --coefficients FILE.csv  the dynamic coefficients K, C at the [dynamics]\n"
+          "                      frequencies (default synchronous) as CSV, the ROSS layout\n"
+          "                      frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy (SI per unit length)\n"
           "  -q, --quiet         no progress lines on stderr\n"
           "      --check         validate the configuration, print it and exit\n"
           "      --resume        a [study]: resume from FILE.ckpt (finished paths kept)\n"
@@ -48,10 +52,11 @@ static void usage(FILE *out)
 }
 
 /* an interrupted run removes its temporary file (unlink is async-signal-safe) */
-static char tmp_path[1100];
+static char tmp_path[1100], csv_tmp[1100];
 static void on_signal(int sig)
 {
   if (tmp_path[0]) unlink(tmp_path);
+  if (csv_tmp[0]) unlink(csv_tmp);
   _exit(128 + sig);
 }
 
@@ -64,22 +69,24 @@ static int bad(const char *fmt, const char *a, const char *b)
 }
 
 /* the output's directory must exist and be writable: checked before any work */
-static int check_output(const char *path)
+static int check_output(const char *what, const char *path)
 {
-  char dir[1024];
-  if (!*path) return bad("output = '%s': empty file name%s", path, "");
-  if (strlen(path) >= sizeof dir - 8) return bad("output = %s: path too long%s", path, "");
+  char dir[1024], fmt[128];
+  if (!*path) return bad(strcat(strcpy(fmt, what), " = '%s': empty file name%s"), path, "");
+  if (strlen(path) >= sizeof dir - 8)
+    return bad(strcat(strcpy(fmt, what), " = %s: path too long%s"), path, "");
   struct stat sb;
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
-    return bad("output = %s: is a directory%s", path, "");
+    return bad(strcat(strcpy(fmt, what), " = %s: is a directory%s"), path, "");
   snprintf(dir, sizeof dir, "%s", path);
   char *sl = strrchr(dir, '/');
   if (!sl) strcpy(dir, ".");
   else if (sl == dir) dir[1] = '\0';
   else *sl = '\0';
   if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
-    return bad("output = %s: directory %s does not exist", path, dir);
-  if (access(dir, W_OK) != 0) return bad("output = %s: directory %s is not writable", path, dir);
+    return bad(strcat(strcpy(fmt, what), " = %s: directory %s does not exist"), path, dir);
+  if (access(dir, W_OK) != 0)
+    return bad(strcat(strcpy(fmt, what), " = %s: directory %s is not writable"), path, dir);
   return 0;
 }
 
@@ -152,7 +159,7 @@ static int same_file(const char *a, const char *b)
 
 int main(int argc, char **argv)
 {
-  const char *config = NULL, *output = NULL;
+  const char *config = NULL, *output = NULL, *coeffs = NULL; /* coeffs: --coefficients CSV */
   int quiet = 0, check_only = 0, resume = 0; /* resume: a [study] from its checkpoint */
   long max_paths = 0;
   /* flags are applied after the file, whatever their order on the command line */
@@ -191,6 +198,11 @@ int main(int argc, char **argv)
     } else if (!strncmp(a, "--output=", 9)) {
       if (output) rc = bad("%s: the output is given twice%s", a, "");
       else output = a + 9;
+    } else if (!strcmp(a, "--coefficients") || !strncmp(a, "--coefficients=", 15)) {
+      if (coeffs) rc = bad("%s: the coefficients file is given twice%s", a, "");
+      else if (a[14] == '=') coeffs = a + 15;
+      else if (i + 1 >= argc) rc = bad("%s needs a file name%s", a, "");
+      else coeffs = argv[++i];
     } else if (!strncmp(a, "--", 2) && a[2]) {
       const char *eq = strchr(a + 2, '=');
       if (eq) {
@@ -222,7 +234,17 @@ int main(int argc, char **argv)
   if (rc == EXIT_OK && output && same_file(output, config))
     rc = bad("output = %s is the configuration file %s: refused (it would be overwritten)",
              output, config);
-  if (rc == EXIT_OK && output) rc = check_output(output);
+  if (rc == EXIT_OK && output) rc = check_output("output", output);
+  if (rc == EXIT_OK && coeffs && (run.n || run.study))
+    rc = bad("--coefficients %s: the dynamic coefficients apply to a single solve, not to a "
+             "[sweep] or [study]%s", coeffs, "");
+  if (rc == EXIT_OK && coeffs && run.par.mode != VEHL_MODE_EHL)
+    rc = bad("--coefficients %s: the dynamic coefficients need a lubricated contact (mode = "
+             "ehl)%s", coeffs, "");
+  if (rc == EXIT_OK && coeffs && (same_file(coeffs, config) || (output && !strcmp(coeffs, output))))
+    rc = bad("--coefficients %s: is the configuration file or the output %s: refused", coeffs,
+             same_file(coeffs, config) ? config : output);
+  if (rc == EXIT_OK && coeffs) rc = check_output("coefficients", coeffs);
   /* the configuration as read, whatever its length (stored in the file's "config" attribute) */
   size_t dlen = vehl_config_dump(cfg, NULL, 0);
   char *dump = malloc(dlen + 1);
@@ -277,6 +299,8 @@ int main(int argc, char **argv)
     }
   }
   int stopped = 0, io = 0;
+  vehl_dyncli dyn;
+  memset(&dyn, 0, sizeof dyn);
   if (!run.n) {
     vehl_clear_error();
     int st = vehl_solve(ws, &run.par, &run.opt, res);
@@ -289,6 +313,29 @@ int main(int argc, char **argv)
     } else {
       summary(&run.par, res);
       if (f) io |= vehl_io_write_solution(f, "/solution", &run.par, res);
+      /* [dynamics] or --coefficients: K(Omega), C(Omega) about this steady state */
+      if (run.dynamics || coeffs) {
+        vehl_clear_error();
+        int sd = vehl_dyncli_compute(ws, &run, &dyn);
+        if (sd) {
+          fprintf(stderr, "vehl: dynamic coefficients stopped: %s (status %d)%s%s\n",
+                  vehl_strerror(sd), sd, vehl_last_error()[0] ? ": " : "", vehl_last_error());
+          stopped = 1;
+        } else {
+          vehl_dyncli_print(stdout, &dyn);
+          if (f) io |= vehl_dyncli_write_h5(f, "/solution/dynamics", &dyn);
+          if (coeffs && vehl_dyncli_write_csv(coeffs, &dyn, csv_tmp, sizeof csv_tmp)) {
+            fprintf(stderr, "vehl: %s\n", vehl_last_error());
+            if (f) { vehl_io_close(f, 0); tmp_path[0] = '\0'; f = NULL; }
+            free(dump);
+            vehl_dyncli_free(&dyn);
+            vehl_result_free(res);
+            vehl_workspace_free(ws);
+            vehl_run_free(&run);
+            return EXIT_IO;
+          }
+        }
+      }
     }
   } else {
     progress_ctx pc = {&run, sw, quiet, isatty(2)};
@@ -309,6 +356,7 @@ int main(int argc, char **argv)
     }
   }
   int code = stopped ? EXIT_STOPPED : EXIT_OK;
+  int csv_ok = !stopped; /* the CSV is renamed into place only when the whole run succeeded */
   if (f) {
     io |= vehl_io_attr_string(f, "/", "config", dump);
     if (run.E_ref == run.E_ref) io |= vehl_io_attr_double(f, "/", "E_ref", run.E_ref, "Pa");
@@ -320,8 +368,15 @@ int main(int argc, char **argv)
     if (io || cs) {
       fprintf(stderr, "vehl: %s\n", vehl_last_error()[0] ? vehl_last_error() : "HDF5 write failed");
       code = EXIT_IO;
+      csv_ok = 0;
     }
   }
+  if (coeffs && vehl_dyncli_csv_close(coeffs, csv_tmp, csv_ok)) {
+    fprintf(stderr, "vehl: %s\n", vehl_last_error());
+    code = EXIT_IO;
+  }
+  csv_tmp[0] = '\0';
+  vehl_dyncli_free(&dyn);
   free(dump);
   vehl_sweep_free(sw);
   vehl_result_free(res);

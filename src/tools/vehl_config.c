@@ -70,6 +70,15 @@ static const keydef sweep_keys[] = {
   {"spacing", T_ENUM, "-", "lin", "lin | log", "spacing of a range (log: same sign, != 0)"},
   {0, 0, 0, 0, 0, 0}};
 
+/* [dynamics]: the dynamic coefficients of the single solve (vehl_dynamics.h; paper/MODEL.md s. 8) */
+static const keydef dynamics_keys[] = {
+  {"frequencies", T_LIST, "rad/s", "synchronous",
+   "synchronous | x1, x2, ... | from : to : points [lin|log]; finite, <= 10000",
+   "perturbation (whirl) frequencies Omega; synchronous: Omega = omega_J"},
+  {"rotor_mass", T_NUM, "kg/m", "", "> 0",
+   "rotor mass per unit length: Lund's stability threshold speed"},
+  {0, 0, 0, 0, 0, 0}};
+
 /* [study]: any number key of [case], [bearing], [journal] (vehl_config_study.c) */
 static const keydef study_keys[] = {
   {"<key>", T_LIST, "unit of the key", "", "x1, x2, ... | from : to : points [lin|log]",
@@ -140,6 +149,7 @@ static const keydef *section_keys(const char *sec)
   if (!strcmp(sec, "sweep")) return sweep_keys;
   if (!strcmp(sec, "bearing") || !strcmp(sec, "journal")) return mat_keys;
   if (!strcmp(sec, "study")) return study_keys;
+  if (!strcmp(sec, "dynamics")) return dynamics_keys;
   return NULL;
 }
 
@@ -191,8 +201,8 @@ static int split_key(const char *key, char *sec, size_t ns, char *name, size_t n
   }
   if (strlen(key) >= nn) return 0;
   strcpy(name, key);
-  static const char *bare[] = {"case", "solver", "sweep"};
-  for (int i = 0; i < 3; i++)
+  static const char *bare[] = {"case", "solver", "sweep", "dynamics"};
+  for (int i = 0; i < 4; i++)
     if (find_def(bare[i], name)) { snprintf(sec, ns, "%s", bare[i]); return 1; }
   return 0;
 }
@@ -236,7 +246,7 @@ static int put(vehl_config *c, const char *sec, const char *name, const char *va
   if (!*sec) sec = "case"; /* keys before any section belong to [case] */
   if (!section_keys(sec))
     return fail(c, "%s: unknown section [%s] (sections: case, bearing, journal, solver, sweep, "
-                "study)",
+                "study, dynamics)",
                 where, sec);
   if (!find_def(sec, name) && !strcmp(sec, "study"))
     return fail(c, "%s: [study] %s: not a number key of [case], [bearing] or [journal] (a swept "
@@ -662,6 +672,9 @@ void vehl_run_free(vehl_run *r)
   r->study = NULL;
   free(r->x);
   free(r->points);
+  free(r->freq);
+  r->freq = NULL;
+  r->nfreq = 0;
   r->x = NULL;
   r->points = NULL;
   r->n = 0;
@@ -814,6 +827,48 @@ static int resolve_study(const vehl_config *c, vehl_run *run)
   return 0;
 }
 
+/* [dynamics]: the frequencies (synchronous: omega_J; a list; a range as for [study]) and the
+   rotor mass; a single solve in EHL only */
+static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
+{
+  int given = 0;
+  for (size_t i = 0; i < c->n; i++) given |= !strncmp(c->e[i].key, "dynamics.", 9);
+  run->dynamics = given;
+  run->rotor_mass = NAN;
+  if (given && several)
+    return fail(c, "%s: [dynamics] applies to a single solve, not to a [sweep] or [study]",
+                where_of(c, lookup(c, "dynamics.frequencies") ? "dynamics.frequencies"
+                                                               : "dynamics.rotor_mass"));
+  if (several) return 0;
+  if (given && run->par.mode != VEHL_MODE_EHL)
+    return fail(c, "%s: [dynamics] needs a lubricated contact (mode = ehl)",
+                where_of(c, "case.mode"));
+  double m;
+  int gm;
+  if (get_num(c, "dynamics.rotor_mass", NAN, &m, &gm)) return VEHL_EINVAL;
+  if (gm) NEED(m > 0, "dynamics.rotor_mass", m, "> 0 (kg/m)");
+  run->rotor_mass = m;
+  const entry *e = lookup(c, "dynamics.frequencies");
+  if (!e || !strcmp(e->val, "synchronous")) {
+    run->freq = malloc(sizeof *run->freq);
+    if (!run->freq) return fail(c, "dynamics: out of memory");
+    run->freq[0] = run->par.omega_J;
+    run->nfreq = 1;
+    run->freq_synchronous = 1;
+    return 0;
+  }
+  if (study_axis(c, e, &run->freq, &run->nfreq)) return VEHL_EINVAL;
+  if (run->nfreq > VEHL_CONFIG_MAX_FREQUENCIES) {
+    free(run->freq);
+    run->freq = NULL;
+    size_t nf = run->nfreq;
+    run->nfreq = 0;
+    return fail(c, "%s: dynamics.frequencies = %s: %zu frequencies: at most %d", e->where, e->val,
+                nf, VEHL_CONFIG_MAX_FREQUENCIES);
+  }
+  return 0;
+}
+
 int vehl_config_resolve(const vehl_config *c, vehl_run *run)
 {
   if (!c || !run) return VEHL_EINVAL;
@@ -826,6 +881,7 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
   if (any && study)
     return fail(c, "%s: [sweep] and [study] together: a sweep is a study of one key; give one "
                 "of them", where_of(c, "sweep.parameter"));
+  if (resolve_dynamics(c, run, any || study)) return VEHL_EINVAL;
   if (study) return resolve_study(c, run);
   if (!any) return 0;
 
@@ -941,13 +997,14 @@ static void help_table(FILE *out, const char *sec, const keydef *t)
 
 void vehl_config_help(FILE *out)
 {
-  fprintf(out, "Configuration keys (INI sections; as flags: --key=value for [case], [solver] and "
-               "[sweep],\n--bearing.key=value and --journal.key=value for the bodies). Units: "
-               "'-' dimensionless.\n");
+  fprintf(out, "Configuration keys (INI sections; as flags: --key=value for [case], [solver], "
+               "[sweep] and\n[dynamics], --bearing.key=value and --journal.key=value for the "
+               "bodies). Units: '-' dimensionless.\n");
   help_table(out, "case", case_keys);
   help_table(out, "bearing", mat_keys);
   help_table(out, "journal", mat_keys);
   help_table(out, "solver", solver_keys);
   help_table(out, "sweep", sweep_keys);
   help_table(out, "study", study_keys);
+  help_table(out, "dynamics", dynamics_keys);
 }

@@ -19,6 +19,7 @@ This unit has no `main` and prints nothing: the command line (vehl_cli.c) and th
 #include "vehl.h"
 
 #define VEHL_CONFIG_MAX_POINTS 1000 /* sweep points */
+#define VEHL_CONFIG_MAX_FREQUENCIES 10000 /* [dynamics] frequencies */
 
 typedef struct vehl_config vehl_config;
 
@@ -35,11 +36,18 @@ typedef struct {
   vehl_params *points;      /* resolved and checked parameters of every point (n) */
   vehl_study *study;        /* a [study]: the grid (axes set, every point checked); else NULL.
                                Its points' parameters: vehl_config_study_point */
+  /* [dynamics] (a single solve; vehl_dynamics.h) */
+  int dynamics;             /* 1: a [dynamics] key was given */
+  size_t nfreq;             /* frequencies (single solve: >= 1, default the synchronous one) */
+  double *freq;             /* perturbation frequencies Omega [rad/s] (nfreq) */
+  int freq_synchronous;     /* 1: frequencies = synchronous, freq[0] = omega_J */
+  double rotor_mass;        /* rotor mass per unit length [kg/m]; NAN if not given */
 } vehl_run;
 
 vehl_config *vehl_config_alloc(void);
 void vehl_config_free(vehl_config *c);
-/* Read an INI file (sections [case], [bearing], [journal], [solver], [sweep]). */
+/* Read an INI file (sections [case], [bearing], [journal], [solver], [sweep], [study],
+   [dynamics]). */
 int vehl_config_read_file(vehl_config *c, const char *path);
 /* The same from a NUL-terminated string; `name` labels the messages. */
 int vehl_config_read_string(vehl_config *c, const char *text, const char *name);

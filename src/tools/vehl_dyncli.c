@@ -1,0 +1,167 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dyncli.c: K(Omega), C(Omega) and Lund's threshold for the command line (vehl_dyncli.h)
+
+The coefficients come from vehl_dynamics_coefficients (one complex solve per frequency, paper
+MODEL.md s. 8), Lund's analysis from vehl_dynamics_lund with the journal's speed |omega_J| as the
+reference (the rotor is the journal). Nothing here computes physics: it formats and writes.
+*/
+#include "vehl_dyncli.h"
+#include <errno.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
+{
+  memset(d, 0, sizeof *d);
+  d->lund_status = -1;
+  d->K_eq = d->gamma = d->omega_th = NAN;
+  d->rotor_mass = run->rotor_mass;
+  d->synchronous = run->freq_synchronous;
+  d->c = malloc((run->nfreq ? run->nfreq : 1) * sizeof *d->c);
+  if (!d->c) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  d->n = run->nfreq;
+  int st = vehl_dynamics_coefficients(ws, run->freq, run->nfreq, d->c);
+  if (st) return st;
+  d->omega_ref = fabs(run->par.omega_J);
+  if (d->n && d->omega_ref > 0) {
+    /* the mass only scales the threshold speed: without one, 1 kg/m gives K_eq and gamma */
+    const double m = run->rotor_mass == run->rotor_mass ? run->rotor_mass : 1.0;
+    vehl_clear_error();
+    d->lund_status = vehl_dynamics_lund(&d->c[0], d->omega_ref, m, &d->K_eq, &d->gamma,
+                                        &d->omega_th);
+    if (run->rotor_mass != run->rotor_mass) d->omega_th = NAN;
+    vehl_clear_error();
+  }
+  return VEHL_SUCCESS;
+}
+
+void vehl_dyncli_free(vehl_dyncli *d)
+{
+  if (!d) return;
+  free(d->c);
+  d->c = NULL;
+  d->n = 0;
+}
+
+void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
+{
+  const size_t show = d->n <= 20 ? d->n : 20;
+  fprintf(out, "# dynamic coefficients per unit length (paper/MODEL.md s. 8): delta_F = -(K + i "
+               "Omega C) delta_e;\n# K [N/m^2], C [N s/m^2], frequency Omega [rad/s]%s\n",
+          d->synchronous ? " (synchronous: Omega = omega_J)" : "");
+  fprintf(out, "# %13s %13s %13s %13s %13s %13s %13s %13s %13s\n", "frequency", "kxx", "kxy",
+          "kyx", "kyy", "cxx", "cxy", "cyx", "cyy");
+  for (size_t k = 0; k < show; k++) {
+    const vehl_coefficients *c = &d->c[k];
+    fprintf(out, "  %13.6e", c->Omega);
+    for (int j = 0; j < 4; j++) fprintf(out, " %13.6e", c->K[j]);
+    for (int j = 0; j < 4; j++) fprintf(out, " %13.6e", c->C[j]);
+    fprintf(out, "\n");
+  }
+  if (show < d->n) fprintf(out, "# ... %zu more frequencies in the output files\n", d->n - show);
+  if (d->lund_status < 0) {
+    fprintf(out, "# Lund's analysis: not run (omega_J = 0: no rotor speed)\n");
+    return;
+  }
+  if (d->lund_status > 0 || d->lund_status < -1) {
+    fprintf(out, "# Lund's analysis: refused (status %d: the damping matrix is singular)\n",
+            d->lund_status);
+    return;
+  }
+  fprintf(out, "# Lund's stability analysis of a rigid rotor on the coefficients at Omega = %.10g "
+               "rad/s,\n# reference speed |omega_J| = %.10g rad/s\n", d->c[0].Omega, d->omega_ref);
+  fprintf(out, "whirl_ratio = %.10g%s\n", d->gamma,
+          d->gamma == d->gamma ? "" : " (no whirl solution: stable at any rotor mass)");
+  fprintf(out, "K_eq = %.10g N/m^2\n", d->K_eq);
+  if (d->rotor_mass == d->rotor_mass) {
+    fprintf(out, "rotor_mass = %.10g kg/m\n", d->rotor_mass);
+    fprintf(out, "threshold_speed = %.10g rad/s%s\n", d->omega_th,
+            isinf(d->omega_th) ? " (stable at any speed)"
+            : d->omega_th == 0 ? " (K_eq <= 0: unstable at any speed)" : "");
+  }
+}
+
+int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
+{
+  const size_t n = d->n;
+  double *v = malloc((n ? n : 1) * sizeof *v);
+  if (!v) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  static const char *kn[4] = {"kxx", "kxy", "kyx", "kyy"}, *cn[4] = {"cxx", "cxy", "cyx", "cyy"};
+  int st = 0;
+  for (size_t k = 0; k < n; k++) v[k] = d->c[k].Omega;
+  st |= vehl_io_write_array(f, g, "frequency", v, n, "rad/s");
+  for (int j = 0; j < 4; j++) {
+    for (size_t k = 0; k < n; k++) v[k] = d->c[k].K[j];
+    st |= vehl_io_write_array(f, g, kn[j], v, n, "N/m^2");
+    for (size_t k = 0; k < n; k++) v[k] = d->c[k].C[j];
+    st |= vehl_io_write_array(f, g, cn[j], v, n, "N s/m^2");
+  }
+  free(v);
+  st |= vehl_io_attr_string(f, g, "convention",
+                            "delta_F = -(K + i Omega C) delta_e on the journal, x and y as in "
+                            "MODEL.md s. 1, per unit length (multiply by the bearing length L); "
+                            "cavitation boundary held at its steady position (MODEL.md s. 8)");
+  st |= vehl_io_attr_string(f, g, "frequencies", d->synchronous ? "synchronous" : "given");
+  st |= vehl_io_attr_double(f, g, "omega_ref", d->omega_ref, "rad/s");
+  if (d->lund_status == 0) {
+    st |= vehl_io_attr_double(f, g, "lund_frequency", d->c[0].Omega, "rad/s");
+    st |= vehl_io_attr_double(f, g, "whirl_ratio", d->gamma, "1");
+    st |= vehl_io_attr_double(f, g, "K_eq", d->K_eq, "N/m^2");
+    if (d->rotor_mass == d->rotor_mass) {
+      st |= vehl_io_attr_double(f, g, "rotor_mass", d->rotor_mass, "kg/m");
+      st |= vehl_io_attr_double(f, g, "threshold_speed", d->omega_th, "rad/s");
+    }
+  }
+  return st ? VEHL_EIO : VEHL_SUCCESS;
+}
+
+int vehl_dyncli_write_csv(const char *path, const vehl_dyncli *d, char *tmp, size_t ntmp)
+{
+  if (snprintf(tmp, ntmp, "%s.tmp-XXXXXX", path) >= (int)ntmp)
+    VEHL_ERRORF(VEHL_EIO, "coefficients = %s: path too long", path);
+  int fd = mkstemp(tmp);
+  if (fd < 0) {
+    int e = errno;
+    tmp[0] = '\0';
+    VEHL_ERRORF(VEHL_EIO, "coefficients = %s: cannot create the file: %s", path, strerror(e));
+  }
+  mode_t um = umask(0); /* the permissions of a file made by fopen (mkstemp gives 0600) */
+  umask(um);
+  FILE *o = fchmod(fd, 0666 & ~um) == 0 ? fdopen(fd, "w") : NULL;
+  if (!o) { close(fd); unlink(tmp); tmp[0] = '\0'; VEHL_ERROR("coefficients: fdopen failed", VEHL_EIO); }
+  fprintf(o, "frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy\n");
+  for (size_t k = 0; k < d->n; k++) {
+    const vehl_coefficients *c = &d->c[k];
+    fprintf(o, "%.17g", c->Omega);
+    for (int j = 0; j < 4; j++) fprintf(o, ",%.17g", c->K[j]);
+    for (int j = 0; j < 4; j++) fprintf(o, ",%.17g", c->C[j]);
+    fprintf(o, "\n");
+  }
+  int bad = fflush(o) != 0 || ferror(o) || fsync(fileno(o)) != 0;
+  int e = errno;
+  if (fclose(o) != 0 && !bad) { bad = 1; e = errno; }
+  if (bad) {
+    unlink(tmp);
+    tmp[0] = '\0';
+    VEHL_ERRORF(VEHL_EIO, "coefficients = %s: write failed: %s", path, strerror(e));
+  }
+  return VEHL_SUCCESS;
+}
+
+int vehl_dyncli_csv_close(const char *path, const char *tmp, int commit)
+{
+  if (!tmp[0]) return VEHL_SUCCESS;
+  if (!commit) { unlink(tmp); return VEHL_SUCCESS; }
+  if (rename(tmp, path) != 0) {
+    int e = errno;
+    unlink(tmp);
+    VEHL_ERRORF(VEHL_EIO, "coefficients = %s: cannot rename the temporary file: %s", path,
+                strerror(e));
+  }
+  return VEHL_SUCCESS;
+}

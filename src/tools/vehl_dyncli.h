@@ -1,0 +1,45 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dyncli: the dynamic coefficients of the command line's single solve
+
+After a converged single solve, `vehl` computes K(Omega), C(Omega) at the frequencies of the
+configuration's [dynamics] section (vehl_dynamics.h; paper/MODEL.md s. 8) when that section or
+`--coefficients FILE.csv` is given, and Lund's stability threshold (vehl_dynamics_lund) from the
+coefficients at the first frequency. It prints them with the summary, writes them to the HDF5
+output (`/solution/dynamics`, every dataset with its unit) and to the CSV file, whose header
+`frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy` is the layout a ROSS bearing element reads (SI, per
+unit length: multiply by the bearing length L). The CSV is written under a unique temporary
+name and renamed only when the whole run succeeded, as the HDF5 file is.
+*/
+#ifndef VEHL_DYNCLI_H
+#define VEHL_DYNCLI_H
+#include <stdio.h>
+#include "vehl.h"
+#include "vehl_dynamics.h"
+#include "vehl_config.h"
+
+typedef struct {
+  size_t n;                /* frequencies */
+  vehl_coefficients *c;    /* the coefficients at each (n) */
+  double omega_ref;        /* Lund's reference speed |omega_J| [rad/s] (0: no Lund analysis) */
+  double rotor_mass;       /* [kg/m], NAN if not given */
+  int lund_status;         /* of vehl_dynamics_lund at the first frequency (or -1: not run) */
+  double K_eq, gamma, omega_th; /* Lund at the first frequency ([N/m^2], [-], [rad/s]) */
+  int synchronous;         /* the frequency is the synchronous one (omega_J) */
+} vehl_dyncli;
+
+/* The coefficients about the converged state of `ws` at run->freq. Returns a status (the
+   message through vehl_last_error). Free with vehl_dyncli_free. */
+int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d);
+void vehl_dyncli_free(vehl_dyncli *d);
+/* The summary lines (a table of at most 20 frequencies, then Lund's whirl ratio and threshold). */
+void vehl_dyncli_print(FILE *out, const vehl_dyncli *d);
+/* The arrays and Lund's results into `group` (e.g. "/solution/dynamics"). */
+int vehl_dyncli_write_h5(vehl_file *f, const char *group, const vehl_dyncli *d);
+/* The CSV into a new temporary file beside `path` (its name into tmp, size >= strlen(path) + 16,
+   for a signal handler); 0 or VEHL_EIO with the system's reason. */
+int vehl_dyncli_write_csv(const char *path, const vehl_dyncli *d, char *tmp, size_t ntmp);
+/* commit = 1: rename tmp to path; 0: remove tmp. 0 or VEHL_EIO. */
+int vehl_dyncli_csv_close(const char *path, const char *tmp, int commit);
+
+#endif
