@@ -16,6 +16,7 @@ void test_io(void);
 void test_examples(void);
 void test_cli(void), test_install(void), test_uninstall(void);
 void test_study(void);
+void test_dyncli(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -31,6 +32,7 @@ const test_entry vehl_tests[] = {
   {"io", test_io},
   {"cli", test_cli},
   {"study", test_study},
+  {"dyncli", test_dyncli},
   {"examples", test_examples},
   {0, 0}
 };

@@ -1,0 +1,335 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# test_dyncli.c: the dynamic coefficients through the command line ([dynamics], --coefficients)
+
+The binary (`$VEHL_BIN`, default build/vehl) is run as a user would:
+
+- the CSV (header, rows) and the HDF5 group /solution/dynamics hold what the library gives when
+  called directly with the same parameters (vehl_params_paper + vehl_solve +
+  vehl_dynamics_coefficients in-process), and the summary's whirl ratio, K_eq and threshold
+  speed are vehl_dynamics_lund on the first frequency's coefficients;
+- the default frequency is the synchronous one (omega_J); a range gives its points;
+- K and C are even in Omega (a real linear system: Z(-Omega) = conj Z(Omega)), computed
+  independently at +-Omega;
+- bad input (non-finite or too many frequencies, a rotor mass <= 0, dynamics with a sweep or a dry
+  contact, an unusable CSV path) is refused with exit 2 and a message naming the key, and leaves
+  no file; a stopped solve leaves no CSV.
+*/
+#include "check.h"
+#include "vehl.h"
+#include <glob.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static char tmp[256];
+static char out[65536], err[65536];
+
+static const char *bin(void)
+{
+  const char *b = getenv("VEHL_BIN");
+  return b && *b ? b : "build/vehl";
+}
+
+static void slurp(const char *path, char *buf, size_t n)
+{
+  buf[0] = '\0';
+  FILE *f = fopen(path, "rb");
+  if (!f) return;
+  size_t k = fread(buf, 1, n - 1, f);
+  buf[k] = '\0';
+  fclose(f);
+}
+
+static int sh(const char *cmd)
+{
+  char full[8192], o[300], e[300];
+  snprintf(o, sizeof o, "%s/stdout", tmp);
+  snprintf(e, sizeof e, "%s/stderr", tmp);
+  snprintf(full, sizeof full, "{ %s\n} >%s 2>%s", cmd, o, e);
+  int st = system(full);
+  slurp(o, out, sizeof out);
+  slurp(e, err, sizeof err);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+}
+
+static int vehl(const char *args)
+{
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
+  return sh(cmd);
+}
+
+static int exists(const char *path)
+{
+  struct stat sb;
+  return stat(path, &sb) == 0;
+}
+
+static int tmp_left(const char *path)
+{
+  char pat[400];
+  snprintf(pat, sizeof pat, "%s.tmp*", path);
+  glob_t gl;
+  int n = glob(pat, 0, NULL, &gl) == 0 ? (int)gl.gl_pathc : 0;
+  if (n) globfree(&gl);
+  return n;
+}
+
+static const char *oneline(const char *s, size_t max)
+{
+  static char buf[4][512];
+  static int k;
+  char *b = buf[k++ % 4];
+  size_t i = 0;
+  for (; *s && i + 4 < sizeof buf[0] && i < max; s++) {
+    if (*s == '\n') { if (s[1]) { memcpy(b + i, " | ", 3); i += 3; } }
+    else b[i++] = *s;
+  }
+  b[i] = '\0';
+  return b;
+}
+
+static double stdout_value(const char *key)
+{
+  char pat[64];
+  snprintf(pat, sizeof pat, "%s = ", key);
+  for (const char *p = out; (p = strstr(p, pat)); p++)
+    if (p == out || p[-1] == '\n') return strtod(p + strlen(pat), NULL);
+  return NAN;
+}
+
+/* the CSV: header into hdr, rows of 9 numbers into v (at most cap rows); returns the rows */
+static int read_csv(const char *path, char *hdr, size_t nh, double (*v)[9], int cap)
+{
+  FILE *f = fopen(path, "r");
+  hdr[0] = '\0';
+  if (!f) return -1;
+  char line[1024];
+  int n = 0;
+  if (fgets(line, sizeof line, f)) snprintf(hdr, nh, "%.200s", line);
+  while (fgets(line, sizeof line, f)) {
+    if (n >= cap) { n = cap + 1; break; }
+    char *p = line, *e;
+    int k = 0;
+    for (; k < 9; k++) {
+      v[n][k] = strtod(p, &e);
+      if (e == p) break;
+      p = *e == ',' ? e + 1 : e;
+    }
+    if (k < 9 || (*p && *p != '\n')) { fclose(f); return -2; }
+    n++;
+  }
+  fclose(f);
+  return n;
+}
+
+static double h5_dyn(const char *file, const char *name, size_t k)
+{
+  vehl_h5 *f = vehl_h5_open(file);
+  size_t n = 0;
+  double *v = f ? vehl_h5_array(f, "/solution/dynamics", name, &n) : NULL;
+  double r = v && k < n ? v[k] : NAN;
+  free(v);
+  vehl_h5_close(f);
+  return r;
+}
+
+static double relmax(const double *a, const double *b, int n)
+{
+  double m = 0, s = 0;
+  for (int k = 0; k < n; k++) s = fmax(s, fabs(b[k]));
+  for (int k = 0; k < n; k++) m = fmax(m, fabs(a[k] - b[k]));
+  return s > 0 ? m / s : m;
+}
+
+static void test_good(void)
+{
+  char args[2048], csv[300], h5[300], hdr[256];
+  double v[16][9];
+  const size_t N = 128;
+  /* the library, in-process: HS at the paper's point */
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  int st = vehl_solve(w, &p, &o, r);
+  const double Om[4] = {0.2, 0, -0.2, -0.4};
+  vehl_coefficients c[4];
+  st |= vehl_dynamics_coefficients(w, Om, 4, c);
+  check_true("dyncli: direct solve and coefficients", st == 0, "status %d", st);
+
+  snprintf(csv, sizeof csv, "%s/k.csv", tmp);
+  snprintf(h5, sizeof h5, "%s/k.h5", tmp);
+  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --frequencies=\"0.2, 0 -0.2\" "
+           "--dynamics.rotor_mass=5 --coefficients %s -o %s", N, csv, h5);
+  int rc = vehl(args);
+  check_true("dyncli: exit 0", rc == 0, "%d; stderr: %s", rc, oneline(err, 200));
+  int n = read_csv(csv, hdr, sizeof hdr, v, 16);
+  check_true("dyncli CSV: the ROSS header, one row per frequency",
+             n == 3 && !strcmp(hdr, "frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy\n"), "%d rows, "
+             "header %s", n, oneline(hdr, 100));
+  if (n != 3) return;
+  double kc[9], worst = 0, worst_h5 = 0;
+  static const char *names[9] = {"frequency", "kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"};
+  for (int k = 0; k < 3; k++) {
+    kc[0] = c[k].Omega;
+    for (int j = 0; j < 4; j++) { kc[1 + j] = c[k].K[j]; kc[5 + j] = c[k].C[j]; }
+    worst = fmax(worst, fmax(relmax(v[k] + 1, kc + 1, 4), relmax(v[k] + 5, kc + 5, 4)));
+    worst = fmax(worst, fabs(v[k][0] - kc[0]));
+    for (int j = 0; j < 9; j++) {
+      double hv = h5_dyn(h5, names[j], (size_t)k);
+      worst_h5 = fmax(worst_h5, hv == v[k][j] ? 0 : isnan(hv) ? INFINITY : fabs(hv - v[k][j]) /
+                                                   fmax(fabs(v[k][j]), 1e-300));
+    }
+  }
+  check_close("dyncli CSV vs the library in-process (rel. to max |K|, |C|)", worst, 0, 0, 1e-9,
+              "vehl_params_paper + vehl_solve + vehl_dynamics_coefficients, HS, N = 128");
+  check_close("dyncli HDF5 /solution/dynamics vs the CSV (every entry, rel.)", worst_h5, 0, 0,
+              1e-15, "the same numbers (%.17g in the CSV)");
+  /* Lund on the first frequency's coefficients */
+  double Keq, gam, wth;
+  st = vehl_dynamics_lund(&c[0], fabs(p.omega_J), 5.0, &Keq, &gam, &wth);
+  check_true("dyncli: Lund in-process", st == 0, "status %d", st);
+  check_close("dyncli summary: K_eq", stdout_value("K_eq"), Keq, 1e-8, 0,
+              "vehl_dynamics_lund on the coefficients at the first frequency");
+  const double g = stdout_value("whirl_ratio"), t = stdout_value("threshold_speed");
+  check_true("dyncli summary: whirl_ratio, threshold_speed (rotor_mass = 5 kg/m)",
+             (isnan(gam) ? isnan(g) : fabs(g - gam) <= 1e-8 * gam) &&
+             (isinf(wth) ? isinf(t) : fabs(t - wth) <= 1e-8 * fabs(wth)) &&
+             stdout_value("rotor_mass") == 5, "whirl_ratio %g (%g), threshold %g (%g)", g, gam,
+             t, wth);
+  snprintf(args, sizeof args, "h5dump -a /solution/dynamics/kxx/unit -a /solution/dynamics/cyy/unit "
+           "-a /solution/dynamics/frequency/unit %s", h5);
+  rc = sh(args);
+  check_true("dyncli HDF5: units N/m^2, N s/m^2, rad/s", rc == 0 && strstr(out, "\"N/m^2\"") &&
+             strstr(out, "\"N s/m^2\"") && strstr(out, "\"rad/s\""), "%s", oneline(out, 200));
+  /* evenness: a real system, Z(-Omega) = conj Z(Omega), so K and C are even in Omega */
+  check_close("dyncli: K, C at Omega = -0.2 vs +0.2 rad/s (rel.)",
+              fmax(relmax(v[2] + 1, v[0] + 1, 4), relmax(v[2] + 5, v[0] + 5, 4)), 0, 0, 1e-9,
+              "real linear system: Z(-Omega) = conj Z(Omega), independent solves");
+
+  /* default: the synchronous frequency omega_J, no [dynamics] section needed */
+  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --coefficients=%s", N, csv);
+  rc = vehl(args);
+  n = read_csv(csv, hdr, sizeof hdr, v, 16);
+  check_true("dyncli default: one synchronous row, Omega = omega_J = -0.4 rad/s",
+             rc == 0 && n == 1 && v[0][0] == -0.4 && strstr(out, "synchronous"), "exit %d, %d "
+             "rows, Omega %g", rc, n, n > 0 ? v[0][0] : NAN);
+  if (n == 1) {
+    kc[0] = 0;
+    for (int j = 0; j < 4; j++) { kc[1 + j] = c[3].K[j]; kc[5 + j] = c[3].C[j]; }
+    check_close("dyncli default: the synchronous coefficients vs in-process (rel.)",
+                fmax(relmax(v[0] + 1, kc + 1, 4), relmax(v[0] + 5, kc + 5, 4)), 0, 0, 1e-9,
+                "vehl_dynamics_coefficients at Omega = -0.4 rad/s");
+  }
+  /* a range, and the summary without a CSV */
+  snprintf(args, sizeof args, "examples/hs.ini --N=%zu --frequencies=\"-0.4 : 0.4 : 5\" "
+           "--coefficients %s", N, csv);
+  rc = vehl(args);
+  n = read_csv(csv, hdr, sizeof hdr, v, 16);
+  check_true("dyncli range -0.4 : 0.4 : 5: five rows, 0 included",
+             rc == 0 && n == 5 && v[2][0] == 0 && v[4][0] == 0.4, "exit %d, %d rows", rc, n);
+  rc = vehl("examples/ss.ini --N=128 --frequencies=0");
+  check_true("dyncli [dynamics] without a file: the table and Lund on stdout",
+             rc == 0 && strstr(out, "kxx") && strstr(out, "K_eq = ") && !strstr(out, "threshold"),
+             "exit %d: %s", rc, oneline(err, 200));
+  /* a rigid bearing at a light load: a finite threshold; the summary is vehl_dynamics_lund on the
+     CSV's own numbers, and the whirl ratio is the classic half-frequency whirl of the mean film
+     speed omega_eff = 2 |u_bar| / R_B at small eccentricity */
+  char ini[300];
+  snprintf(ini, sizeof ini, "%s/rigid.ini", tmp);
+  FILE *fi = fopen(ini, "w");
+  if (fi) { fputs("[case]\nW = 1\nN = 128\n[bearing]\nmaterial = rigid\n", fi); fclose(fi); }
+  snprintf(args, sizeof args, "%s --frequencies=0 --rotor_mass=5 --coefficients %s", ini, csv);
+  rc = vehl(args);
+  n = read_csv(csv, hdr, sizeof hdr, v, 16);
+  check_true("dyncli rigid bearing: exit 0, one row", rc == 0 && n == 1, "exit %d, %d rows: %s",
+             rc, n, oneline(err, 200));
+  if (n == 1) {
+    vehl_coefficients cc = {.Omega = v[0][0]};
+    for (int j = 0; j < 4; j++) { cc.K[j] = v[0][1 + j]; cc.C[j] = v[0][5 + j]; }
+    st = vehl_dynamics_lund(&cc, 0.4, 5.0, &Keq, &gam, &wth);
+    check_close("dyncli rigid: summary whirl_ratio vs Lund on the CSV's coefficients",
+                stdout_value("whirl_ratio"), gam, 1e-8, 0, "vehl_dynamics_lund, omega_ref = |omega_J|");
+    check_close("dyncli rigid: summary threshold_speed vs Lund on the CSV's coefficients",
+                stdout_value("threshold_speed"), wth, 1e-8, 0, "vehl_dynamics_lund, m = 5 kg/m");
+    const double RJ = 0.1 - 5e-4, weff = fabs(0.2 * 0.1 - 0.4 * RJ) / 0.1;
+    check_close("dyncli rigid: whirl ratio at eps ~ 0.07 vs half the mean film speed",
+                gam, weff / 2 / 0.4, 1e-2, 0, "half-frequency whirl at small eps (Lund 1966; "
+                "Childs 1993): nu -> omega_eff / 2, omega_eff = (U_B + U_J) / R_B");
+  }
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+}
+
+typedef struct { const char *args; int code; const char *msg; } bad_case;
+
+static void test_bad(void)
+{
+  static const bad_case cases[] = {
+    {"--frequencies=nan", 2, "dynamics.frequencies: 'nan' must be finite"},
+    {"--frequencies=\"0 inf\"", 2, "dynamics.frequencies: 'inf' must be finite"},
+    {"--frequencies=\"0 : 1 : 10001\"", 2, "10001 frequencies: at most 10000"},
+    {"--frequencies=fast", 2, "dynamics.frequencies = fast: 'fast' is not a number"},
+    {"--frequencies=\"0 : 1\"", 2, "a range is 'from : to : points [lin|log]'"},
+    {"--rotor_mass=0", 2, "dynamics.rotor_mass = 0: must be > 0 (kg/m)"},
+    {"--rotor_mass=-3", 2, "dynamics.rotor_mass = -3: must be > 0"},
+    {"--dynamics.frequency=0", 2, "unknown option or key"},
+    {"--sweep.parameter=w_J --values=-0.4,-0.6 --frequencies=0", 2,
+     "[dynamics] applies to a single solve"},
+    {"--sweep.parameter=w_J --values=-0.4,-0.6 --coefficients %T/x.csv", 2,
+     "apply to a single solve, not to a [sweep]"},
+    {"--mode=dry --W=100 --frequencies=0", 2, "[dynamics] needs a lubricated contact"},
+    {"--mode=dry --W=100 --coefficients %T/x.csv", 2, "need a lubricated contact"},
+    {"--coefficients %T/nodir/x.csv", 2, "coefficients = "},
+    {"--coefficients %T", 2, "is a directory"},
+    {"--coefficients", 2, "--coefficients needs a file name"},
+    {"--coefficients %T/x.csv --coefficients=%T/y.csv", 2, "given twice"},
+    {"--coefficients examples/hs.ini", 2, "is the configuration file"},
+  };
+  const size_t n = sizeof cases / sizeof *cases;
+  int n_ok = 0;
+  char x[300], y[300];
+  snprintf(x, sizeof x, "%s/x.csv", tmp);
+  snprintf(y, sizeof y, "%s/y.csv", tmp);
+  for (size_t k = 0; k < n; k++) {
+    char a[1024] = "", args[2048], lab[160];
+    for (const char *q = cases[k].args; *q; q++) {
+      size_t l = strlen(a);
+      if (q[0] == '%' && q[1] == 'T') { snprintf(a + l, sizeof a - l, "%s", tmp); q++; }
+      else if (l + 1 < sizeof a) { a[l] = *q; a[l + 1] = '\0'; }
+    }
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 %s", a);
+    int rc = vehl(args);
+    int left = exists(x) || exists(y) || tmp_left(x) || tmp_left(y);
+    int ok = rc == cases[k].code && strstr(err, cases[k].msg) && !left && !strstr(out, "status");
+    n_ok += ok;
+    snprintf(lab, sizeof lab, "dyncli bad input %zu (%.60s): exit 2, message, nothing written",
+             k + 1, cases[k].args);
+    check_true(lab, ok, "exit %d, left %d: %s", rc, left, oneline(err, 240));
+  }
+  check_true("dyncli bad inputs: all refused", n_ok == (int)n, "%d of %zu", n_ok, n);
+  /* a stopped solve: exit 1, no CSV, no temporary */
+  char args[1024];
+  snprintf(args, sizeof args, "examples/hs.ini --N=128 --max_iter=1 --coefficients %s", x);
+  int rc = vehl(args);
+  check_true("dyncli stopped solve: exit 1, no CSV", rc == 1 && !exists(x) && !tmp_left(x),
+             "exit %d, file %d", rc, exists(x));
+}
+
+void test_dyncli(void)
+{
+  snprintf(tmp, sizeof tmp, "%s/vehl-dyncli-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+  if (!mkdtemp(tmp)) { check_true("dyncli: temporary directory", 0, "%s", tmp); return; }
+  check_true("dyncli: binary present", access(bin(), X_OK) == 0, "%s (set VEHL_BIN)", bin());
+  test_good();
+  test_bad();
+  char cmd[300];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);
+  if (strstr(tmp, "/vehl-dyncli-") && system(cmd)) printf("  (could not remove %s)\n", tmp);
+}
