@@ -34,7 +34,7 @@ LIB = $(B)/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 
-FIGS = fig2 fig3 fig4 fig5 fig6
+FIGS = fig2 fig3 fig4 fig5 fig6 fig8
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 # Parallelism. The figures are independent (five drivers, five plots), so `make figures` uses
