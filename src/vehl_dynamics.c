@@ -12,7 +12,8 @@ e^{i Omega t}` on the pressurised arcs I of the steady state (cavitated and supp
 
 with M(Omega) = L_B(Omega) - L_J(Omega) the film compliance at the shifted frequencies. The dense
 complex system on I (LAPACK zgesv, two right-hand sides) gives dpt per unit det; the force on the
-journal is `F = -R_B dth p_s sum_i pt_i (cos, sin)(theta_i)`, so `Z_ab = -dF_a/de_b`.
+journal is `F = -R_B dth p_s sum_i pt_i (cos, sin)(theta_i)`, so `Z_ab = -dF_a/de_b`. At Omega = 0
+the damping is `C = Im dZ/dOmega`, from the same LU: `A dX/dOmega = dB/dOmega - (dA/dOmega) X`.
 */
 #include "vehl_dynamics.h"
 #include "vehl_solver_impl.h"
@@ -47,15 +48,73 @@ static int film_column(const vehl_params *P, size_t N, double Omega, double comp
   return VEHL_SUCCESS;
 }
 
-int vehl_dynamics_impedance(vehl_workspace *w, double Omega, double complex Z[4])
+/* the pressurised arcs of the steady state (the min-rule set at the converged state) */
+static size_t pressurised(const vehl_workspace *w, size_t *idx)
 {
-  return vehl_dynamics_response(w, Omega, Z, NULL);
+  size_t n = 0;
+  for (size_t i = 0; i < w->N; i++) {
+    int act = i == w->rey.supply ||
+              (w->par.cavitation == VEHL_CAV_REYNOLDS && w->x[i] <= w->r[i] / w->d[i]);
+    if (!act) idx[n++] = i;
+  }
+  return n;
 }
 
-int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
-                           double complex *dp)
+/* The perturbed system on the arcs idx (n): A (n x n, column-major) and the two right-hand sides
+   B (n x 2: per unit det_x, det_y) for the film column `col` and the squeeze factor `s`.
+   deriv = 1 assembles the derivative in Omega instead: `col` is then dcol/dOmega, `col0` the
+   column at Omega, `s` ds/dOmega (the pressure stencil tq does not depend on Omega). */
+static void assemble(const vehl_workspace *w, const size_t *idx, size_t n,
+                     const double complex *col, const double complex *col0, double complex s,
+                     int deriv, double complex *A, double complex *B)
 {
-  if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  const size_t N = w->N;
+  const double f = w->ps / w->par.c;
+  for (size_t ii = 0; ii < n; ii++) {
+    const size_t i = idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    double tq[3], Dq[3];
+    vehl_reynolds_row(&w->rey, w->h, w->x, i, tq, Dq);
+    const double complex Dp = Dq[0], D0 = Dq[1] + (deriv ? 0 : s), Dm = Dq[2];
+    for (size_t kk = 0; kk < n; kk++) {
+      const size_t k = idx[kk];
+      double complex v = f * (Dp * col[(ip + N - k) % N] + D0 * col[(i + N - k) % N] +
+                              Dm * col[(im + N - k) % N]);
+      if (deriv) v += s * f * col0[(i + N - k) % N];
+      else {
+        if (k == ip) v += tq[0];
+        if (k == i) v += tq[1];
+        if (k == im) v += tq[2];
+      }
+      A[kk * n + ii] = v;
+    }
+    if (deriv) {
+      B[ii] = s * w->cs[i];
+      B[n + ii] = s * w->sn[i];
+    } else {
+      B[ii] = Dp * w->cs[ip] + D0 * w->cs[i] + Dm * w->cs[im];
+      B[n + ii] = Dp * w->sn[ip] + D0 * w->sn[i] + Dm * w->sn[im];
+    }
+  }
+}
+
+/* Z_ab = -dF_a/de_b from the scaled pressure responses X (n x 2) */
+static void impedance_of(const vehl_workspace *w, const size_t *idx, size_t n,
+                         const double complex *X, double complex Z[4])
+{
+  const double scale = w->ps * w->par.R_B * w->dth / w->par.c;
+  for (int b = 0; b < 2; b++) {
+    double complex zx = 0, zy = 0;
+    for (size_t ii = 0; ii < n; ii++) {
+      zx += X[b * n + ii] * w->cs[idx[ii]];
+      zy += X[b * n + ii] * w->sn[idx[ii]];
+    }
+    Z[0 + b] = scale * zx; /* Z_xb */
+    Z[2 + b] = scale * zy; /* Z_yb */
+  }
+}
+
+static int check_state(const vehl_workspace *w, double Omega)
+{
   if (!w->planned || w->stats.status != VEHL_SUCCESS || w->stats.iterations == 0)
     VEHL_ERROR("dynamics: the workspace holds no converged steady state (solve it first)",
                VEHL_EINVAL);
@@ -64,66 +123,90 @@ int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
     VEHL_ERROR("dynamics: EHL with Reynolds or no cavitation only", VEHL_EINVAL);
   if (!isfinite(Omega))
     VEHL_ERRORF(VEHL_EINVAL, "Omega = %g rad/s: the frequency must be finite", Omega);
+  return VEHL_SUCCESS;
+}
+
+/* The response at Omega; with dZ != NULL also dZ/dOmega by the same LU (one more pair of
+   back-substitutions: A dX = dB - dA X). */
+static int respond(vehl_workspace *w, double Omega, double complex Z[4], double complex dZ[4],
+                   double complex *dp)
+{
+  int st = check_state(w, Omega);
+  if (st) return st;
+  const vehl_params *P = &w->par;
   const size_t N = w->N;
-  /* the pressurised arcs of the steady state (the min-rule set at the converged state) */
-  size_t n = 0;
-  for (size_t i = 0; i < N; i++) {
-    int act = i == w->rey.supply || (P->cavitation == VEHL_CAV_REYNOLDS && w->x[i] <= w->r[i] / w->d[i]);
-    if (!act) w->idx[n++] = i;
-  }
-  double complex *col = malloc(2 * N * sizeof *col), *A = malloc(n * n * sizeof *A);
-  double complex *B = malloc(2 * (n ? n : 1) * sizeof *B);
-  lapack_int *piv = malloc((n ? n : 1) * sizeof *piv);
+  size_t *idx = malloc(N * sizeof *idx);
+  if (!idx) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  const size_t n = pressurised(w, idx), nn = n ? n : 1;
+  double complex *col = malloc(4 * N * sizeof *col), *A = malloc(nn * nn * sizeof *A);
+  double complex *B = malloc(4 * nn * sizeof *B);
+  lapack_int *piv = malloc(nn * sizeof *piv);
   if (!col || !A || !B || !piv) {
-    free(col); free(A); free(B); free(piv);
+    free(idx); free(col); free(A); free(B); free(piv);
     VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
-  int st = film_column(P, N, Omega, col, col + N);
-  if (st) { free(col); free(A); free(B); free(piv); return st; }
-  const double f = w->ps / P->c;
+  st = film_column(P, N, Omega, col, col + N);
   const double complex s = I * Omega * P->R_B * w->dth / fabs(w->ubar);
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
-    double tq[3], Dq[3];
-    vehl_reynolds_row(&w->rey, w->h, w->x, i, tq, Dq);
-    const double complex Dp = Dq[0], D0 = Dq[1] + s, Dm = Dq[2];
-    for (size_t kk = 0; kk < n; kk++) {
-      const size_t k = w->idx[kk];
-      double complex v = f * (Dp * col[(ip + N - k) % N] + D0 * col[(i + N - k) % N] +
-                              Dm * col[(im + N - k) % N]);
-      if (k == ip) v += tq[0];
-      if (k == i) v += tq[1];
-      if (k == im) v += tq[2];
-      A[kk * n + ii] = v;
-    }
-    B[ii] = Dp * w->cs[ip] + D0 * w->cs[i] + Dm * w->cs[im];
-    B[n + ii] = Dp * w->sn[ip] + D0 * w->sn[i] + Dm * w->sn[im];
+  if (!st) assemble(w, idx, n, col, NULL, s, 0, A, B);
+  lapack_int info = 0;
+  if (!st && n) {
+    info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, A, (lapack_int)n, piv);
+    if (!info) LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 2, A, (lapack_int)n, piv, B,
+                              (lapack_int)n);
   }
-  lapack_int info = n ? LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, 2, A, (lapack_int)n, piv, B,
-                                      (lapack_int)n)
-                      : 0;
-  if (info != 0) {
-    free(col); free(A); free(B); free(piv);
-    VEHL_ERRORF(VEHL_ESING, "dynamics: perturbed Reynolds system singular at Omega = %g rad/s "
-                "(zgesv info = %d, %zu pressurised arcs)", Omega, (int)info, n);
-  }
-  if (dp) {
+  if (!st && info != 0)
+    VEHL_ERRORF(st = VEHL_ESING, "dynamics: perturbed Reynolds system singular at Omega = %g "
+                "rad/s (zgetrf info = %d, %zu pressurised arcs)", Omega, (int)info, n);
+  if (!st) impedance_of(w, idx, n, B, Z);
+  if (!st && dp) {
     memset(dp, 0, 2 * N * sizeof *dp);
     for (int b = 0; b < 2; b++)
-      for (size_t ii = 0; ii < n; ii++) dp[b * N + w->idx[ii]] = w->ps / P->c * B[b * n + ii];
+      for (size_t ii = 0; ii < n; ii++) dp[b * N + idx[ii]] = w->ps / P->c * B[b * n + ii];
   }
-  const double scale = w->ps * P->R_B * w->dth / P->c;
-  for (int b = 0; b < 2; b++) {
-    double complex zx = 0, zy = 0;
-    for (size_t ii = 0; ii < n; ii++) {
-      zx += B[b * n + ii] * w->cs[w->idx[ii]];
-      zy += B[b * n + ii] * w->sn[w->idx[ii]];
+  if (!st && dZ) {
+    /* dcol/dOmega by a central difference of the compliance eigenvalues (no solve): Jhat is
+       analytic in the frequency, so the O(dOm^2) truncation is far below round-off */
+    const double dOm = 1e-6 * fmax(fmax(fabs(P->omega_B), fabs(P->omega_J)), 1e-3);
+    double complex *cp = col + 2 * N, *cm = col + 3 * N, *Ad = malloc(nn * nn * sizeof *Ad);
+    if (!Ad) st = VEHL_ENOMEM;
+    if (!st) st = film_column(P, N, Omega + dOm, cp, cm);
+    if (!st) {
+      memcpy(col + N, cp, N * sizeof *cp);
+      st = film_column(P, N, Omega - dOm, cp, cm);
     }
-    Z[0 + b] = scale * zx; /* Z_xb */
-    Z[2 + b] = scale * zy; /* Z_yb */
+    if (!st) {
+      for (size_t j = 0; j < N; j++) cp[j] = (col[N + j] - cp[j]) / (2 * dOm);
+      const double complex ds = I * P->R_B * w->dth / fabs(w->ubar);
+      double complex *Bd = B + 2 * nn;
+      assemble(w, idx, n, cp, col, ds, 1, Ad, Bd);
+      for (int b = 0; b < 2; b++) /* dB - dA X */
+        for (size_t kk = 0; kk < n; kk++) {
+          const double complex xk = B[b * n + kk];
+          const double complex *a = Ad + kk * n;
+          for (size_t ii = 0; ii < n; ii++) Bd[b * n + ii] -= a[ii] * xk;
+        }
+      if (n) LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 2, A, (lapack_int)n, piv, Bd,
+                            (lapack_int)n);
+      impedance_of(w, idx, n, Bd, dZ);
+    }
+    free(Ad);
+    if (st == VEHL_ENOMEM) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
-  free(col); free(A); free(B); free(piv);
-  return VEHL_SUCCESS;
+  free(idx); free(col); free(A); free(B); free(piv);
+  return st;
+}
+
+int vehl_dynamics_impedance(vehl_workspace *w, double Omega, double complex Z[4])
+{
+  if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  return respond(w, Omega, Z, NULL, NULL);
+}
+
+int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
+                           double complex *dp)
+{
+  if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  return respond(w, Omega, Z, NULL, dp);
 }
 
 int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
@@ -131,27 +214,14 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
 {
   if (!w || (!Omega && n) || (!out && n)) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
   for (size_t k = 0; k < n; k++) {
-    double complex Z[4];
-    int st = vehl_dynamics_impedance(w, Omega[k], Z);
+    /* C(0) = d Im Z / d Omega at 0 (Z = K + i Omega C, K even in Omega): from the same LU */
+    double complex Z[4], dZ[4];
+    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL);
     if (st) return st;
     out[k].Omega = Omega[k];
-    double complex Zd[4];
-    double dOm = 0;
-    if (Omega[k] == 0) {
-      /* C(0) = d Im Z / d Omega at 0: Z is analytic in Omega, Im Z odd to first order; a central
-         difference at a small frequency (relative to the body speeds) is exact to O(dOm^2) */
-      const vehl_params *P = &w->par;
-      dOm = 1e-6 * fmax(fmax(fabs(P->omega_B), fabs(P->omega_J)), 1e-3);
-      st = vehl_dynamics_impedance(w, dOm, Zd);
-      if (st) return st;
-      double complex Zm[4];
-      st = vehl_dynamics_impedance(w, -dOm, Zm);
-      if (st) return st;
-      for (int j = 0; j < 4; j++) Zd[j] = (Zd[j] - Zm[j]) / 2;
-    }
     for (int j = 0; j < 4; j++) {
       out[k].K[j] = creal(Z[j]);
-      out[k].C[j] = Omega[k] != 0 ? cimag(Z[j]) / Omega[k] : cimag(Zd[j]) / dOm;
+      out[k].C[j] = Omega[k] != 0 ? cimag(Z[j]) / Omega[k] : cimag(dZ[j]);
     }
   }
   return VEHL_SUCCESS;

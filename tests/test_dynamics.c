@@ -161,8 +161,17 @@ void test_dynamics(void)
       vehl_dynamics_coefficients(w, &Osm, 1, &cs);
       double e2 = 0;
       for (int j = 0; j < 4; j++) e2 = fmax(e2, fabs(cs.C[j] - c[0].C[j]));
-      check_close("dynamics HS: C(0) (central difference in Omega) vs C at Omega = 1e-3 |w_J|",
+      check_close("dynamics HS: C(0) (dZ/dOmega by the same LU) vs C at Omega = 1e-3 |w_J|",
                   e2 / kmax(c[0].C), 0, 0, 1e-5, "Z analytic in Omega: C(Omega) = C(0) + O(Omega^2)");
+      /* the derivative solve against a central difference of two independent solves */
+      const double dO = 1e-6 * fabs(p.omega_J);
+      double complex Zp[4], Zm[4];
+      vehl_dynamics_impedance(w, dO, Zp);
+      vehl_dynamics_impedance(w, -dO, Zm);
+      double e3 = 0;
+      for (int j = 0; j < 4; j++) e3 = fmax(e3, fabs(cimag(Zp[j] - Zm[j]) / (2 * dO) - c[0].C[j]));
+      check_close("dynamics HS: C(0) by the LU derivative vs (Im Z(+d) - Im Z(-d)) / 2d, d = 1e-6 |w_J|",
+                  e3 / kmax(c[0].C), 0, 0, 1e-9, "two independent solves; O(d^2) + round-off / d ~ 1e-10");
     }
     vehl_result_free(r);
     vehl_workspace_free(w);
