@@ -109,9 +109,11 @@ clean:
 #   paper    paper/vehl.pdf, frozen regression references, gallery
 #   freefem  the FreeFem++ cross-check of the liner compliance (check-freefem)
 #   mpi      vehl-mpi, check-mpi, bench-study, map (only these need mpicc)
+#   dynamics bench-dynamics: the dynamic coefficients' cost against a Newton step
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
 include mk/paper.mk
 include mk/freefem.mk
 include mk/mpi.mk
+include mk/dynamics.mk

@@ -1,0 +1,153 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# bench_dynamics: the cost of the dynamic coefficients against a steady Newton step, and the effect
+# of holding the cavitation boundary (paper/MODEL.md s. 8)
+
+1. Cost, side by side in one process (wall clock, best of REPEAT, interleaved): for HS, SH, SS at
+   the Fig. 3 point and N = 512, 1024, one steady Newton step of the converged problem's own path
+   (vehl_ws_newton_direction: assembly + dense reduced LU at N = 512, Newton-Krylov GMRES with the
+   two-grid preconditioner at N = 1024; taken at the converged state with e_x nudged by 1e-4 c, a
+   state mid-iteration), one frequency (vehl_dynamics_impedance at Omega = omega_J) and the pair
+   K(0), C(0) (vehl_dynamics_coefficients at Omega = 0: one LU plus the derivative solve).
+2. The cavitation boundary: K(0), computed with the boundary held, against central finite
+   differences of steady solutions (prescribed eccentricity) at de/c = 1e-7 ... 1e-2, which move
+   the boundary: the number of arcs whose state (pressurised or cavitated) differs between the +de
+   and -de solutions, and the deviation from K(0) relative to max |K|.
+
+Benchmarks are printed, never asserted. Usage: bench_dynamics [REPEAT]
+*/
+#include "vehl.h"
+#include "vehl_dynamics.h"
+#include "vehl_solver_impl.h"
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+/* steady force [N/m] at the journal centre moved by (dx, dy) [m]; the number of pressurised arcs
+   and their states into st (N) */
+static int force_at(vehl_workspace *w, double dx, double dy, double F[2], int *state)
+{
+  const size_t N = w->N;
+  double *save = malloc((N + 2) * sizeof(double));
+  memcpy(save, w->x, (N + 2) * sizeof(double));
+  const int pe = w->par.prescribe_e;
+  const double tol = w->opt.tol;
+  w->par.prescribe_e = 1;
+  w->opt.tol = 1e-13;
+  w->x[N] += dx / w->par.c;
+  w->x[N + 1] += dy / w->par.c;
+  vehl_ws_refresh(w);
+  int st = vehl_ws_newton(w, 80);
+  F[0] = F[1] = 0;
+  for (size_t i = 0; i < N; i++) {
+    F[0] -= w->ps * w->x[i] * w->cs[i] * w->par.R_B * w->dth;
+    F[1] -= w->ps * w->x[i] * w->sn[i] * w->par.R_B * w->dth;
+    if (state) state[i] = !(w->x[i] <= w->r[i] / w->d[i]);
+  }
+  memcpy(w->x, save, (N + 2) * sizeof(double));
+  w->par.prescribe_e = pe;
+  w->opt.tol = tol;
+  vehl_ws_refresh(w);
+  free(save);
+  return st;
+}
+
+int main(int argc, char **argv)
+{
+  setvbuf(stdout, NULL, _IOLBF, 0);
+  const int REPEAT = argc > 1 ? atoi(argv[1]) : 5;
+  const vehl_pairing pair[3] = {VEHL_PAIR_HS, VEHL_PAIR_SH, VEHL_PAIR_SS};
+  const char *pn[3] = {"HS", "SH", "SS"};
+  printf("# bench_dynamics, revision %s: one frequency vs one steady Newton step (best of %d)\n",
+         vehl_revision(), REPEAT);
+  printf("%-4s %5s %5s | %10s %10s | %10s %6s | %10s %6s\n", "case", "N", "arcs", "solve s",
+         "newton s", "1 freq s", "ratio", "K,C(0) s", "ratio");
+  for (size_t N = 512; N <= 1024; N *= 2)
+    for (int q = 0; q < 3; q++) {
+      vehl_params p = vehl_params_paper(pair[q], 2.2e-3, 0.2, -0.4, N);
+      vehl_workspace *w = vehl_workspace_alloc(N);
+      vehl_result *r = vehl_result_alloc(N);
+      vehl_solver_opts o = vehl_solver_opts_default();
+      double t0 = now();
+      int st = vehl_solve(w, &p, &o, r);
+      const double tsolve = now() - t0;
+      if (st) { printf("%s N = %zu: steady solve failed (%d)\n", pn[q], N, st); continue; }
+      double tn = INFINITY, td = INFINITY, t0c = INFINITY;
+      double *xs = malloc((N + 2) * sizeof(double));
+      memcpy(xs, w->x, (N + 2) * sizeof(double));
+      const double Om = p.omega_J, zero = 0;
+      for (int k = 0; k < REPEAT; k++) {
+        w->x[N] += 1e-4;
+        vehl_ws_refresh(w);
+        t0 = now();
+        int sn = vehl_ws_newton_direction(w);
+        tn = fmin(tn, now() - t0);
+        memcpy(w->x, xs, (N + 2) * sizeof(double));
+        vehl_ws_refresh(w);
+        double complex Z[4];
+        vehl_coefficients c;
+        t0 = now();
+        int sd = vehl_dynamics_impedance(w, Om, Z);
+        td = fmin(td, now() - t0);
+        t0 = now();
+        sd |= vehl_dynamics_coefficients(w, &zero, 1, &c);
+        t0c = fmin(t0c, now() - t0);
+        if (sn || sd) printf("  (status: newton %d, dynamics %d)\n", sn, sd);
+      }
+      printf("%-4s %5zu %5zu | %10.4f %10.5f | %10.5f %6.1f | %10.5f %6.1f\n", pn[q], N,
+             N - w->stats.active, tsolve, tn, td, td / tn, t0c, t0c / tn);
+      free(xs);
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+    }
+
+  printf("# the cavitation boundary held: K(0) vs central differences of steady solutions at de\n");
+  printf("%-4s %5s %9s | %8s %8s | %10s\n", "case", "N", "de/c", "moved x", "moved y",
+         "|K_fd - K(0)|/max|K|");
+  for (int q = 0; q < 2; q++) {
+    const size_t N = 512;
+    vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    vehl_solver_opts o = vehl_solver_opts_default();
+    o.tol = 1e-12;
+    if (vehl_solve(w, &p, &o, r)) continue;
+    const double zero = 0;
+    vehl_coefficients c0;
+    vehl_dynamics_coefficients(w, &zero, 1, &c0);
+    double km = 0;
+    for (int j = 0; j < 4; j++) km = fmax(km, fabs(c0.K[j]));
+    int *sp = malloc(N * sizeof(int)), *sm = malloc(N * sizeof(int));
+    const double des[6] = {1e-7, 1e-5, 1e-4, 1e-3, 3e-3, 1e-2};
+    for (int k = 0; k < 6; k++) {
+      const double d = des[k] * p.c;
+      double Fp[2], Fm[2], Kfd[4];
+      int moved[2] = {0, 0}, st = 0;
+      for (int b = 0; b < 2; b++) {
+        st |= force_at(w, b == 0 ? d : 0, b == 1 ? d : 0, Fp, sp);
+        st |= force_at(w, b == 0 ? -d : 0, b == 1 ? -d : 0, Fm, sm);
+        for (size_t i = 0; i < N; i++) moved[b] += sp[i] != sm[i];
+        Kfd[0 + b] = -(Fp[0] - Fm[0]) / (2 * d);
+        Kfd[2 + b] = -(Fp[1] - Fm[1]) / (2 * d);
+      }
+      double e = 0;
+      for (int j = 0; j < 4; j++) e = fmax(e, fabs(Kfd[j] - c0.K[j]));
+      printf("%-4s %5zu %9.1e | %8d %8d | %10.2e%s\n", q ? "SS" : "HS", N, des[k], moved[0],
+             moved[1], e / km, st ? " (a re-solve did not converge)" : "");
+    }
+    free(sp); free(sm);
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+  return 0;
+}
