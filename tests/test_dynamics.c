@@ -12,7 +12,9 @@
 4. Elastic limit: a viscoelastic body with tau -> 0 has the elastic (E_0) body's impedance at every
    frequency.
 5. The perturbed solution satisfies the perturbed equations applied by complex FFT (independent of
-   the dense assembly); Z is continuous at Omega = 0.
+   the dense assembly); Z is continuous at Omega = 0; C(0) from the LU derivative equals the
+   central difference of two solves.
+6. On fine grids (N >= 512) the GMRES solve equals the dense LU's.
 */
 #include "check.h"
 #include "vehl.h"
@@ -289,6 +291,35 @@ void test_dynamics(void)
     check_close("rigid Reynolds: C vs finite differences of quasi-static squeeze solutions",
                 e / kmax(Cfd), 0, 0, 1e-6, "fixed-film LCP with the squeeze source, +-de");
     free(src); free(pp); free(wk); free(act);
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 6. fine grids: GMRES (two-level preconditioner) against the dense complex LU, same state */
+  {
+    const size_t N = 512;
+    vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, N);
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    const double Om[3] = {0, p.omega_J, -2 * p.omega_J};
+    vehl_coefficients ck[3], cd[3];
+    st |= vehl_dynamics_coefficients(w, Om, 3, ck);
+    vehl_solver_krylov(w, 0);
+    st |= vehl_dynamics_coefficients(w, Om, 3, cd);
+    vehl_solver_krylov(w, 1);
+    double e = 0;
+    for (int k = 0; k < 3; k++) {
+      double dk = 0, dc = 0;
+      for (int j = 0; j < 4; j++) {
+        dk = fmax(dk, fabs(ck[k].K[j] - cd[k].K[j]));
+        dc = fmax(dc, fabs(ck[k].C[j] - cd[k].C[j]));
+      }
+      e = fmax(e, fmax(dk / kmax(cd[k].K), dc / kmax(cd[k].C)));
+    }
+    check_true("dynamics N = 512: GMRES and dense solves", st == 0, "status %d", st);
+    check_close("dynamics SS N = 512: GMRES vs dense LU, Omega = 0, omega_J, -2 omega_J (rel.)", e, 0,
+                0, 1e-9, "the same system solved directly (zgetrf); GMRES relative residual 1e-11");
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
