@@ -31,9 +31,9 @@ $(B)/fuzz_config: src/tools/fuzz_config.c src/tools/vehl_config.c $(CLI_HDR) $(L
 	  src/tools/fuzz_config.c src/tools/vehl_config.c $(LIBSRC) $(LDLIBS) $(INIH_LIBS) -o $@
 # the dictionary: section and key names, from the key table through --help
 $(B)/fuzz_config.dict: $(B)/vehl
-	{ for s in case bearing journal solver sweep; do echo "\"[$$s]\""; done; \
+	{ for s in case bearing journal solver sweep study dynamics; do echo "\"[$$s]\""; done; \
 	  $(B)/vehl --help | awk '/^  [A-Za-z]/ { print "\"" $$1 "\"" }' | sort -u; \
-	  for w in rigid elastic viscoelastic C_1 tau_1 C_2 tau_2 lin log opposite half-plane; do \
+	  for w in rigid elastic viscoelastic C_1 tau_1 C_2 tau_2 lin log opposite half-plane synchronous; do \
 	    echo "\"$$w\""; done; } > $@
 fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 	mkdir -p $(B)/fuzz-corpus $(B)/fuzz-artifacts
