@@ -34,7 +34,7 @@ LIB = $(B)/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 
-FIGS = fig2 fig3 fig4 fig5 fig6 fig9 fig10
+FIGS = fig2 fig3 fig4 fig5 fig6 fig8 fig9 fig10
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 # Parallelism. The figures are independent (five drivers, five plots), so `make figures` uses
@@ -117,6 +117,7 @@ clean:
 #   mpi      vehl-mpi, check-mpi, bench-study, map (only these need mpicc)
 #   liner    liner-convergence: the liner's grid-doubling study (issue 15, on request)
 #   accuracy bench-accuracy: the model a target picks against fine-grid references (issue 18)
+#   dynamics bench-dynamics: the dynamic coefficients' cost against a Newton step
 include mk/cli.mk
 include mk/install.mk
 include mk/study.mk
@@ -125,3 +126,4 @@ include mk/freefem.mk
 include mk/mpi.mk
 include mk/liner.mk
 include mk/accuracy.mk
+include mk/dynamics.mk

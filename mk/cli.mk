@@ -5,8 +5,10 @@
 
 INIH_CFLAGS := $(shell pkg-config --cflags inih 2>/dev/null)
 INIH_LIBS := $(shell pkg-config --libs inih 2>/dev/null || echo -linih)
-CLI_SRC = src/tools/vehl_cli.c src/tools/vehl_args.c src/tools/vehl_config.c src/tools/vehl_study_run.c
-CLI_HDR = src/tools/vehl_config.h src/tools/vehl_args.h src/tools/vehl_study_run.h $(wildcard src/*.h)
+CLI_SRC = src/tools/vehl_cli.c src/tools/vehl_args.c src/tools/vehl_config.c \
+  src/tools/vehl_study_run.c src/tools/vehl_dyncli.c
+CLI_HDR = src/tools/vehl_config.h src/tools/vehl_args.h src/tools/vehl_study_run.h \
+  src/tools/vehl_dyncli.h $(wildcard src/*.h)
 
 $(B)/vehl: $(CLI_SRC) $(CLI_HDR) $(LIB) | $(B)/.dir
 	$(CC) $(CFLAGS) -Isrc/tools $(INIH_CFLAGS) $(CLI_SRC) $(LIB) $(LDFLAGS) $(LDLIBS) $(INIH_LIBS) -o $@
@@ -30,9 +32,9 @@ $(B)/fuzz_config: src/tools/fuzz_config.c src/tools/vehl_config.c $(CLI_HDR) $(L
 	  src/tools/fuzz_config.c src/tools/vehl_config.c $(LIBSRC) $(LDLIBS) $(INIH_LIBS) -o $@
 # the dictionary: section and key names, from the key table through --help
 $(B)/fuzz_config.dict: $(B)/vehl
-	{ for s in case bearing journal solver sweep; do echo "\"[$$s]\""; done; \
+	{ for s in case bearing journal solver sweep study dynamics; do echo "\"[$$s]\""; done; \
 	  $(B)/vehl --help | awk '/^  [A-Za-z]/ { print "\"" $$1 "\"" }' | sort -u; \
-	  for w in rigid elastic viscoelastic C_1 tau_1 C_2 tau_2 lin log opposite half-plane; do \
+	  for w in rigid elastic viscoelastic C_1 tau_1 C_2 tau_2 lin log opposite half-plane synchronous; do \
 	    echo "\"$$w\""; done; } > $@
 fuzz: $(B)/fuzz_config $(B)/fuzz_config.dict
 	mkdir -p $(B)/fuzz-corpus $(B)/fuzz-artifacts

@@ -21,6 +21,7 @@ void test_study(void);
 void test_arclength(void);
 void test_badinput(void);
 void test_adapt(void);
+void test_dyncli(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -41,6 +42,7 @@ const test_entry vehl_tests[] = {
   {"badinput", test_badinput},
   {"study", test_study},
   {"adapt", test_adapt},
+  {"dyncli", test_dyncli},
   {"examples", test_examples},
   {0, 0}
 };

@@ -88,6 +88,14 @@ int vehl_args_parse(vehl_args *a, int argc, char **argv)
       a->output = v;
       continue;
     }
+    if (!strcmp(s, "--coefficients") || !strncmp(s, "--coefficients=", 15)) {
+      const char *v = s[14] == '=' ? s + 15 : (i + 1 < argc ? argv[++i] : NULL);
+      if (!v) return bad(a, "%s needs a file name", s);
+      if (a->coefficients) return bad(a, "%s: the coefficients file is given twice", s);
+      if (!*v) return bad(a, "coefficients = '': empty file name");
+      a->coefficients = v;
+      continue;
+    }
     if (!strcmp(s, "-")) return bad(a, "'-': the configuration cannot be read from standard input "
                                     "(give a file name)");
     if (!strncmp(s, "--", 2)) {

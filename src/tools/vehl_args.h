@@ -15,6 +15,7 @@ with its message.
 typedef struct {
   const char *config;     /* the configuration file, or NULL */
   const char *output;     /* -o FILE, or NULL */
+  const char *coefficients; /* --coefficients FILE.csv (dynamic coefficients), or NULL */
   int quiet, check_only;  /* -q, --check */
   int help, version;      /* -h / --help, -V / --version: parsing stopped there */
   int resume;             /* --resume: a [study] from its checkpoint */

@@ -17,6 +17,7 @@ writing the result.
 #include "vehl_args.h"
 #include "vehl_config.h"
 #include "vehl_study_run.h"
+#include "vehl_dyncli.h"
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -37,6 +38,10 @@ static void usage(FILE *out)
           "Options:\n"
           "  -o, --output FILE   write the full result to FILE (HDF5; via a unique\n"
           "                      temporary FILE.tmp-XXXXXX renamed at the end)\n"
+          "      --coefficients FILE   write the dynamic coefficients K, C at the\n"
+          "                      [dynamics] frequencies (default synchronous) to FILE\n"
+          "                      as CSV, the ROSS layout frequency,kxx,kxy,kyx,kyy,\n"
+          "                      cxx,cxy,cyx,cyy (SI per unit length)\n"
           "  -q, --quiet         no progress lines on stderr\n"
           "      --check         validate the configuration, print it and exit\n"
           "      --resume        a [study]: resume from FILE.ckpt (finished paths kept)\n"
@@ -52,7 +57,7 @@ static void usage(FILE *out)
    process is caught while the file exists (unlink is async-signal-safe), then re-raised with
    its default action, so the parent sees the signal. A signal the caller ignores (nohup: SIGHUP;
    `cmd &` in a script: SIGINT) stays ignored. */
-static char tmp_path[1100];
+static char tmp_path[1100], csv_tmp[1100];
 static volatile sig_atomic_t have_tmp;
 /* while vehl_io_create makes the file (a unique name, mkstemp) its name is not known yet: a
    signal then is only recorded, and acted on once the name is (the handler may run on any
@@ -62,6 +67,7 @@ static void on_signal(int sig)
 {
   if (creating) { pending = sig; return; }
   if (have_tmp) unlink(tmp_path);
+  if (csv_tmp[0]) unlink(csv_tmp);
   signal(sig, SIG_DFL);
   raise(sig);
   _exit(128 + sig);
@@ -101,22 +107,24 @@ static int bad(const char *fmt, const char *a, const char *b)
 }
 
 /* the output's directory must exist and be writable: checked before any work */
-static int check_output(const char *path)
+static int check_output(const char *what, const char *path)
 {
-  char dir[1024];
-  if (!*path) return bad("output = '%s': empty file name%s", path, "");
-  if (strlen(path) >= sizeof dir - 8) return bad("output = %s: path too long%s", path, "");
+  char dir[1024], fmt[128];
+  if (!*path) return bad(strcat(strcpy(fmt, what), " = '%s': empty file name%s"), path, "");
+  if (strlen(path) >= sizeof dir - 8)
+    return bad(strcat(strcpy(fmt, what), " = %s: path too long%s"), path, "");
   struct stat sb;
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
-    return bad("output = %s: is a directory%s", path, "");
+    return bad(strcat(strcpy(fmt, what), " = %s: is a directory%s"), path, "");
   snprintf(dir, sizeof dir, "%s", path);
   char *sl = strrchr(dir, '/');
   if (!sl) strcpy(dir, ".");
   else if (sl == dir) dir[1] = '\0';
   else *sl = '\0';
   if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
-    return bad("output = %s: directory %s does not exist", path, dir);
-  if (access(dir, W_OK) != 0) return bad("output = %s: directory %s is not writable", path, dir);
+    return bad(strcat(strcpy(fmt, what), " = %s: directory %s does not exist"), path, dir);
+  if (access(dir, W_OK) != 0)
+    return bad(strcat(strcpy(fmt, what), " = %s: directory %s is not writable"), path, dir);
   return 0;
 }
 
@@ -237,7 +245,7 @@ int main(int argc, char **argv)
   vehl_config *cfg = vehl_config_alloc();
   int pst = vehl_args_parse(&args, argc, argv);
   if (!cfg || pst == -2) { fprintf(stderr, "vehl: out of memory\n"); return EXIT_USAGE; }
-  const char *config = args.config, *output = args.output;
+  const char *config = args.config, *output = args.output, *coeffs = args.coefficients;
   const int quiet = args.quiet, check_only = args.check_only, resume = args.resume;
   const long max_paths = args.max_paths;
   const size_t nflags = args.nflags;
@@ -267,7 +275,17 @@ int main(int argc, char **argv)
   if (rc == EXIT_OK && output && same_file(output, config))
     rc = bad("output = %s is the configuration file %s: refused (it would be overwritten)",
              output, config);
-  if (rc == EXIT_OK && output) rc = check_output(output);
+  if (rc == EXIT_OK && output) rc = check_output("output", output);
+  if (rc == EXIT_OK && coeffs && (run.n || run.study))
+    rc = bad("--coefficients %s: the dynamic coefficients apply to a single solve, not to a "
+             "[sweep] or [study]%s", coeffs, "");
+  if (rc == EXIT_OK && coeffs && run.par.mode != VEHL_MODE_EHL)
+    rc = bad("--coefficients %s: the dynamic coefficients need a lubricated contact (mode = "
+             "ehl)%s", coeffs, "");
+  if (rc == EXIT_OK && coeffs && (same_file(coeffs, config) || (output && !strcmp(coeffs, output))))
+    rc = bad("--coefficients %s: is the configuration file or the output %s: refused", coeffs,
+             same_file(coeffs, config) ? config : output);
+  if (rc == EXIT_OK && coeffs) rc = check_output("coefficients", coeffs);
   /* the configuration as read, whatever its length (stored in the file's "config" attribute) */
   size_t dlen = vehl_config_dump(cfg, NULL, 0);
   char *dump = malloc(dlen + 1);
@@ -323,6 +341,8 @@ int main(int argc, char **argv)
     }
   }
   int stopped = 0, io = 0;
+  vehl_dyncli dyn;
+  memset(&dyn, 0, sizeof dyn);
   if (!run.n && run.accuracy > 0) { /* issue 18: the package picks the model */
     stopped = accuracy_solve(&run, f, &io);
   } else if (!run.n) {
@@ -337,6 +357,29 @@ int main(int argc, char **argv)
     } else {
       summary(&run.par, res);
       if (f) io |= vehl_io_write_solution(f, "/solution", &run.par, res);
+      /* [dynamics] or --coefficients: K(Omega), C(Omega) about this steady state */
+      if (run.dynamics || coeffs) {
+        vehl_clear_error();
+        int sd = vehl_dyncli_compute(ws, &run, &dyn);
+        if (sd) {
+          fprintf(stderr, "vehl: dynamic coefficients stopped: %s (status %d)%s%s\n",
+                  vehl_strerror(sd), sd, vehl_last_error()[0] ? ": " : "", vehl_last_error());
+          stopped = 1;
+        } else {
+          vehl_dyncli_print(stdout, &dyn);
+          if (f) io |= vehl_dyncli_write_h5(f, "/solution/dynamics", &dyn);
+          if (coeffs && vehl_dyncli_write_csv(coeffs, &dyn, csv_tmp, sizeof csv_tmp)) {
+            fprintf(stderr, "vehl: %s\n", vehl_last_error());
+            if (f) { vehl_io_close(f, 0); tmp_path[0] = '\0'; f = NULL; }
+            free(dump);
+            vehl_dyncli_free(&dyn);
+            vehl_result_free(res);
+            vehl_workspace_free(ws);
+            vehl_run_free(&run);
+            return EXIT_IO;
+          }
+        }
+      }
     }
   } else {
     progress_ctx pc = {&run, sw, quiet, isatty(2)};
@@ -358,6 +401,7 @@ int main(int argc, char **argv)
   }
   int code = stopped ? EXIT_STOPPED : EXIT_OK;
   if (stdout_failed()) { code = EXIT_IO; io = 1; } /* and no file: the run did not complete */
+  int csv_ok = !stopped; /* the CSV is renamed into place only when the whole run succeeded */
   if (f) {
     io |= vehl_io_attr_string(f, "/", "config", dump);
     if (run.E_ref == run.E_ref) io |= vehl_io_attr_double(f, "/", "E_ref", run.E_ref, "Pa");
@@ -369,8 +413,15 @@ int main(int argc, char **argv)
     if ((io && code != EXIT_IO) || cs) {
       fprintf(stderr, "vehl: %s\n", vehl_last_error()[0] ? vehl_last_error() : "HDF5 write failed");
       code = EXIT_IO;
+      csv_ok = 0;
     }
   }
+  if (coeffs && vehl_dyncli_csv_close(coeffs, csv_tmp, csv_ok)) {
+    fprintf(stderr, "vehl: %s\n", vehl_last_error());
+    code = EXIT_IO;
+  }
+  csv_tmp[0] = '\0';
+  vehl_dyncli_free(&dyn);
   free(dump);
   vehl_sweep_free(sw);
   vehl_result_free(res);
