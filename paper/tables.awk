@@ -129,7 +129,7 @@ function longbearing(    i, e, k, ne, E, q, w, cell) {
 
 function regression(    i, f) {
   if (NR2 == 0) { print "tables.awk: no regression lines" > "/dev/stderr"; bad = 1; return }
-  print "\\begin{table}[htbp]\\centering\\footnotesize"
+  print "\\begin{table}[htbp]\\centering\\scriptsize"
   print "\\caption{The current data (\\texttt{data/*.h5}) against the frozen regression references (\\texttt{data/regression/*.csv}), as printed by \\texttt{vehl\\_regress check}: number of frozen curves and scalars, of values, failures, and the worst $|$error$|$/tolerance with the quantity it occurs in.}\\label{tab:regression}"
   print "\\begin{tabular}{@{}llrrrll@{}}\\toprule"
   print "data & frozen reference & items & values & failed & worst err/tol & at \\\\\\midrule"
