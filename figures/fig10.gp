@@ -20,7 +20,7 @@ do for [fmt in "pdf png"] {
     set yrange [0:*]; set y2range [0:1.05]
     set ytics nomirror; set y2tics 0.2
     set xlabel "{/Symbol q} [deg]"; set ylabel "p/E_0, h/c x 0.004"; set y2label "film fraction {/Symbol q}_f (JFO)"
-    set key top left font ",7"
+    set key at graph 0.5, graph 0.62 center opaque box font ",7"
     plot srcj u ($1*180/pi):($2/E0) w l lw 2 lc rgb okabe[7] t "p/E_0, JFO", \
          srcr u ($1*180/pi):($2/E0) w l lw 2 dt 2 lc rgb okabe[1] t "p/E_0, Reynolds", \
          srcj u ($1*180/pi):($3/c*0.004) w l lw 1 lc rgb okabe[6] t "h/c x 0.004 (JFO)", \
