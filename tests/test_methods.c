@@ -1,10 +1,10 @@
 /*
 # test_methods.c: the paper's method (baseline) against the Newton solver, and grid sequencing
 
-Where both converge they solve the same discrete problem to the same stopping test, so they
-must agree to that tolerance; where the fixed point is known to fail (elastic EHL, Fig. 2 case)
-it must say so with a status and give no result; the grid-sequenced Newton (coarse-to-fine
-start) must agree with the plain continuation.
+Both solve the same discrete problem to the same stopping test, so they must agree to that
+tolerance (HS and the elastic Fig. 2 case at N = 128, SS at N = 256 with the baseline's grid
+sequencing); bad safeguard bounds are refused; the grid-sequenced Newton (coarse-to-fine start)
+must agree with the plain continuation.
 */
 #include "check.h"
 #include "vehl.h"
@@ -69,14 +69,43 @@ void test_methods(void)
     check_true("baseline's stopping test is the Newton solver's", b->stats.residual <= o.tol,
                "residual %.2e <= %.1e", b->stats.residual, o.tol);
   }
-  /* elastic EHL (Fig. 2 case): the fixed point does not converge within its budget */
+  /* elastic EHL (Fig. 2 case): with the safeguarded Irons-Tuck factor the paper's method converges
+     to the Newton solution (the unbounded factor stalled here) */
   p = vehl_params_paper(VEHL_PAIR_EHL, 2.2e-3, 0.2, -0.4, N);
-  vehl_clear_error();
-  b->stats.status = 0;
+  s1 = vehl_solve(w, &p, &o, a);
   s2 = vehl_baseline_solve(w, &p, &o, &bo, b);
-  check_true("Fig. 2 case: the paper's fixed point fails and says why (status, no result)",
-             s2 > 0 && b->stats.status == s2 && vehl_last_error()[0] != 0,
-             "status %d (%s): %s", s2, vehl_strerror(s2), vehl_last_error());
+  check_true("Fig. 2 N=128: Newton and the paper's fixed point both converge", s1 == 0 && s2 == 0,
+             "statuses %d, %d: %s", s1, s2, vehl_last_error());
+  if (s1 == 0 && s2 == 0) {
+    check_close("Fig. 2 baseline vs Newton: pressure (rel. max)", maxrel(b->p, a->p, N), 0, 0, 1e-7,
+                "same discrete problem, residual <= 1e-10");
+    check_close("Fig. 2 baseline vs Newton: Hersey number (the load reached is the target)",
+                b->hersey, a->hersey, 1e-13, 0, "same load: the continuation is clipped to W");
+  }
+  /* the baseline at N = 256 runs the grid sequencing (from N = 128) and agrees as well */
+  {
+    const size_t M = 256;
+    vehl_workspace *ws = vehl_workspace_alloc(M);
+    vehl_result *ra = vehl_result_alloc(M), *rb = vehl_result_alloc(M);
+    vehl_params q = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, M);
+    s1 = vehl_solve(ws, &q, &o, ra);
+    s2 = vehl_baseline_solve(ws, &q, &o, &bo, rb);
+    check_true("SS N=256 (baseline sequenced from 128): both converge", s1 == 0 && s2 == 0,
+               "statuses %d, %d", s1, s2);
+    if (s1 == 0 && s2 == 0)
+      check_close("SS N=256 baseline vs Newton: pressure (rel. max)", maxrel(rb->p, ra->p, M), 0, 0,
+                  1e-7, "same discrete problem, residual <= 1e-10");
+    vehl_result_free(ra); vehl_result_free(rb);
+    vehl_workspace_free(ws);
+  }
+  /* bad safeguard bounds are refused, naming them */
+  bo.omega_min = 0;
+  vehl_clear_error();
+  s2 = vehl_baseline_solve(w, &p, &o, &bo, b);
+  check_true("baseline: omega_min = 0 refused with a message naming it",
+             s2 == VEHL_EINVAL && strstr(vehl_last_error(), "omega_min"), "status %d: %s", s2,
+             vehl_last_error());
+  bo = vehl_baseline_opts_default();
   /* grid sequencing against the plain continuation, N = 512 */
   const size_t M = 512;
   vehl_workspace *w1 = vehl_workspace_alloc(M), *w2 = vehl_workspace_alloc(M);
