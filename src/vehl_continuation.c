@@ -196,7 +196,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     /* the finest level decides where the dense LU that preconditions the Krylov levels sits:
        at most 16 times coarser than the top grid (the preconditioner degrades with the ratio) */
     const size_t dense_max = w->dense_max ? w->dense_max
-                             : (N / 16 > VEHL_NK_MIN / 2 ? N / 16 : VEHL_NK_MIN / 2);
+                             : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
     vehl_workspace *wc = vehl_workspace_alloc(Nc);
     if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;

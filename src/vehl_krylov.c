@@ -11,13 +11,18 @@ J v costs one FFT product with the film compliance (O(N log N)) and the 3-point 
 #include <string.h>
 
 /* Newton-Krylov direction (fine grids): J dx = -G by right-preconditioned GMRES.
-   J v costs one FFT product with the film compliance (O(N log N)) and the 3-point stencils; the
-   preconditioner restricts a residual to the coarse grid of w->pc (summing the flux balances of
-   the children: a coarse arc's balance is the sum of its halves'), solves with that grid's LU
-   (its last Newton system, factorised during the sequencing), prolongs the correction
-   piecewise-constantly and adds one damped Jacobi sweep for the fine scales. */
-#define KRYLOV_M 60
+   J v costs one FFT product with the film compliance (O(N log N)) and the 3-point stencils. The
+   preconditioner is a multigrid V-cycle over the grid-sequencing levels (each level keeps its last
+   Newton system: the 3-point stencils and the FFT operator of a Krylov level, the LU of the dense
+   level at the bottom): restrict the residual to the next coarser level (a coarse arc's flux
+   balance is the sum of the balances of the fine arcs whose centres it holds), correct there
+   (recursively), prolong piecewise-constantly, then smooth with the banded part of the reduced
+   Jacobian (the 3-point stencils plus the near-diagonal of the compliance, whose kernel is
+   log-singular: the part a coarse grid cannot see), solved exactly (LAPACK dgbtrs). The levels
+   need not nest: arc i of N maps to the coarse arc floor((i + 1/2) Nc / N), so any N works. */
+#define KRYLOV_M 40
 #define KRYLOV_RESTARTS 8
+#define KRYLOV_BW 3 /* half-bandwidth of the smoother */
 static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
 {
   const size_t N = w->N;
@@ -39,38 +44,75 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
   y[n + 1] = 0.5 * w->dth * ly;
 }
 
-static void kry_precond(vehl_workspace *w, size_t n, const double *v, double *u)
+/* the coarse arc holding the centre of fine arc i */
+static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * Nc) / (2 * N); }
+
+/* a level below w that can correct: a Krylov level with its system, or a dense level's LU */
+static int level_krylov(const vehl_workspace *c) { return c->pc && c->kc && c->kB && c->kn > 0; }
+static size_t level_m(const vehl_workspace *c) { return level_krylov(c) ? c->kn + 2 : c->last_m; }
+
+/* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2 */
+static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
 {
-  const vehl_workspace *c = w->pc;
-  const size_t N = w->N, Nc = c->N, R = N / Nc, mc = c->last_m, nc = mc - 2;
-  double *rc = w->kMz; /* scratch, size >= N >= mc */
+  vehl_workspace *c = w->keep;
+  const size_t N = w->N, Nc = c->N, mc = level_m(c), nc = mc - 2;
+  const int kry = level_krylov(c);
+  double *rc = kry ? c->kx : c->b, *uc = kry ? c->kw : c->b;
   memset(rc, 0, mc * sizeof(double));
   for (size_t kk = 0; kk < n; kk++) {
-    long p = w->cpos[w->idx[kk] / R];
+    long p = w->cpos[coarse_arc(w->idx[kk], N, Nc)];
     if (p >= 0) rc[p] += v[kk];
   }
   rc[nc] = v[n];
   rc[nc + 1] = v[n + 1];
-  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc, c->ipiv, rc,
-                      (lapack_int)mc);
+  if (kry) vcycle(c, nc, rc, uc, c->kt);
+  else LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc,
+                           c->ipiv, rc, (lapack_int)mc);
   for (size_t kk = 0; kk < n; kk++) {
-    long p = w->cpos[w->idx[kk] / R];
-    u[kk] = p >= 0 ? rc[p] : 0.0;
+    long p = w->cpos[coarse_arc(w->idx[kk], N, Nc)];
+    u[kk] = p >= 0 ? uc[p] : 0.0;
   }
-  u[n] = rc[nc];
-  u[n + 1] = rc[nc + 1];
-  /* one damped Jacobi sweep on the fine residual v - J u */
-  double *t = w->kV + (size_t)(KRYLOV_M + 2) * (n + 2); /* the spare column */
+  u[n] = uc[nc];
+  u[n + 1] = uc[nc + 1];
+  /* smoothing: u += B^{-1} (v - J u), B the banded part */
   kry_matvec(w, n, u, t);
-  for (size_t ii = 0; ii < n; ii++) u[ii] += 0.7 * (v[ii] - t[ii]) / w->kc[9 * ii + 8];
+  for (size_t ii = 0; ii < n; ii++) t[ii] = v[ii] - t[ii];
+  LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, KRYLOV_BW, KRYLOV_BW, 1, w->kB,
+                      3 * KRYLOV_BW + 1, w->kBpiv, t, (lapack_int)n);
+  for (size_t ii = 0; ii < n; ii++) u[ii] += t[ii];
+}
+
+/* the banded part of the reduced Jacobian (rows and columns in the order of idx), factorised */
+static int band_factor(vehl_workspace *w, size_t n)
+{
+  const size_t N = w->N, ld = 3 * KRYLOV_BW + 1;
+  const double f = w->ps / w->par.c;
+  memset(w->kB, 0, ld * n * sizeof(double));
+  for (size_t ii = 0; ii < n; ii++) {
+    const double *k = w->kc + 9 * ii;
+    const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t k0 = ii > KRYLOV_BW ? ii - KRYLOV_BW : 0, k1 = ii + KRYLOV_BW < n ? ii + KRYLOV_BW : n - 1;
+    for (size_t kk = k0; kk <= k1; kk++) {
+      const size_t j = w->idx[kk];
+      double v = f * (k[3] * w->Mext[N + ip - j] + k[4] * w->Mext[N + i - j] +
+                      k[5] * w->Mext[N + im - j]);
+      if (j == ip) v += k[0];
+      if (j == i) v += k[1];
+      if (j == im) v += k[2];
+      w->kB[kk * ld + 2 * KRYLOV_BW + ii - kk] = v; /* AB(kl + ku + i - j, j) */
+    }
+  }
+  lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, KRYLOV_BW,
+                                        KRYLOV_BW, w->kB, (lapack_int)ld, w->kBpiv);
+  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
 }
 
 int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
 {
   const size_t N = w->N, m = n + 2;
   const double f = w->ps / w->par.c, dth = w->dth;
-  const vehl_workspace *c = w->pc;
-  if (!c->last_m || N % c->N) return VEHL_EFAILED;
+  const vehl_workspace *c = w->keep;
+  if (!c || level_m(c) < 3) return VEHL_EFAILED;
   if (!w->kc) {
     w->kc = malloc(9 * N * sizeof(double));
     w->kz = malloc(N * sizeof(double));
@@ -80,12 +122,15 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     w->kx = malloc((N + 2) * sizeof(double));
     w->kw = malloc((N + 2) * sizeof(double));
     w->kt = malloc((N + 2) * sizeof(double));
-    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos || !w->kx || !w->kw || !w->kt)
+    w->kB = malloc((3 * KRYLOV_BW + 1) * N * sizeof(double));
+    w->kBpiv = malloc(N * sizeof(lapack_int));
+    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos || !w->kx || !w->kw || !w->kt ||
+        !w->kB || !w->kBpiv)
       VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
   /* position of each coarse arc in the coarse system */
   for (size_t j = 0; j < c->N; j++) w->cpos[j] = -1;
-  for (size_t jj = 0; jj + 2 < c->last_m; jj++) w->cpos[c->idx[jj]] = (long)jj;
+  for (size_t jj = 0; jj + 2 < level_m(c); jj++) w->cpos[c->idx[jj]] = (long)jj;
   /* right-hand side (as in the dense path) and the row coefficients */
   double *dA = w->tmp, *MdA = w->tmp2;
   for (size_t i = 0; i < N; i++) dA[i] = w->act[i] ? -w->x[i] : 0.0;
@@ -108,6 +153,8 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     if (w->act[i]) { bx -= 0.5 * dth * w->cs[i] * dA[i]; by -= 0.5 * dth * w->sn[i] * dA[i]; }
   b[n] = bx;
   b[n + 1] = by;
+  w->kn = 0;
+  if (band_factor(w, n)) return VEHL_EFAILED;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
   double *xs = w->kx, *wv = w->kw, *zt = w->kt;
   memset(xs, 0, m * sizeof(double));
@@ -131,7 +178,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     int j = 0;
     for (; j < KRYLOV_M; j++) {
       double *Vj = w->kV + (size_t)j * m, *Vn = w->kV + (size_t)(j + 1) * m;
-      kry_precond(w, n, Vj, zt);
+      vcycle(w, n, Vj, zt, w->kV + (size_t)(KRYLOV_M + 2) * m);
       kry_matvec(w, n, zt, Vn);
       w->krylov_its++;
       for (int i = 0; i <= j; i++) {
@@ -172,11 +219,12 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
       const double *Vi = w->kV + (size_t)i * m;
       for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
     }
-    kry_precond(w, n, wv, zt);
+    vcycle(w, n, wv, zt, w->kV + (size_t)(KRYLOV_M + 2) * m);
     for (size_t q = 0; q < m; q++) xs[q] += zt[q];
     if (st == VEHL_SUCCESS) break;
   }
   w->stats.linear_solves++;
+  if (st == VEHL_SUCCESS) w->kn = n;
   for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
   for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = xs[ii];
   w->dx[N] = xs[n];

@@ -53,6 +53,9 @@ struct vehl_workspace {
   double *kV;              /* Krylov: Arnoldi basis */
   double *kx, *kw, *kt;    /* Krylov: solution, product and preconditioned vectors (N + 2) */
   long *cpos;              /* preconditioner: position of a coarse arc in the coarse system */
+  size_t kn;               /* Krylov: pressurised arcs of the last Krylov system (its rows) */
+  double *kB;              /* Krylov smoother: banded part of the last reduced Jacobian (LU) */
+  lapack_int *kBpiv;
   size_t krylov_its;       /* total GMRES iterations */
   size_t dense_max;        /* sequencing: largest level solved densely (0: decided here) */
 #define VEHL_NM_MEMORY 8

@@ -82,7 +82,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->phi); free(w->phit); free(w->Mext); free(w->tmp); free(w->tmp2);
   free(w->act); free(w->act_prev); free(w->idx); free(w->lcpw); free(w->A); free(w->b); free(w->ipiv);
   free(w->kc); free(w->kz); free(w->kMz); free(w->kV); free(w->cpos);
-  free(w->kx); free(w->kw); free(w->kt);
+  free(w->kx); free(w->kw); free(w->kt); free(w->kB); free(w->kBpiv);
   vehl_workspace_free(w->keep);
   free(w);
 }
