@@ -189,8 +189,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
      halves; the fine Newton then needs a few iterations instead of a whole continuation
      (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). Falls back to the
      continuation below if the fine Newton does not converge. */
-  if (w->N >= 2 * VEHL_SEQ_MIN && w->N % 2 == 0 && !w->no_sequence) {
-    const size_t N = w->N, Nc = N / 2;
+  if (w->N >= 2 * VEHL_SEQ_MIN && !w->no_sequence) {
+    const size_t N = w->N, Nc = (N + 1) / 2; /* any N: the levels need not nest */
     vehl_params pc = *par;
     pc.N = Nc;
     /* the finest level decides where the dense LU that preconditions the Krylov levels sits:
@@ -201,7 +201,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
     if (sc == VEHL_SUCCESS) {
-      for (size_t i = 0; i < N; i++) w->x[i] = wc->x[i / 2];
+      for (size_t i = 0; i < N; i++) w->x[i] = wc->x[((2 * i + 1) * Nc) / (2 * N)]; /* by centre */
       w->x[N] = wc->x[Nc];
       w->x[N + 1] = wc->x[Nc + 1];
       w->stats.iterations += wc->stats.iterations;
