@@ -3,7 +3,7 @@
 
 Inner loop, the paper's order (after Eq. 15): film h_n -> pressure by Reynolds at that film
 (vehl_reynolds_lcp) -> displacement by the dense influence matrices (Eqs. 12-13, vehl_dense_column,
-the material's history as printed or exact; a dense O(N^2) product, one BLAS dot product per row)
+the material's history as printed or exact; a dense O(N^2) product, one dot product per row)
 -> film h_{n+1}; the update h <- h + omega (h_{n+1} - h_n) with the Irons-Tuck factor
     omega_n = -omega_{n-1} r_{n-1}.(r_n - r_{n-1}) / |r_n - r_{n-1}|^2,
 kept in [omega_min, omega_max] (the standard safeguard: unbounded, it collapses to 1e-5 or changes
@@ -18,7 +18,6 @@ mirrored here so that the methods differ only in how they solve at a given load.
 #include "vehl_error.h"
 #include "vehl_baseline.h"
 #include "vehl_dense.h"
-#include <cblas.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,12 +47,23 @@ typedef struct {
   size_t reynolds;
 } bl_state;
 
+/* contiguous dot product, eight partial sums (vectorisable, independent of the BLAS linked) */
+static double dot(const double *a, const double *b, size_t n)
+{
+  double s[8] = {0};
+  size_t k = 0;
+  for (; k + 8 <= n; k += 8)
+    for (int j = 0; j < 8; j++) s[j] += a[k + j] * b[k + j];
+  for (; k < n; k++) s[0] += a[k] * b[k];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
 /* dense product u = A p with A_ik = l_{(i-k) mod N} (the paper's matrix, O(N^2)): with p reversed
-   into u's scratch, row i is the dot product of colx[i ..] with it */
+   into the scratch, row i is the dot product of colx[i ..] with it */
 static void dense_apply(const bl_state *b, const double *p, double *u, double *scratch, size_t N)
 {
   for (size_t k = 0; k < N; k++) scratch[k] = p[N - 1 - k];
-  for (size_t i = 0; i < N; i++) u[i] = cblas_ddot((int)N, b->colx + i, 1, scratch, 1);
+  for (size_t i = 0; i < N; i++) u[i] = dot(b->colx + i, scratch, N);
 }
 
 /* Fixed point on the film at the journal centre e (scaled), from the film of the pressure in b->p;

@@ -201,7 +201,12 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
     if (sc == VEHL_SUCCESS) {
-      for (size_t i = 0; i < N; i++) w->x[i] = wc->x[((2 * i + 1) * Nc) / (2 * N)]; /* by centre */
+      for (size_t i = 0; i < N; i++) { /* linear interpolation between the coarse centres */
+        double s = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(s);
+        size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
+        double v = (1 - (s - fl)) * wc->x[j0] + (s - fl) * wc->x[j1];
+        w->x[i] = wc->x[j0] > 0 && wc->x[j1] > 0 ? v : 0.0; /* cavitated next to a cavitated arc */
+      }
       w->x[N] = wc->x[Nc];
       w->x[N + 1] = wc->x[Nc + 1];
       w->stats.iterations += wc->stats.iterations;
