@@ -119,8 +119,8 @@ static void equal_accuracy(vehl_file *f, const double lim[4][NQ], const seeds *s
   const double targets[3] = {1e-2, 1e-3, 1e-4};
   printf("\n# equal accuracy: each method's time at its own cheapest N for a target error against\n"
          "# the Richardson limit (candidates N = 128 2^(k/4); a grid qualifies when it and every\n"
-         "# finer candidate meet the target; Newton median of 3 at every candidate, the paper's\n"
-         "# method at the two smallest qualifying grids)\n");
+         "# finer candidate meet the target; Newton median of 3 at every candidate, re-timed next to\n"
+         "# the paper's method, which runs at the two smallest qualifying grids)\n");
   printf("%-8s %7s | %6s %10s %9s | %6s %10s %9s | %8s\n", "case", "target", "N", "newton s",
          "error", "N", "paper s", "error", "ratio");
   for (int c = 0; c < 4; c++) {
@@ -171,6 +171,9 @@ static void equal_accuracy(vehl_file *f, const double lim[4][NQ], const seeds *s
           EP[t] = epw[seen];
         }
       }
+      /* Newton re-timed next to the baseline runs (the machine's load drifts) */
+      tn[kb] = run(0, paper_point(c, Nc[kb]), 3, NULL).time;
+      TN[t] = tn[kb];
       printf("%-8s %7.0e | %6.0f %10.4f %9.2e | %6.0f %10.4f %9.2e | %8.1f\n", cname[c], T[t],
              NN[t], TN[t], en[kb], NP[t], TP[t], EP[t], TP[t] / TN[t]);
     }

@@ -16,15 +16,17 @@ readme-%: data/%.txt
 convergence: data/convergence.h5 readme-convergence
 .PHONY: convergence readme-convergence
 
-# benchmark: the paper's method against Newton, side by side, and cost against N
+# benchmark: the paper's method against Newton, side by side, and cost against N. Runs only when
+# asked (`make bench`, minutes): the figure, the README and the paper use the stored data and never
+# re-run it.
 $(B)/study/bench: bench/bench.c $(LIB) | $(B)/.dir
 	mkdir -p $(B)/study && $(CC) $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@
-data/bench.h5 data/bench.txt: $(B)/study/bench
-	$< data/bench.h5 $(BENCH_NMAX) | tee data/bench.txt.tmp && mv data/bench.txt.tmp data/bench.txt
-BENCH_NMAX ?= 16384
-bench: data/bench.h5 figures/workprecision.pdf readme-bench readme-stability
+BENCH_NMAX ?= 1048576
+bench: $(B)/study/bench $(B)/h5cols
+	OPENBLAS_NUM_THREADS=1 $< data/bench.h5 $(BENCH_NMAX) | tee data/bench.txt.tmp && mv data/bench.txt.tmp data/bench.txt
+	$(MAKE) figures/workprecision.pdf readme-bench
 .PHONY: bench
-figures/workprecision.pdf figures/workprecision.png: figures/workprecision.gp data/bench.h5 $(B)/h5cols
+figures/workprecision.pdf figures/workprecision.png: figures/workprecision.gp $(wildcard data/bench.h5) $(B)/h5cols
 	gnuplot -e "data='data/bench.h5'; out='figures/workprecision'; h5cols='$(B)/h5cols'" $<
 
 # stability map (full tier)
@@ -33,9 +35,8 @@ data/stability.h5 data/stability.txt: $(B)/study/stability
 figures/stability.pdf figures/stability.png: figures/stability.gp data/stability.h5 $(B)/h5cols
 	gnuplot -e "data='data/stability.h5'; out='figures/stability'; h5cols='$(B)/h5cols'" $<
 stability: figures/stability.pdf
-bench: figures/stability.pdf
 full: convergence bench
 .PHONY: stability full
 
 # the paper shows the work-precision chart and the stability map: build them when missing
-paper/vehl.pdf: figures/workprecision.pdf figures/stability.pdf
+paper/vehl.pdf: $(if $(wildcard data/bench.h5),figures/workprecision.pdf) figures/stability.pdf

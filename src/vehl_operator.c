@@ -3,7 +3,9 @@
 
 Plan once, apply many: `vehl_operator_build` computes the N/2+1 eigenvalues; `apply` is one
 real-to-complex FFT, a diagonal product and one inverse FFT (FFTW_ESTIMATE plans, so reruns
-are bit-identical).
+are bit-identical). Any N: when N has a prime factor above 7 (an FFT of that length is several
+times slower), `apply` computes the same circulant product as a linear convolution of p with the
+first column wrapped to length 2N - 1, zero-padded to the smallest 7-smooth length L >= 2N - 1.
 */
 #include "vehl_operator.h"
 #include "vehl_error.h"
@@ -26,7 +28,30 @@ struct vehl_operator {
   double *rbuf;
   fftw_complex *cbuf;
   fftw_plan fwd, bwd;
+  size_t L;                    /* padded length for the product (0: the N-point FFT) */
+  double *pr;                  /* padded real buffer (L) */
+  fftw_complex *pc;            /* its transform (L/2+1) */
+  double complex *lam_pad;     /* transform of the wrapped column / L */
+  fftw_plan pf, pb;
 };
+
+/* 1 when n has no prime factor above 7 */
+static int smooth7(size_t n)
+{
+  for (size_t f = 2; f <= 7; f++) while (n % f == 0) n /= f;
+  return n == 1;
+}
+
+/* transform of the first column wrapped to length 2N - 1: a_t = col[(t - N + 1) mod N] */
+static void pad_update(struct vehl_operator *op)
+{
+  if (!op->L) return;
+  const size_t N = op->N, L = op->L;
+  memset(op->pr, 0, L * sizeof(double));
+  for (size_t t = 0; t + 1 < 2 * N; t++) op->pr[t] = op->col[(t + 1) % N];
+  fftw_execute(op->pf);
+  for (size_t j = 0; j < L / 2 + 1; j++) op->lam_pad[j] = ((double complex *)op->pc)[j] / (double)L;
+}
 
 double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length)
 {
@@ -71,6 +96,20 @@ vehl_operator *vehl_operator_alloc(size_t N)
   }
   op->fwd = fftw_plan_dft_r2c_1d((int)N, op->rbuf, op->cbuf, FFTW_ESTIMATE);
   op->bwd = fftw_plan_dft_c2r_1d((int)N, op->cbuf, op->rbuf, FFTW_ESTIMATE);
+  if (!smooth7(N)) {
+    size_t L = 2 * N - 1;
+    while (!smooth7(L)) L++;
+    op->L = L;
+    op->pr = fftw_alloc_real(L);
+    op->pc = fftw_alloc_complex(L / 2 + 1);
+    op->lam_pad = calloc(L / 2 + 1, sizeof *op->lam_pad);
+    if (!op->pr || !op->pc || !op->lam_pad) {
+      vehl_operator_free(op);
+      return NULL;
+    }
+    op->pf = fftw_plan_dft_r2c_1d((int)L, op->pr, op->pc, FFTW_ESTIMATE);
+    op->pb = fftw_plan_dft_c2r_1d((int)L, op->pc, op->pr, FFTW_ESTIMATE);
+  }
   return op;
 }
 
@@ -79,6 +118,11 @@ void vehl_operator_free(vehl_operator *op)
   if (!op) return;
   if (op->fwd) fftw_destroy_plan(op->fwd);
   if (op->bwd) fftw_destroy_plan(op->bwd);
+  if (op->pf) fftw_destroy_plan(op->pf);
+  if (op->pb) fftw_destroy_plan(op->pb);
+  fftw_free(op->pr);
+  fftw_free(op->pc);
+  free(op->lam_pad);
   fftw_free(op->rbuf);
   fftw_free(op->cbuf);
   free(op->lambda);
@@ -203,6 +247,7 @@ int vehl_operator_build(vehl_operator *op, vehl_kernel kernel, const vehl_materi
   memcpy(op->cbuf, op->lambda, M * sizeof(fftw_complex));
   fftw_execute(op->bwd);
   for (size_t j = 0; j < N; j++) op->col[j] = op->rbuf[j] / (double)N;
+  pad_update(op);
   return VEHL_SUCCESS;
 }
 
@@ -217,6 +262,7 @@ int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, d
   op->edge_ready = 0;
   for (size_t j = 0; j < op->N; j++) op->col[j] = a * A->col[j] + b * B->col[j];
   op->zero = (A->zero || a == 0) && (B->zero || b == 0);
+  if (!op->zero) pad_update(op);
   return VEHL_SUCCESS;
 }
 
@@ -237,7 +283,18 @@ static void apply_eig(vehl_operator *op, const double complex *eig, const double
 
 void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
 {
-  apply_eig(op, op->lambda, p, u);
+  if (!op->L || op->zero) {
+    apply_eig(op, op->lambda, p, u);
+    return;
+  }
+  const size_t N = op->N, L = op->L;
+  memcpy(op->pr, p, N * sizeof *p);
+  memset(op->pr + N, 0, (L - N) * sizeof(double));
+  fftw_execute(op->pf);
+  double complex *c = (double complex *)op->pc;
+  for (size_t j = 0; j < L / 2 + 1; j++) c[j] *= op->lam_pad[j];
+  fftw_execute(op->pb);
+  memcpy(u, op->pr + N - 1, N * sizeof *u);
 }
 
 static void build_edge(vehl_operator *op)

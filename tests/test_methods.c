@@ -106,6 +106,43 @@ void test_methods(void)
              s2 == VEHL_EINVAL && strstr(vehl_last_error(), "omega_min"), "status %d: %s", s2,
              vehl_last_error());
   bo = vehl_baseline_opts_default();
+  /* any N: for N with a prime factor above 7 the FFT product is a zero-padded linear convolution;
+     it must equal the dense circulant product with the operator's first column */
+  {
+    const size_t P = 1021; /* prime */
+    vehl_params q = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, P);
+    vehl_operator *op = vehl_operator_alloc(P);
+    double x[1021], u[1021], m = 0, sc = 0;
+    vehl_operator_build(op, VEHL_KERNEL_BEARING, &q.bearing, q.R_B, q.omega_B, 1.0);
+    for (size_t i = 0; i < P; i++) x[i] = sin(3.0 * (double)i) + 0.1 * (double)i / (double)P;
+    vehl_operator_apply(op, x, u);
+    const double *col = vehl_operator_column(op);
+    for (size_t i = 0; i < P; i++) {
+      double v = 0;
+      for (size_t j = 0; j < P; j++) v += col[(i + P - j) % P] * x[j];
+      m = fmax(m, fabs(v - u[i]));
+      sc = fmax(sc, fabs(v));
+    }
+    check_close("N = 1021 (prime): padded FFT product = dense circulant product (rel. max)", m / sc,
+                0, 0, 1e-13, "the same circulant, O(N^2) sum; round-off");
+    vehl_operator_free(op);
+    /* and the solver on a prime grid (sequenced 1021 -> 511 -> 256 -> 128, Newton-Krylov at the
+       top) agrees with the dense Newton there */
+    vehl_workspace *wk = vehl_workspace_alloc(P), *wd = vehl_workspace_alloc(P);
+    vehl_result *rk = vehl_result_alloc(P), *rd = vehl_result_alloc(P);
+    vehl_solver_krylov(wd, 0);
+    q = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, P);
+    s1 = vehl_solve(wk, &q, &o, rk);
+    s2 = vehl_solve(wd, &q, &o, rd);
+    check_true("HS N=1021 (prime): Newton-Krylov and dense Newton both converge",
+               s1 == 0 && s2 == 0 && vehl_solver_krylov_iterations(wk) > 0, "statuses %d, %d; %zu GMRES",
+               s1, s2, vehl_solver_krylov_iterations(wk));
+    if (s1 == 0 && s2 == 0)
+      check_close("HS N=1021: Newton-Krylov vs dense Newton, pressure (rel. max)", maxrel(rk->p, rd->p, P),
+                  0, 0, 1e-8, "same discrete problem, residual <= 1e-10");
+    vehl_result_free(rk); vehl_result_free(rd);
+    vehl_workspace_free(wk); vehl_workspace_free(wd);
+  }
   /* grid sequencing against the plain continuation, N = 512 */
   const size_t M = 512;
   vehl_workspace *w1 = vehl_workspace_alloc(M), *w2 = vehl_workspace_alloc(M);
