@@ -3,7 +3,8 @@
 
 A grid of load F = 1e-4 ... 1e-2 by journal speed |w_J| = 0.25 ... 10 (w_B = 0.2), for HS, SH
 and SS, each point solved cold (from the rigid start) by the Newton solver and by the paper's
-method (Aitken fixed point, vehl_baseline_solve), at N = 128 (the map is about the methods; the
+method (vehl_baseline_solve: Irons-Tuck fixed point with the factor bounded to [1e-3, 1], the
+Newton solver's start and load continuation), at N = 128 (the map is about the methods; the
 grid is coarse to keep it cheap). For every point: the status (0 converged; 1 iteration limit;
 2 stalled; 3 film collapse, outside the model; 6 diverged) and the iteration count.
 

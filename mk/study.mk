@@ -34,7 +34,7 @@ data/stability.h5 data/stability.txt: $(B)/study/stability
 	$< data/stability.h5 | tee data/stability.txt.tmp && mv data/stability.txt.tmp data/stability.txt
 figures/stability.pdf figures/stability.png: figures/stability.gp data/stability.h5 $(B)/h5cols
 	gnuplot -e "data='data/stability.h5'; out='figures/stability'; h5cols='$(B)/h5cols'" $<
-stability: figures/stability.pdf
+stability: figures/stability.pdf readme-stability
 full: convergence bench
 .PHONY: stability full
 

@@ -51,6 +51,26 @@ static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * 
 static int level_krylov(const vehl_workspace *c) { return c->pc && c->kc && c->kB && c->kn > 0; }
 static size_t level_m(const vehl_workspace *c) { return level_krylov(c) ? c->kn + 2 : c->last_m; }
 
+/* solve with the band LU of dgbtrf (LAPACK storage, kl = ku = KRYLOV_BW): dgbtrs's algorithm
+   written out (the BLAS calls of dgbtrs on vectors of length 3 cost more than the arithmetic) */
+static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, double *b)
+{
+  const size_t kl = KRYLOV_BW, kv = 2 * KRYLOV_BW, ld = 3 * KRYLOV_BW + 1;
+  for (size_t j = 0; j + 1 < n; j++) { /* L: row interchanges and the multipliers */
+    const size_t l = (size_t)ipiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
+    if (l != j) { double tmp = b[l]; b[l] = b[j]; b[j] = tmp; }
+    const double bj = b[j], *c = AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= c[i] * bj;
+  }
+  for (size_t j = n; j-- > 0;) { /* U: upper band of width kl + ku, by columns */
+    const double *c = AB + j * ld;
+    b[j] /= c[kv];
+    const double bj = b[j];
+    const size_t lm = kv < j ? kv : j;
+    for (size_t i = 1; i <= lm; i++) b[j - i] -= c[kv - i] * bj;
+  }
+}
+
 /* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2 */
 static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
 {
@@ -77,8 +97,7 @@ static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, doub
   /* smoothing: u += B^{-1} (v - J u), B the banded part */
   kry_matvec(w, n, u, t);
   for (size_t ii = 0; ii < n; ii++) t[ii] = v[ii] - t[ii];
-  LAPACKE_dgbtrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, KRYLOV_BW, KRYLOV_BW, 1, w->kB,
-                      3 * KRYLOV_BW + 1, w->kBpiv, t, (lapack_int)n);
+  band_solve(w->kB, w->kBpiv, n, t);
   for (size_t ii = 0; ii < n; ii++) u[ii] += t[ii];
 }
 
