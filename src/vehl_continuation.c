@@ -193,8 +193,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     const size_t N = w->N, Nc = (N + 1) / 2; /* any N: the levels need not nest */
     vehl_params pc = *par;
     pc.N = Nc;
-    /* the finest level decides where the dense LU that preconditions the Krylov levels sits:
-       at most 16 times coarser than the top grid (the preconditioner degrades with the ratio) */
+    /* the finest level decides where the dense LU at the bottom of the Krylov levels' multigrid
+       preconditioner sits (vehl_krylov.c) */
     const size_t dense_max = w->dense_max ? w->dense_max
                              : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
     vehl_workspace *wc = vehl_workspace_alloc(Nc);

@@ -14,7 +14,8 @@ Newton method on the reduced system of the pressurised arcs, with a watchdog / n
 search on the residual norm and load continuation from a nearly rigid state (STYLE.md: init /
 iterate / test plus a driver). A fine grid starts from the solution on half the arcs (grid
 sequencing); from N = 1024 on its Newton systems are solved by GMRES with FFT products and a
-two-grid preconditioner (the dense LU of a coarser level), below that by a dense LU. A dry-contact
+multigrid preconditioner over the sequencing levels (the dense LU of N = 512 at the bottom), below
+that by a dense LU. Any N (odd, prime): the levels need not nest. A dry-contact
 mode replaces Reynolds by the gap complementarity (`gap >= 0`, `p >= 0`, `p gap = 0`) with the
 same operators.
 
@@ -28,7 +29,7 @@ vehl_solver_impl.h:
 | vehl_system.c | the coupled residual: film, Reynolds or gap complementarity, load rows |
 | vehl_reynolds.c | Reynolds on a prescribed film (residual, Jacobian rows, fixed-film LCP) |
 | vehl_newton.c | semismooth Newton step (dense reduced system), watchdog line search |
-| vehl_krylov.c | Newton-Krylov step: GMRES with FFT products, two-grid preconditioner |
+| vehl_krylov.c | Newton-Krylov step: GMRES with FFT products, multigrid V-cycle preconditioner |
 | vehl_continuation.c | the driver: start, load continuation, grid sequencing, warm starts |
 | vehl_post.c | post-processing, paper Eqs. 16-19 |
 | vehl_dry.c | dry contact: start and contact edge |
@@ -126,8 +127,8 @@ void vehl_result_free(vehl_result *r);
 /* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on half the
    arcs. Off: the continuation from the rigid state alone (for comparisons). */
 void vehl_solver_sequencing(vehl_workspace *ws, int on);
-/* Newton-Krylov on grids N >= 1024 (default on): FFT products, two-grid preconditioner from the
-   dense LU of a coarser level. Off: the dense reduced LU on every grid. */
+/* Newton-Krylov on grids N >= 1024 (default on): FFT products, multigrid preconditioner over the
+   sequencing levels (vehl_krylov.c). Off: the dense reduced LU on every grid. */
 void vehl_solver_krylov(vehl_workspace *ws, int on);
 size_t vehl_solver_krylov_iterations(const vehl_workspace *ws);
 

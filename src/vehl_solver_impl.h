@@ -43,10 +43,10 @@ struct vehl_workspace {
   int no_sequence;         /* 1: no grid sequencing in vehl_solve (tests, benchmarks) */
   int no_krylov;           /* 1: dense Newton on every grid */
   int seq_inner;           /* 1: a coarse level of grid sequencing */
-  /* Newton-Krylov (large N): FFT matrix-vector products, preconditioned by the dense LU of a
-     coarser grid's last Newton system (two-grid), kept alive in `keep` */
-  struct vehl_workspace *keep; /* the coarse level kept for the preconditioner (owned) */
-  struct vehl_workspace *pc;   /* the level whose LU preconditions this one (not owned) */
+  /* Newton-Krylov (large N): FFT matrix-vector products, preconditioned by a V-cycle over the
+     coarser sequencing levels (each keeps its last Newton system; the bottom one its dense LU) */
+  struct vehl_workspace *keep; /* the next coarser level, kept for the preconditioner (owned) */
+  struct vehl_workspace *pc;   /* the dense level at the bottom (not owned); NULL: dense steps */
   size_t last_m;           /* size of the last dense system factorised (for the LU's reuse) */
   double *kc;              /* Krylov: per-row stencil coefficients (9 per row) */
   double *kz, *kMz;        /* Krylov: full-grid scratch */
