@@ -15,7 +15,7 @@ Newton at N = 2048, 4096, 8192; the error of a solve is the largest relative err
 3. The targets of issue 12: one cold point at N = 1024, a warm sweep point (HS sweep of
    examples/hs-sweep.ini, 12 points), the Fig. 6 sweep with both methods.
 4. Newton's cost against N (Fig. 3 HS) from 1024 to NMAX (default 2^20), each power of two next
-   to an odd N (2^k + 1) and a prime below 2^k, the dense reduced Newton alongside up to 4096, the
+   to an odd N (2^k + 1) and a prime below 2^k (both up to 2^17), the dense reduced Newton alongside up to 4096, the
    peak memory, and the fitted cost exponent. Progress on stderr.
 Timings are wall-clock (CLOCK_MONOTONIC), single thread (OpenBLAS set to one thread), medians of
 repeats; benchmarks, printed and stored, never asserted.
@@ -206,6 +206,7 @@ static double peak_mb(void)
   return u.ru_maxrss / 1024.0;
 }
 
+#define ODD_MAX 131072
 static int is_prime(size_t n)
 {
   if (n < 2) return 0;
@@ -379,7 +380,7 @@ int main(int argc, char **argv)
     size_t n = 0, nf = 0;
     printf("\n# Newton cost against N (Fig. 3 HS, cold, grid sequencing from N = 128, Newton-Krylov with\n"
            "# the multigrid preconditioner from N = 1024; medians of 3 up to N = 16384, then one run):\n"
-           "# a power of two, an odd N (2^k + 1) and the largest prime below 2^k side by side; the dense\n"
+           "# a power of two, an odd N (2^k + 1) and the largest prime below 2^k side by side (to 2^17); the dense\n"
            "# reduced Newton up to N = 4096; peak memory of the process so far\n");
     printf("%8s | %9s %4s %5s | %9s %6s | %9s %8s %6s | %9s | %8s\n", "N", "time s", "its", "GMRES",
            "2^k+1 s", "ratio", "prime s", "prime", "ratio", "dense s", "peak MB");
@@ -389,11 +390,15 @@ int main(int argc, char **argv)
       int st, st2;
       fprintf(stderr, "bench: cost against N: N = %zu ...\n", N);
       t[n] = grow_run(N, rep, 1, &it, &gm, &st);
-      to[n] = grow_run(N + 1, rep, 1, &it2, &gm2, &st2);
       size_t P = N - 1;
       while (!is_prime(P)) P--;
-      int st3;
-      tq[n] = grow_run(P, rep, 1, &it2, &gm2, &st3);
+      int st3 = 0;
+      st2 = 0;
+      to[n] = tq[n] = NAN;
+      if (N <= ODD_MAX) { /* odd and prime N: up to ODD_MAX (the budget of the run) */
+        to[n] = grow_run(N + 1, rep, 1, &it2, &gm2, &st2);
+        tq[n] = grow_run(P, rep, 1, &it2, &gm2, &st3);
+      }
       Nq[n] = (double)P;
       td[n] = NAN;
       if (N <= 4096) { int s4; td[n] = grow_run(N, rep, 0, &it2, &gm2, &s4); }

@@ -27,16 +27,19 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
 {
   const size_t N = w->N;
   const double f = w->ps / w->par.c;
-  double *z = w->kz, *Mz = w->kMz;
+  double *z = w->kz, *Mz = w->kMz, *dMz = w->tmp2;
   memset(z, 0, N * sizeof(double));
   for (size_t kk = 0; kk < n; kk++) z[w->idx[kk]] = x[kk];
-  vehl_operator_apply(w->opM, z, Mz);
+  /* the film stencil Dp u_{i+1} + D0 u_i + Dm u_{i-1} (Dp + D0 + Dm = 2 D0) as
+     2 D0 u_i + Dp (u_{i+1} - u_i) - Dm (u_i - u_{i-1}), the differences from Fourier space:
+     the direct sum cancels to a part in N and loses the digits Newton needs on fine grids */
+  vehl_operator_apply_fdiff(w->opM, z, Mz, dMz);
   double lx = 0, ly = 0;
   for (size_t ii = 0; ii < n; ii++) {
     const double *k = w->kc + 9 * ii;
     size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
     y[ii] = k[0] * z[ip] + k[1] * z[i] + k[2] * z[im] +
-            f * (k[3] * Mz[ip] + k[4] * Mz[i] + k[5] * Mz[im]) + k[6] * x[n] + k[7] * x[n + 1];
+            f * (2 * k[4] * Mz[i] + k[3] * dMz[i] - k[5] * dMz[im]) + k[6] * x[n] + k[7] * x[n + 1];
     lx += w->cs[i] * x[ii];
     ly += w->sn[i] * x[ii];
   }

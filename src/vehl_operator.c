@@ -33,6 +33,7 @@ struct vehl_operator {
   fftw_complex *pc;            /* its transform (L/2+1) */
   double complex *lam_pad;     /* transform of the wrapped column / L */
   fftw_plan pf, pb;
+  double complex *dbuf, *dfac; /* apply_fdiff: the transform of L p, the factors e^{i phi} - 1 */
 };
 
 /* 1 when n has no prime factor above 7 */
@@ -123,6 +124,8 @@ void vehl_operator_free(vehl_operator *op)
   fftw_free(op->pr);
   fftw_free(op->pc);
   free(op->lam_pad);
+  free(op->dbuf);
+  free(op->dfac);
   fftw_free(op->rbuf);
   fftw_free(op->cbuf);
   free(op->lambda);
@@ -295,6 +298,37 @@ void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
   for (size_t j = 0; j < L / 2 + 1; j++) c[j] *= op->lam_pad[j];
   fftw_execute(op->pb);
   memcpy(u, op->pr + N - 1, N * sizeof *u);
+}
+
+int vehl_operator_apply_fdiff(vehl_operator *op, const double *p, double *u, double *du)
+{
+  const size_t N = op->N, M = N / 2 + 1;
+  if (op->zero || op->L) { /* padded grids: the difference by subtraction */
+    vehl_operator_apply(op, p, u);
+    for (size_t i = 0; i < N; i++) du[i] = u[(i + 1) % N] - u[i];
+    return VEHL_SUCCESS;
+  }
+  if (!op->dbuf) {
+    op->dbuf = malloc(M * sizeof *op->dbuf);
+    op->dfac = malloc(M * sizeof *op->dfac);
+    if (!op->dbuf || !op->dfac) VEHL_ERROR("apply_fdiff: out of memory", VEHL_ENOMEM);
+    for (size_t j = 0; j < M; j++) { /* e^{i phi} - 1 = -2 sin^2(phi/2) + i sin(phi) */
+      const double ph = 2 * M_PI * (double)j / (double)N, s2 = sin(0.5 * ph);
+      op->dfac[j] = -2 * s2 * s2 + I * sin(ph);
+    }
+    if (N % 2 == 0) op->dfac[N / 2] = -2.0;
+  }
+  memcpy(op->rbuf, p, N * sizeof *p);
+  fftw_execute(op->fwd);
+  double complex *c = (double complex *)op->cbuf;
+  for (size_t j = 0; j < M; j++) op->dbuf[j] = c[j] * op->lambda[j] / (double)N;
+  memcpy(c, op->dbuf, M * sizeof *c);
+  fftw_execute(op->bwd);
+  memcpy(u, op->rbuf, N * sizeof *u);
+  for (size_t j = 0; j < M; j++) c[j] = op->dbuf[j] * op->dfac[j]; /* u_{i+1} - u_i */
+  fftw_execute(op->bwd);
+  memcpy(du, op->rbuf, N * sizeof *du);
+  return VEHL_SUCCESS;
 }
 
 static void build_edge(vehl_operator *op)

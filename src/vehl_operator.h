@@ -49,6 +49,11 @@ int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, d
                           const vehl_operator *B);
 /* u = L p: p [Pa] at the N arc centres, u [m]. In place allowed. */
 void vehl_operator_apply(vehl_operator *op, const double *p, double *u);
+/* u = L p and its forward difference du_i = u_{i+1} - u_i (index mod N), the difference formed in
+   Fourier space (factor e^{2 pi i m/N} - 1), free of the cancellation of u_{i+1} - u_i for fine
+   grids (used by the Newton-Krylov products); on padded grids (N with a prime factor > 7) by
+   subtraction. Not in place. */
+int vehl_operator_apply_fdiff(vehl_operator *op, const double *p, double *u, double *du);
 /* du_i = u(theta_i + pi/N) - u(theta_i - pi/N) [m] (exact for piecewise-constant p); the edge
    eigenvalues are computed on first use. Not available on a combined operator. */
 int vehl_operator_apply_edge(vehl_operator *op, const double *p, double *du);
