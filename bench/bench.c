@@ -192,6 +192,12 @@ static void equal_accuracy(vehl_file *f, const double lim[4][NQ], const seeds *s
     vehl_io_write_array(f, g, "N", Nd, NCAND, "1");
     vehl_io_write_array(f, g, "time", tn, NCAND, "s");
     vehl_io_write_array(f, g, "error", en, NCAND, "1");
+    for (int i = 1; i < npw; i++) /* the paper's runs in the order of N */
+      for (int j = i; j > 0 && Npw[j - 1] > Npw[j]; j--) {
+        double a = Npw[j]; Npw[j] = Npw[j - 1]; Npw[j - 1] = a;
+        a = tpw[j]; tpw[j] = tpw[j - 1]; tpw[j - 1] = a;
+        a = epw[j]; epw[j] = epw[j - 1]; epw[j - 1] = a;
+      }
     snprintf(g, sizeof g, "/workprecision/%s/paper", cname[c]);
     vehl_io_write_array(f, g, "N", Npw, (size_t)npw, "1");
     vehl_io_write_array(f, g, "time", tpw, (size_t)npw, "s");
