@@ -221,19 +221,24 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
      halves; the fine Newton then needs a few iterations instead of a whole continuation
      (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). Falls back to the
      continuation below if the fine Newton does not converge. */
-  if (w->N >= 2 * VEHL_SEQ_MIN && w->N % 2 == 0 && !w->no_sequence) {
-    const size_t N = w->N, Nc = N / 2;
+  if (w->N >= 2 * VEHL_SEQ_MIN && !w->no_sequence) {
+    const size_t N = w->N, Nc = (N + 1) / 2; /* any N: the levels need not nest */
     vehl_params pc = *par;
     pc.N = Nc;
-    /* the finest level decides where the dense LU that preconditions the Krylov levels sits:
-       at most 16 times coarser than the top grid (the preconditioner degrades with the ratio) */
+    /* the finest level decides where the dense LU at the bottom of the Krylov levels' multigrid
+       preconditioner sits (vehl_krylov.c) */
     const size_t dense_max = w->dense_max ? w->dense_max
-                             : (N / 16 > VEHL_NK_MIN / 2 ? N / 16 : VEHL_NK_MIN / 2);
+                             : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
     vehl_workspace *wc = vehl_workspace_alloc(Nc);
     if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
     int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
     if (sc == VEHL_SUCCESS) {
-      for (size_t i = 0; i < N; i++) w->x[i] = wc->x[i / 2];
+      for (size_t i = 0; i < N; i++) { /* linear interpolation between the coarse centres */
+        double s = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(s);
+        size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
+        double v = (1 - (s - fl)) * wc->x[j0] + (s - fl) * wc->x[j1];
+        w->x[i] = wc->x[j0] > 0 && wc->x[j1] > 0 ? v : 0.0; /* cavitated next to a cavitated arc */
+      }
       w->x[N] = wc->x[Nc];
       w->x[N + 1] = wc->x[Nc + 1];
       w->stats.iterations += wc->stats.iterations;

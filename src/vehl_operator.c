@@ -5,6 +5,9 @@ Plan once, apply many: `vehl_operator_build` computes the N/2+1 eigenvalues; `ap
 real-to-complex FFT, a diagonal product and one inverse FFT (FFTW_ESTIMATE plans, so reruns
 are bit-identical). Plans are made under a process-wide mutex (FFTW's planner is not
 thread-safe); applying them is.
+are bit-identical). Any N: when N has a prime factor above 7 (an FFT of that length is several
+times slower), `apply` computes the same circulant product as a linear convolution of p with the
+first column wrapped to length 2N - 1, zero-padded to the smallest 7-smooth length L >= 2N - 1.
 */
 #include "vehl_operator.h"
 #include "vehl_error.h"
@@ -31,7 +34,31 @@ struct vehl_operator {
   double *rbuf;
   fftw_complex *cbuf;
   fftw_plan fwd, bwd;
+  size_t L;                    /* padded length for the product (0: the N-point FFT) */
+  double *pr;                  /* padded real buffer (L) */
+  fftw_complex *pc;            /* its transform (L/2+1) */
+  double complex *lam_pad;     /* transform of the wrapped column / L */
+  fftw_plan pf, pb;
+  double complex *dbuf, *dfac; /* apply_fdiff: the transform of L p, the factors e^{i phi} - 1 */
 };
+
+/* 1 when n has no prime factor above 7 */
+static int smooth7(size_t n)
+{
+  for (size_t f = 2; f <= 7; f++) while (n % f == 0) n /= f;
+  return n == 1;
+}
+
+/* transform of the first column wrapped to length 2N - 1: a_t = col[(t - N + 1) mod N] */
+static void pad_update(struct vehl_operator *op)
+{
+  if (!op->L) return;
+  const size_t N = op->N, L = op->L;
+  memset(op->pr, 0, L * sizeof(double));
+  for (size_t t = 0; t + 1 < 2 * N; t++) op->pr[t] = op->col[(t + 1) % N];
+  fftw_execute(op->pf);
+  for (size_t j = 0; j < L / 2 + 1; j++) op->lam_pad[j] = ((double complex *)op->pc)[j] / (double)L;
+}
 
 double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length)
 {
@@ -88,6 +115,28 @@ vehl_operator *vehl_operator_alloc(size_t N)
     vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "N = %zu: FFTW could not make a plan", N);
     return NULL;
   }
+  if (!smooth7(N)) {
+    size_t L = 2 * N - 1;
+    while (!smooth7(L)) L++;
+    op->L = L;
+    op->pr = fftw_alloc_real(L);
+    op->pc = fftw_alloc_complex(L / 2 + 1);
+    op->lam_pad = calloc(L / 2 + 1, sizeof *op->lam_pad);
+    if (!op->pr || !op->pc || !op->lam_pad) {
+      vehl_operator_free(op);
+      vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "operator: out of memory (N = %zu)", N);
+      return NULL;
+    }
+    pthread_mutex_lock(&plan_lock);
+    op->pf = fftw_plan_dft_r2c_1d((int)L, op->pr, op->pc, FFTW_ESTIMATE);
+    op->pb = fftw_plan_dft_c2r_1d((int)L, op->pc, op->pr, FFTW_ESTIMATE);
+    pthread_mutex_unlock(&plan_lock);
+    if (!op->pf || !op->pb) {
+      vehl_operator_free(op);
+      vehl_errorf(__FILE__, __LINE__, VEHL_ENOMEM, "N = %zu: FFTW could not make a padded plan", N);
+      return NULL;
+    }
+  }
   return op;
 }
 
@@ -97,7 +146,14 @@ void vehl_operator_free(vehl_operator *op)
   pthread_mutex_lock(&plan_lock);
   if (op->fwd) fftw_destroy_plan(op->fwd);
   if (op->bwd) fftw_destroy_plan(op->bwd);
+  if (op->pf) fftw_destroy_plan(op->pf);
+  if (op->pb) fftw_destroy_plan(op->pb);
   pthread_mutex_unlock(&plan_lock);
+  fftw_free(op->pr);
+  fftw_free(op->pc);
+  free(op->lam_pad);
+  free(op->dbuf);
+  free(op->dfac);
   fftw_free(op->rbuf);
   fftw_free(op->cbuf);
   free(op->lambda);
@@ -281,6 +337,7 @@ static int build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m, 
   memcpy(op->cbuf, op->lambda, M * sizeof(fftw_complex));
   fftw_execute(op->bwd);
   for (size_t j = 0; j < N; j++) op->col[j] = op->rbuf[j] / (double)N;
+  pad_update(op);
   return VEHL_SUCCESS;
 }
 
@@ -315,6 +372,7 @@ int vehl_operator_combine(vehl_operator *op, double a, const vehl_operator *A, d
   op->edge_ready = 0;
   for (size_t j = 0; j < op->N; j++) op->col[j] = a * A->col[j] + b * B->col[j];
   op->zero = (A->zero || a == 0) && (B->zero || b == 0);
+  if (!op->zero) pad_update(op);
   return VEHL_SUCCESS;
 }
 
@@ -335,7 +393,49 @@ static void apply_eig(vehl_operator *op, const double complex *eig, const double
 
 void vehl_operator_apply(vehl_operator *op, const double *p, double *u)
 {
-  apply_eig(op, op->lambda, p, u);
+  if (!op->L || op->zero) {
+    apply_eig(op, op->lambda, p, u);
+    return;
+  }
+  const size_t N = op->N, L = op->L;
+  memcpy(op->pr, p, N * sizeof *p);
+  memset(op->pr + N, 0, (L - N) * sizeof(double));
+  fftw_execute(op->pf);
+  double complex *c = (double complex *)op->pc;
+  for (size_t j = 0; j < L / 2 + 1; j++) c[j] *= op->lam_pad[j];
+  fftw_execute(op->pb);
+  memcpy(u, op->pr + N - 1, N * sizeof *u);
+}
+
+int vehl_operator_apply_fdiff(vehl_operator *op, const double *p, double *u, double *du)
+{
+  const size_t N = op->N, M = N / 2 + 1;
+  if (op->zero || op->L) { /* padded grids: the difference by subtraction */
+    vehl_operator_apply(op, p, u);
+    for (size_t i = 0; i < N; i++) du[i] = u[(i + 1) % N] - u[i];
+    return VEHL_SUCCESS;
+  }
+  if (!op->dbuf) {
+    op->dbuf = malloc(M * sizeof *op->dbuf);
+    op->dfac = malloc(M * sizeof *op->dfac);
+    if (!op->dbuf || !op->dfac) VEHL_ERROR("apply_fdiff: out of memory", VEHL_ENOMEM);
+    for (size_t j = 0; j < M; j++) { /* e^{i phi} - 1 = -2 sin^2(phi/2) + i sin(phi) */
+      const double ph = 2 * M_PI * (double)j / (double)N, s2 = sin(0.5 * ph);
+      op->dfac[j] = -2 * s2 * s2 + I * sin(ph);
+    }
+    if (N % 2 == 0) op->dfac[N / 2] = -2.0;
+  }
+  memcpy(op->rbuf, p, N * sizeof *p);
+  fftw_execute(op->fwd);
+  double complex *c = (double complex *)op->cbuf;
+  for (size_t j = 0; j < M; j++) op->dbuf[j] = c[j] * op->lambda[j] / (double)N;
+  memcpy(c, op->dbuf, M * sizeof *c);
+  fftw_execute(op->bwd);
+  memcpy(u, op->rbuf, N * sizeof *u);
+  for (size_t j = 0; j < M; j++) c[j] = op->dbuf[j] * op->dfac[j]; /* u_{i+1} - u_i */
+  fftw_execute(op->bwd);
+  memcpy(du, op->rbuf, N * sizeof *du);
+  return VEHL_SUCCESS;
 }
 
 static void build_edge(vehl_operator *op)

@@ -189,6 +189,8 @@ void test_jfo(void)
   {
     vehl_params hp = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
     vehl_solver_opts o = vehl_solver_opts_default();
+    o.tol = 1e-12; /* the flux is checked to 1e-12 below: the arc residual is the flux difference,
+                      so the state is solved to that level (at tol 1e-10 the spread is up to 2e-12) */
     vehl_workspace *ws = vehl_workspace_alloc(N);
     vehl_result *a = vehl_result_alloc(N), *b = vehl_result_alloc(N);
     double tha, thb;
@@ -213,7 +215,6 @@ void test_jfo(void)
     hp.theta_supply = thb;
     hp.supply_pressure = 50;    /* Pa, 4.5 % of p_s */
     hp.supply_width = 10 * M_PI / 180;
-    o.tol = 1e-12; /* the mass balance is checked to 1e-12: solve to that level */
     int sc = vehl_solve(ws, &hp, &o, b);
     size_t ig = (size_t)floor(thb / (2 * M_PI / N)) % N;
     check_true("HS, JFO, 10 deg groove at 50 Pa: converges", sc == 0, "status %d", sc);
