@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install the Debian packages vehl needs (build, data, figures, tests). Run as root.
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive

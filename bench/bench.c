@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # bench: the Newton solver against the paper's method, side by side in one process
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # bench/bench_study.sh (make bench-study): a 2000-point HS map at N = 512 (examples/map.ini with
 # 25 x 80 points), serial `vehl` and `mpirun -np 2 vehl-mpi` side by side in one run: points per
 # second, parallel efficiency, and a cost model for 1e6 points on 100 nodes from the measured

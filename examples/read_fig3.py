@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Re-plot Fig. 3 (right column: h/c and p/E0 against angle, for HS, SH, SS) from data/fig3.h5.
 
     python3 examples/read_fig3.py [data/fig3.h5] [out.png]

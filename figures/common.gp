@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # figures/common.gp: what every figure script shares (loaded after `data`, `out`, `h5cols` are set).
 #   attr(g, name)     one attribute of group g in `data`, as a string (h5cols --attr)
 #   conv_supply(g)    the supply (inlet) convention and cavitation model of group g, for the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Convergence study: the reported quantities of each figure against the number of elements
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 1: schematic of the journal bearing (no data): bearing of radius R_B about O, journal of
 # radius R_J = R_B - c about O' (clearance and eccentricity exaggerated), angle theta counter-clockwise
 # from +x, the load W on the journal (downwards), speeds omega_B, omega_J (positive counter-clockwise),

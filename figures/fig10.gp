@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 10: cavitation model and inlet (issue 14). HS at the Fig. 3 point. Left: supply opposite
 # the load; right: supply at the maximum film. p/E0 of Reynolds (dashed) and JFO (solid), the JFO
 # film fraction (y2), h/c (thin).

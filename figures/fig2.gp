@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 2: h/c (blue) and p/E0 (red) against angle; ring kernel solid, half-plane dashed.
 # usage: gnuplot -e "data='data/fig2.h5'; out='figures/fig2'; h5cols='build/h5cols'" figures/fig2.gp
 load "figures/common.gp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 3: for HS, SH, SS: left, deformed bearing contour (x50) with the pressure drawn inward, the
 # film force on the journal (red arrow), the load line (dotted) and the line of centres O -> O'
 # (blue, dashed) with the attitude angle between them; right, h/c (blue) and p/E0 (red) against angle.

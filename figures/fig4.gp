@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 4: SS, undeformed (dashed) and deformed x K (solid) contours: journal black, bearing blue.
 load "figures/common.gp"
 g = "/SS"

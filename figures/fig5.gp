@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 5: HS, h/c (upper) and p/E0 (lower) for increasing |w_J|, F = 2.2e-3, w_B = 0.2.
 # One colour per |w_J| from a colour-blind-safe sequential scale (viridis: dark = slow); no colour bar:
 # the key, right of the upper panel, names each curve's |w_J|.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 6: upper, chi_J (green), chi_B (black) left axis and eps right axis; lower, chi_vB (black)
 # left axis and chi_vB/chi_B [%] right axis; against |w_J|, for F = 1e-3, 2.2e-3, 4e-3 (HS, w_B = 0.2).
 # Points whose solve stopped carry status != 0: no value is drawn, a cross on the axis marks them.

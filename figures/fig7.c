@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Fig. 7 (not in the paper): folds, coexisting steady states and hysteresis under load control
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 7 (not in the paper): HS, w_B = 0.2, w_J = -0.4. The whole curve of steady states against
 # the load F by pseudo-arclength continuation: solid where reachable under load control, dashed on
 # the middle branch (the load decreases along the path); the folds as circles; the upward (red) and

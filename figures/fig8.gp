@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 8: dynamic coefficients against Omega/omega_J at the Fig. 3 point: upper row K c/W
 # (kxx, kxy, kyx, kyy), lower row C c omega/W, omega = |omega_J|; HS, SH, SS and the rigid bearing HH
 # at the same load. The y range of each panel is that of the soft pairings; HH's value (independent

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fig. 9 (beyond the paper, issue 15): HS at the Fig. 3 point with the bearing a polymer liner of
 # thickness t bonded in a rigid housing. Top: h/c and p/E0 for t/R_B = 0.005, 0.02, 0.1 and the
 # paper's holed space. Middle: h_min/c, p_max/E0 (left) and chi_B, chi_vB (right) against t/R_B,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Design map (examples/map.ini, `make map`): HS, w_B = 0.2, N = 512, over |w_J| x F.
 # Left: resisting torque chi_B = C_B/(W R_B); right: minimum film h_min/c; colour maps with
 # contour lines. Points whose solve stopped (status != 0: film collapse near zero entrainment,

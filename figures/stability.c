@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # Stability map: where each method converges, in how many iterations, and why it stops
 

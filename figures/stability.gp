@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Stability map: status of each method on the grid of load F and journal speed |w_J|, per pairing.
 # Colour-blind-safe (Okabe-Ito) colours, and a marker shape per status so that it reads in grey too:
 # converged (blue square, number = iterations), iteration limit (orange triangle), stalled

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Work-precision: error against the Richardson limit vs wall time, Newton (solid, filled) and the
 # paper's method (dashed, open), for each of the four paper cases; right: Newton's cost against N
 # (power of two, odd 2^k+1, prime below 2^k) with the fitted exponent. Data: data/bench.h5

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # FreeFem++ cross-check of the liner compliance (issue 15, tests/freefem/annulus.edp, ~7 s).
 # `make check` always compares the stored data/reference/freefem_annulus.csv with the modal
 # formula; `make check-freefem` re-runs FreeFem++ (where installed) and checks the fresh table

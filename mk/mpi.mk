@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # mk/mpi.mk: studies on several processes (issue 16). The serial build and `make check` need no
 # MPI: vehl-mpi is built only by `make mpi` (or the targets below) and only where mpicc exists.
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # paper/convergence.awk: data/convergence.md (written by figures/convergence.c) -> a LaTeX table
 function tex(s) { gsub(/_/, "\\_", s); gsub(/%/, "\\%", s); gsub(/&/, "\\\\&", s); return s }
 BEGIN { FS = "|" }

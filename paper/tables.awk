@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # paper/tables.awk: the verification tables of the paper, from the test runner's own lines
 #
 #   awk -f paper/tables.awk checks.txt regression.txt digitised.txt > paper/gen/tables.tex

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_adapt.c: grid doubling with warm starts and Richardson error estimates
 */

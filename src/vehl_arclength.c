@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_arclength.c: pseudo-arclength continuation, fold location, reachability (vehl_arclength.h)
 

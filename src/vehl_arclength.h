@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_arclength: pseudo-arclength continuation (Keller) of the coupled VEHL problem in one
 scalar parameter; turning points (folds), coexisting steady states, reachability

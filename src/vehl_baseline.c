@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_baseline.c: the paper's method (Section 2), implemented competently, for the benchmark
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_baseline: the paper's method, implemented competently, for the benchmark (paper Section 2)
 

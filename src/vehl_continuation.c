@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_continuation.c: the driver — start, load continuation, grid sequencing, warm starts
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_dense.c: paper Eqs. 8, 10, 12, 13 in real space
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_dense: influence matrices in real space, by quadrature of the paper's Eqs. 8, 10, 12, 13
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_dry.c: dry contact (the gap complementarity gap >= 0, p >= 0, p gap = 0)
 

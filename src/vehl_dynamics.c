@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_dynamics.c: linearised film forces of a converged steady state (paper/MODEL.md s. 8)
 

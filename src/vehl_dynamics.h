@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_dynamics: dynamic stiffness and damping of the bearing, K(Omega) and C(Omega)
 

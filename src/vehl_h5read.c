@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_h5read.c: reading scalars, 1-D arrays, strings and groups of a vehl HDF5 file
 */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_h5read: the one HDF5 reader of the project (tools, tests)
 

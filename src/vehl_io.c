@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_io.c: HDF5 writer (parameters, units, solver statistics, revision as attributes)
 

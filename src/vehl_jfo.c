@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_jfo.c: mass-conserving (Jakobsson-Floberg-Olsson) cavitation in the coupled problem
 

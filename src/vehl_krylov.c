@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_krylov.c: the Newton step on fine grids by preconditioned GMRES (Newton-Krylov)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_liner.c: Fourier compliance of a polymer liner bonded in a rigid housing (issue 15)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_material.c: Prony-series creep compliance in steady rotation (paper Eq. 3, MODEL.md s. 4)
 */

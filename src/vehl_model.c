@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_model.c: the model a target accuracy needs — material reduction, rigid bodies, grid
 # and algebraic tolerance, each with an estimate checked on the problem itself (vehl_model.h)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_model: the user asks for an accuracy, the package picks the model (issue 18)
 

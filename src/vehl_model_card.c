@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_model_card.c: the model card of an accuracy-controlled solve, as text and as HDF5
 # attributes (vehl_model.h)

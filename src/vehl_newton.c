@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_newton.c: one semismooth Newton step of the coupled problem, and its globalisation
 

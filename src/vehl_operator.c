@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_operator.c: Fourier compliances (MODEL.md s. 3), alias sums and FFT application (s. 4)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_operator: compliance operators of the ring bodies, planned once and applied by FFT
 

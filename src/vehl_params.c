@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_params.c: parameters, their checks, the paper's cases (MODEL.md s. 1, 6)
 */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_params: the parameters of a bearing case, the solver options, the paper's cases
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_post.c: post-processing of a converged state, paper Eqs. 16-19 (MODEL.md s. 5)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_quantity.c: the table of reported quantities, expanded from VEHL_QUANTITIES
 */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_quantity: the one table of the reported scalar quantities of a `vehl_result`
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_reynolds.c: Reynolds with cavitation on a prescribed film (paper Eqs. 14-15)
 

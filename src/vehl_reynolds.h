@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_reynolds: the Reynolds equation on a prescribed film (paper Eqs. 14-15, MODEL.md s. 2)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_solver: the coupled VEHL problem of the journal bearing (paper Section 2)
 

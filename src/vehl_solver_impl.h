@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_solver_impl.h: the workspace internals shared by the solver's files (private, not installed)
 

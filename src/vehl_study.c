@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_study.c: grid expansion, path ordering, one path by continuation, result arrays
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_sweep.c: sweeps in speed or load, warm-started point to point, with branch tracking
 

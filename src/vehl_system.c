@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_system.c: the coupled equations of the state x = (pt, et) (paper Eqs. 11, 14, 15)
 

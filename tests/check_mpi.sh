@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tests/check_mpi.sh (make check-mpi): vehl-mpi on 1, 2 and 3 ranks against the serial vehl.
 # - the files are byte-identical (cmp) and h5diff finds no difference;
 # - a study killed mid-way (SIGTERM to mpirun once the checkpoint holds a path) resumes with

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* refdata.c: a small CSV reader for the reference tables (provenance in '#' lines) */
 #include "refdata.h"
 #include <math.h>

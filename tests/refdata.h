@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /* refdata.h: read a reference CSV of data/reference (lines starting with '#' are provenance) */
 #ifndef VEHL_REFDATA_H
 #define VEHL_REFDATA_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_arclength.c: folds, coexisting steady states, branch tracking (issue 11)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_badinput.c: no silent wrong answer (issue 10)
 

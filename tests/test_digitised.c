@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_digitised: computed curves against digitised curves, within a per-curve tolerance
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_dry.c: dry frictionless pin in hole (HS, SS, SH) against the closed form
 

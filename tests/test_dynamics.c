@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_dynamics.c: dynamic coefficients K(Omega), C(Omega) (vehl_dynamics.h)
 

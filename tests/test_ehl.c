@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_ehl.c: the lubricated solve (Fig. 2 case and properties)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_examples.c: the Python example examples/read_fig3.py re-plots Fig. 3 from data/fig3.h5
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_io.c: the quantity table, the HDF5 layout (issue 17), the reader and the writer's safety
 

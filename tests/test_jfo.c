@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_jfo.c: mass-conserving (JFO) cavitation and the supply groove (issue 14)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_liner.c: the liner bonded in a rigid housing (issue 15) against closed forms, limits,
 # an independent finite-element solution and the operator's alias sums

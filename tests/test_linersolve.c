@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_linersolve.c: the EHL solver with a liner bonded in a rigid housing (issue 15, phase 2)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_methods.c: the paper's method (baseline) against the Newton solver, and grid sequencing
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_operator.c: compliance operators against closed forms, quadrature and limits
 

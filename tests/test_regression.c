@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_regression: a cheap subset of the frozen figure references, recomputed (make check)
 

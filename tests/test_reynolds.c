@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_reynolds.c: the Reynolds module on its own, on a prescribed film (vehl_reynolds.h)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_rigid.c: the rigid long bearing (Reynolds BC, Sommerfeld forms, Raimondi-Boyd)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_study.c: parameter studies (vehl_study, the [study] section, the serial `vehl` study)
 

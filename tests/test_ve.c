@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # test_ve.c: viscoelastic steady state, the three pairings and the paper's statements
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # fuzz_solve: libFuzzer harness of the command line's argument parser, a tiny solve and the
 HDF5 writer (issue 10)

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_args.c: argv -> options, configuration file, flags (vehl_args.h)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_args: the command line's arguments (argv -> options, configuration file, flags)
 

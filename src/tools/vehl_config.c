@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_config.c: INI file and flags -> checked vehl_params (one per sweep point)
 

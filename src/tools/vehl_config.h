@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_config: the configuration of the `vehl` command line (INI file + flags)
 

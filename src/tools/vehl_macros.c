@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_macros: every number the paper quotes, from the data (paper/gen/macros.tex)
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_study_run.c: checkpoint, progress, output file and the serial loop of a [study]
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
 # vehl_study_run: what the serial `vehl` and the MPI `vehl-mpi` share to run a [study]
 
