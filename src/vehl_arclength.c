@@ -35,6 +35,9 @@ vehl_trace *vehl_trace_alloc(size_t N, size_t cap)
   t->branch = calloc(t->cap, sizeof(int));
   t->is_fold = calloc(t->cap, sizeof(int));
   if (!t->reachable || !t->branch || !t->is_fold) { vehl_trace_free(t); return NULL; }
+  double *block = calloc(t->cap * VEHL_NQ, sizeof(double)); /* one block for the quantities */
+  if (!block) { vehl_trace_free(t); return NULL; }
+  for (size_t k = 0; k < VEHL_NQ; k++) t->q[k] = block + k * t->cap;
   return t;
 }
 
@@ -44,7 +47,7 @@ void vehl_trace_free(vehl_trace *t)
   free(t->lambda); free(t->s); free(t->dlds); free(t->h_min); free(t->theta_h_min);
   free(t->p_max); free(t->theta_p_max); free(t->chi_B); free(t->chi_J); free(t->eps);
   free(t->attitude); free(t->residual); free(t->cavitated); free(t->zones); free(t->iterations);
-  free(t->reachable); free(t->branch); free(t->is_fold); free(t->state);
+  free(t->reachable); free(t->branch); free(t->is_fold); free(t->state); free(t->q[0]);
   free(t);
 }
 
@@ -264,6 +267,7 @@ static int record(arc *A, vehl_trace *tr, vehl_result *res, double s, double dld
   tr->cavitated[k] = (double)w->stats.active;
   tr->zones[k] = (double)count_zones(w);
   tr->iterations[k] = (double)A->its;
+  for (int q = 0; q < VEHL_NQ; q++) tr->q[q][k] = vehl_quantity_get(res, q);
   if (tr->state) memcpy(tr->state + k * A->n1, w->x, A->n1 * sizeof(double));
   tr->n++;
   return VEHL_SUCCESS;

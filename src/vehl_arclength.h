@@ -81,6 +81,7 @@ typedef struct {
   double *zones;        /* pressurised zones */
   double *iterations;   /* corrector iterations of the step */
   double *state;        /* keep_states: n x (N + 2), x = (p/p_s(lambda), e/c) */
+  double *q[VEHL_NQ];   /* q[k][i]: quantity k of the table vehl_quantity.h at point i */
   size_t nfold;
   vehl_fold fold[VEHL_TRACE_MAX_FOLDS];
   size_t zone_changes;  /* points where the number of pressurised zones changed */

@@ -324,6 +324,62 @@ static void test_good(void)
               "in-process cold vehl_solve at w_J = -0.6");
   vehl_result_free(r);
 
+  /* issue 11: folds and hysteresis. HS, w_J = -0.4, F = 2e-3 ... 4e-3 at N = 128: an S-curve
+     (tests/test_arclength.c at N = 256). (a) An upward load sweep (method = continuation)
+     follows the lower-load branch until its fold and jumps: said on stderr, recorded in the
+     file. (b) method = arclength traces the curve through both folds: two "fold" lines on
+     stdout, the /folds table, the middle branch unreachable. (c) The two methods agree: the
+     first fold of the trace lies in the one step of the sweep that jumped. */
+  {
+    static double sx[64], tx[1000], fx[8], fb[8];
+    static int jumped[64], sbr[64], reach[1000], tbr[1000], fold[1000];
+    snprintf(a, sizeof a, "%s/sweep-fold.h5", tmp);
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 --sweep.parameter=F --from=2e-3 "
+             "--to=4e-3 --points=11 -o %s", a);
+    rc = vehl(args);
+    int nj = 0;
+    for (const char *q = err; (q = strstr(q, "jumped to another branch")); q++) nj++;
+    check_true("cli fold: upward load sweep across the fold: exit 0, one jump said on stderr",
+               rc == 0 && nj == 1, "exit %d, %d jump line(s): %s", rc, nj, oneline(err, 300));
+    e = h5_read(a, "/sweep/x", sx, NULL) | h5_read(a, "/sweep/jumped", NULL, jumped) |
+        h5_read(a, "/sweep/branch", NULL, sbr);
+    int kj = -1, njf = 0;
+    for (int k = 0; !e && k < 11; k++) if (jumped[k]) { kj = k; njf++; }
+    check_true("cli fold: the jump recorded in the file (jumped, branch 0 -> 1)",
+               e == 0 && njf == 1 && kj > 0 && sbr[kj - 1] == 0 && sbr[kj] == 1 && sbr[10] == 1,
+               "read %d, %d jump(s), at point %d", e, njf, kj);
+    snprintf(b, sizeof b, "%s/trace.h5", tmp);
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 --sweep.parameter=F --from=2e-3 "
+             "--to=4e-3 --method=arclength -q -o %s", b);
+    rc = vehl(args);
+    int nf = 0;
+    for (const char *q = out; (q = strstr(q, "\nfold ")); q++) nf++;
+    check_true("cli fold: method = arclength: exit 0, two \"fold\" lines on stdout",
+               rc == 0 && nf == 2 && strstr(out, "# 2 fold(s); reached case.F = 0.004"),
+               "exit %d, %d fold line(s): %s", rc, nf, oneline(out, 300));
+    e = h5_read(b, "/folds/x", fx, NULL) | h5_read(b, "/folds/branch_after", fb, NULL) |
+        h5_read(b, "/trace/x", tx, NULL) | h5_read(b, "/trace/reachable", NULL, reach) |
+        h5_read(b, "/trace/branch", NULL, tbr) | h5_read(b, "/trace/is_fold", NULL, fold);
+    check_true("cli fold: the S-curve in the file: upper fold above the lower, inside the range",
+               e == 0 && fx[0] > fx[1] && fx[1] > 2e-3 && fx[0] < 4e-3 && fb[0] == 1 && fb[1] == 2,
+               "read %d, folds %g %g", e, fx[0], fx[1]);
+    /* the middle branch (between the folds, the load decreasing along the path) is not
+       reachable under load control; the outer branches are */
+    int bad_reach = 0, nmid = 0;
+    for (size_t k = 0; !e && k < 1000 && tx[k] > 0; k++) {
+      if (fold[k]) continue;
+      if (tbr[k] == 1) { nmid++; bad_reach += reach[k] != 0; }
+      else bad_reach += reach[k] != 1;
+    }
+    check_true("cli fold: reachable flag: the middle branch unreachable, the outer ones reachable",
+               e == 0 && nmid > 0 && bad_reach == 0, "%d middle point(s), %d wrong flag(s)", nmid,
+               bad_reach);
+    check_true("cli fold: the trace's upper fold lies in the step where the sweep jumped",
+               e == 0 && kj > 0 && fx[0] > sx[kj - 1] && fx[0] < sx[kj],
+               "fold %.8g, jump between %g and %g", fx[0], kj > 0 ? sx[kj - 1] : NAN,
+               kj >= 0 ? sx[kj] : NAN);
+  }
+
   /* a stopped single solve: exit 1, the reason, no file */
   struct { const char *args, *msg; } stop[] = {
     {"examples/hs.ini --N=128 --max_iter=1", "iteration limit"},
@@ -486,6 +542,17 @@ static void test_bad(void)
     {"[sweep]\nparameter = w_J\nvalues = -0.4\nfrom = 1\n", "", 2, "sweep.values conflicts with"},
     {"[sweep]\nparameter = w_J\nfrom = -1\nto = -2\npoints = 1\n", "", 2,
      "sweep.points = 1: must lie in [2, 1000]"},
+    /* issue 11: [sweep] method = arclength */
+    {"[sweep]\nparameter = F\nfrom = 2e-3\nto = 3e-3\nmethod = pseudo\n", "", 2,
+     "sweep.method = pseudo: must be one of continuation | arclength"},
+    {"[sweep]\nparameter = bearing.E_inf\nfrom = 1e8\nto = 2e8\nmethod = arclength\n", "", 2,
+     "sweep.parameter = bearing.E_inf: must set the load or a speed"},
+    {"[sweep]\nparameter = F\nfrom = 2e-3\nto = 3e-3\npoints = 5\nmethod = arclength\n", "", 2,
+     "values, points and spacing are not used"},
+    {"[sweep]\nparameter = F\nfrom = 2e-3\nmethod = arclength\n", "", 2,
+     "sweep.method = arclength needs from and to"},
+    {"[sweep]\nparameter = F\nfrom = 2e-3\nto = 2e-3\nmethod = arclength\n", "", 2,
+     "an arclength trace needs two different ends"},
   };
   const size_t n = sizeof cases / sizeof *cases;
   char ini[300], o[300], args[2048], lab[256];

@@ -7,7 +7,10 @@ Solves one operating point, or a sweep when the configuration has a `[sweep]` se
 INI file and/or flags (a flag overrides the file). Everything is validated before any work
 (vehl_config.c); the summary goes to stdout, progress of a sweep to stderr, the full result to
 HDF5 with `-o` (written under a unique temporary name and renamed, so a failed or interrupted run
-leaves no file).
+leaves no file). `[sweep] method = arclength` (`--method=arclength`) traces the whole curve of
+steady states from `from` to `to` through its turning points (vehl_arclength.h) instead of
+solving points in turn: one table row per traced point, one line per fold ("fold ..."), the
+groups /trace and /folds in the file.
 
 Exit codes: 0 success; 1 the solve stopped (not converged, film collapse, out of the model; for
 a sweep: at least one point stopped, the file is still written with every point's status);
@@ -16,6 +19,7 @@ writing the result.
 */
 #include "vehl_config.h"
 #include "vehl_study_run.h"
+#include "vehl_arclength.h"
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -142,6 +146,122 @@ static void progress(size_t i, size_t n, double x, int st, void *ctx)
   vehl_clear_error();
 }
 
+/* ---------------------------------------------------------------- [sweep] method = arclength
+   The parameters at a value x of the swept key: the two resolved ends (x0, x1) interpolated in
+   the load and the speeds, which are affine in every key an arclength trace accepts (F, W, w_J,
+   w_B, omega_J, omega_B; vehl_config.c). The setter has no context argument: the ends are
+   static (one trace per run). */
+static vehl_params arc_p0, arc_p1;
+static double arc_x0, arc_x1;
+
+static void arc_set(vehl_params *p, double x)
+{
+  const double u = (x - arc_x0) / (arc_x1 - arc_x0);
+  *p = arc_p0;
+  p->W = arc_p0.W + u * (arc_p1.W - arc_p0.W);
+  p->omega_B = arc_p0.omega_B + u * (arc_p1.omega_B - arc_p0.omega_B);
+  p->omega_J = arc_p0.omega_J + u * (arc_p1.omega_J - arc_p0.omega_J);
+}
+
+/* The trace: a table row per point on stdout (x, branch, reachable, the VEHL_QF_ROW
+   quantities), one line per turning point ("fold ..."), the HDF5 groups /trace (every point:
+   x, arclength, dx/ds, reachable, branch, is_fold, residual, every quantity of the table
+   vehl_quantity.h, the parameters) and /folds. Returns the trace's status. */
+static int run_trace(vehl_workspace *ws, const vehl_run *run, int quiet, vehl_file *f, int *io)
+{
+  arc_p0 = run->points[0];
+  arc_p1 = run->points[1];
+  arc_x0 = run->x[0];
+  arc_x1 = run->x[1];
+  vehl_arclength_opts ao = vehl_arclength_opts_default();
+  ao.max_points = 1000;
+  ao.quiet = 1; /* the folds are said here, on stdout */
+  ao.verbose = 0;
+  vehl_trace *t = vehl_trace_alloc(run->par.N, ao.max_points);
+  if (!t) { fprintf(stderr, "vehl: out of memory\n"); return VEHL_ENOMEM; }
+  if (!quiet)
+    fprintf(stderr, "vehl: arclength trace of %s from %g to %g\n", run->sweep_key, arc_x0, arc_x1);
+  vehl_clear_error();
+  int st = vehl_arclength_run(ws, &run->par, arc_set, arc_x0, arc_x1, &run->opt, &ao, t);
+  const char *msg = vehl_last_error();
+  printf("# arclength trace of %s [%s] from %g to %g: %zu points\n# %-12s %6s %9s", run->sweep_key,
+         run->sweep_unit, arc_x0, arc_x1, t->n, "x", "branch", "reachable");
+  for (int q = 0; q < VEHL_NQ; q++)
+    if (vehl_quantities[q].flags & VEHL_QF_ROW) printf(" %12s", vehl_quantities[q].name);
+  printf("\n");
+  for (size_t i = 0; i < t->n; i++) {
+    printf("%-14.10g %6d %9d", t->lambda[i], t->branch[i], t->reachable[i]);
+    for (int q = 0; q < VEHL_NQ; q++)
+      if (vehl_quantities[q].flags & VEHL_QF_ROW) printf(" %12.6g", shown(q, t->q[q][i]));
+    printf("\n");
+  }
+  for (size_t j = 0; j < t->nfold; j++) {
+    const vehl_fold *fd = &t->fold[j];
+    printf("fold %zu at %s = %.10g%s%s (located to %.1e): h_min/c = %.6g, p_max = %.6g Pa, chi_B = "
+           "%.6g; branch %d meets branch %d\n", j + 1, run->sweep_key, fd->lambda,
+           strcmp(run->sweep_unit, "1") ? " " : "", strcmp(run->sweep_unit, "1") ? run->sweep_unit : "",
+           fd->lambda_change, fd->h_min / run->par.c, fd->p_max, fd->chi_B, fd->branch_before,
+           fd->branch_after);
+  }
+  if (st)
+    fprintf(stderr, "vehl: the arclength trace stopped before %s = %g: %s (status %d)%s%s\n",
+            run->sweep_key, arc_x1, vehl_strerror(st), st, msg[0] ? ": " : "", msg);
+  printf("# %zu fold(s); %s %s = %g\n", t->nfold, t->reached ? "reached" : "did not reach",
+         run->sweep_key, arc_x1);
+  if (f && t->n) {
+    /* the points as a sweep (x, quantities, residual, iterations, parameters) */
+    vehl_sweep *s = vehl_sweep_alloc(t->n);
+    if (!s) { vehl_trace_free(t); *io = 1; return st; }
+    for (size_t i = 0; i < t->n; i++) {
+      s->x[i] = t->lambda[i];
+      s->status[i] = 0;
+      s->residual[i] = t->residual[i];
+      s->iterations[i] = t->iterations[i];
+      for (int q = 0; q < VEHL_NQ; q++) s->q[q][i] = t->q[q][i];
+      arc_set(&s->par[i], t->lambda[i]);
+    }
+    /* a trace never jumps: no sweep branch tracking, its own branch index below */
+    free(s->branch); free(s->jumped); free(s->departure);
+    s->branch = NULL; s->jumped = NULL; s->departure = NULL;
+    *io |= vehl_io_write_sweep(f, "/trace", s, run->sweep_unit);
+    vehl_sweep_free(s);
+    *io |= vehl_io_attr_string(f, "/trace", "parameter", run->sweep_key);
+    *io |= vehl_io_attr_string(f, "/trace", "method", "arclength");
+    *io |= vehl_io_write_array(f, "/trace", "s", t->s, t->n, "1");
+    *io |= vehl_io_write_array(f, "/trace", "dx_ds", t->dlds, t->n, run->sweep_unit);
+    *io |= vehl_io_write_int_array(f, "/trace", "reachable", t->reachable, t->n);
+    *io |= vehl_io_write_int_array(f, "/trace", "branch", t->branch, t->n);
+    *io |= vehl_io_write_int_array(f, "/trace", "is_fold", t->is_fold, t->n);
+    *io |= vehl_io_write_array(f, "/trace", "cavitated_arcs", t->cavitated, t->n, "1");
+    *io |= vehl_io_write_array(f, "/trace", "pressurised_zones", t->zones, t->n, "1");
+    *io |= vehl_io_attr_double(f, "/trace", "reached", (double)t->reached, "1");
+    *io |= vehl_io_attr_double(f, "/trace", "trace_status", (double)st, "1");
+    *io |= vehl_io_attr_double(f, "/trace", "folds", (double)t->nfold, "1");
+    if (t->nfold) {
+      double fx[VEHL_TRACE_MAX_FOLDS], fh[VEHL_TRACE_MAX_FOLDS], fp[VEHL_TRACE_MAX_FOLDS],
+             fc[VEHL_TRACE_MAX_FOLDS], fa[VEHL_TRACE_MAX_FOLDS];
+      int fi[VEHL_TRACE_MAX_FOLDS], fb[VEHL_TRACE_MAX_FOLDS], fn[VEHL_TRACE_MAX_FOLDS];
+      for (size_t j = 0; j < t->nfold; j++) {
+        fx[j] = t->fold[j].lambda; fh[j] = t->fold[j].h_min; fp[j] = t->fold[j].p_max;
+        fc[j] = t->fold[j].chi_B; fa[j] = t->fold[j].lambda_change;
+        fi[j] = (int)t->fold[j].index; fb[j] = t->fold[j].branch_before;
+        fn[j] = t->fold[j].branch_after;
+      }
+      *io |= vehl_io_write_array(f, "/folds", "x", fx, t->nfold, run->sweep_unit);
+      *io |= vehl_io_write_array(f, "/folds", "x_accuracy", fa, t->nfold, run->sweep_unit);
+      *io |= vehl_io_write_array(f, "/folds", "h_min", fh, t->nfold, "m");
+      *io |= vehl_io_write_array(f, "/folds", "p_max", fp, t->nfold, "Pa");
+      *io |= vehl_io_write_array(f, "/folds", "chi_B", fc, t->nfold, "1");
+      *io |= vehl_io_write_int_array(f, "/folds", "index", fi, t->nfold);
+      *io |= vehl_io_write_int_array(f, "/folds", "branch_before", fb, t->nfold);
+      *io |= vehl_io_write_int_array(f, "/folds", "branch_after", fn, t->nfold);
+      *io |= vehl_io_attr_string(f, "/folds", "parameter", run->sweep_key);
+    }
+  }
+  vehl_trace_free(t);
+  return st;
+}
+
 /* -o must not name the configuration file itself (it would be replaced by the result) */
 static int same_file(const char *a, const char *b)
 {
@@ -230,8 +350,12 @@ int main(int argc, char **argv)
   vehl_config_dump(cfg, dump, dlen + 1);
   if (rc == EXIT_OK && check_only) {
     fputs(dump, stdout);
-    printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
-           run.n ? run.sweep_key : "", run.n ? run.n : 1);
+    if (run.arclength)
+      printf("# configuration valid: arclength trace of %s from %g to %g\n", run.sweep_key,
+             run.x[0], run.x[1]);
+    else
+      printf("# configuration valid: %s%s%zu point(s)\n", run.n ? "sweep of " : "",
+             run.n ? run.sweep_key : "", run.n ? run.n : 1);
     rc = -1;
   }
   if (rc == EXIT_OK && (resume || max_paths) && !run.study)
@@ -290,6 +414,8 @@ int main(int argc, char **argv)
       summary(&run.par, res);
       if (f) io |= vehl_io_write_solution(f, "/solution", &run.par, res);
     }
+  } else if (run.arclength) {
+    stopped = run_trace(ws, &run, quiet, f, &io) != 0;
   } else {
     progress_ctx pc = {&run, sw, quiet, isatty(2)};
     sweep_header(&run);

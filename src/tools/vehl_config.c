@@ -68,6 +68,9 @@ static const keydef sweep_keys[] = {
   {"to", T_NUM, "unit of the key", "", "finite", "last point of a range"},
   {"points", T_INT, "-", "", "[2, 1000]", "number of points of a range"},
   {"spacing", T_ENUM, "-", "lin", "lin | log", "spacing of a range (log: same sign, != 0)"},
+  {"method", T_ENUM, "-", "continuation", "continuation | arclength",
+   "points warm-started in turn, or the whole curve from `from` to `to` through its folds "
+   "(F, W, w_J, w_B, omega_J, omega_B)"},
   {0, 0, 0, 0, 0, 0}};
 
 /* [study]: any number key of [case], [bearing], [journal] (vehl_config_study.c) */
@@ -850,14 +853,37 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
                 "[journal] (e.g. w_J, F, bearing.E_inf)", pe->where, pe->val);
   snprintf(run->sweep_key, sizeof run->sweep_key, "%s.%s", sec, name);
   snprintf(run->sweep_unit, sizeof run->sweep_unit, "%s", strcmp(d->unit, "-") ? d->unit : "1");
-  double *x = malloc(VEHL_CONFIG_MAX_POINTS * sizeof *x);
-  if (!x) return fail(c, "sweep: out of memory");
-  size_t n = 0;
+  static const char *methods[] = {"continuation", "arclength", 0};
+  int method = 0;
+  if (get_enum(c, "sweep.method", methods, 0, &method)) return VEHL_EINVAL;
   entry *ve = lookup(c, "sweep.values");
   int gf = lookup(c, "sweep.from") != NULL, gt = lookup(c, "sweep.to") != NULL,
       gp = lookup(c, "sweep.points") != NULL, gs = lookup(c, "sweep.spacing") != NULL;
+  if (method == 1) { /* arclength: a trace from `from` to `to` in a load or speed key */
+    static const char *ok[] = {"F", "W", "w_J", "w_B", "omega_J", "omega_B", 0};
+    int allowed = 0;
+    for (int k = 0; ok[k]; k++) allowed |= !strcmp(sec, "case") && !strcmp(name, ok[k]);
+    if (!allowed)
+      return fail(c, "%s: sweep.method = arclength: sweep.parameter = %s: must set the load or a "
+                  "speed (F, W, w_J, w_B, omega_J, omega_B)", pe->where, pe->val);
+    if (ve || gp || gs)
+      return fail(c, "%s: sweep.method = arclength traces the curve from `from` to `to` with its "
+                  "own steps: values, points and spacing are not used", where_of(c, ve ? "sweep.values"
+                  : gp ? "sweep.points" : "sweep.spacing"));
+    if (!(gf && gt))
+      return fail(c, "%s: sweep.method = arclength needs from and to", where_of(c, "sweep.method"));
+  }
+  double *x = malloc(VEHL_CONFIG_MAX_POINTS * sizeof *x);
+  if (!x) return fail(c, "sweep: out of memory");
+  size_t n = 0;
   int st = 0;
-  if (ve && (gf || gt || gp || gs))
+  if (method == 1) {
+    st = get_num(c, "sweep.from", 0, &x[0], NULL) || get_num(c, "sweep.to", 0, &x[1], NULL);
+    if (!st && !(x[0] != x[1]))
+      st = fail(c, "%s: sweep.from = sweep.to = %g: an arclength trace needs two different ends",
+                where_of(c, "sweep.to"), x[0]);
+    n = st ? 0 : 2; /* the two ends: resolved and checked below like sweep points */
+  } else if (ve && (gf || gt || gp || gs))
     st = fail(c, "%s: sweep.values conflicts with from/to/points/spacing: give a list or a range",
               ve->where);
   else if (ve) {
@@ -912,6 +938,12 @@ int vehl_config_resolve(const vehl_config *c, vehl_run *run)
   run->n = n;
   if (st) { vehl_run_free(run); return VEHL_EINVAL; }
   run->par = run->points[0];
+  run->arclength = method;
+  if (method == 1 && (run->par.mode != VEHL_MODE_EHL || run->par.prescribe_e)) {
+    vehl_run_free(run);
+    return fail(c, "%s: sweep.method = arclength: lubricated mode only (mode = ehl)",
+                where_of(c, "sweep.method"));
+  }
   return 0;
 }
 

@@ -35,6 +35,8 @@ typedef struct {
   vehl_params *points;      /* resolved and checked parameters of every point (n) */
   vehl_study *study;        /* a [study]: the grid (axes set, every point checked); else NULL.
                                Its points' parameters: vehl_config_study_point */
+  int arclength;            /* [sweep] method = arclength: a trace from x[0] to x[1] (n = 2,
+                               the two ends resolved and checked), vehl_arclength.h */
 } vehl_run;
 
 vehl_config *vehl_config_alloc(void);
