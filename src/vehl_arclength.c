@@ -530,8 +530,10 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
   return vehl_ws_finish(ws, st, res, "solve on a traced branch");
 }
 
-int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *folds)
+int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *folds,
+                              double *W_end)
 {
+  if (W_end) *W_end = W0;
   vehl_arclength_opts o = vehl_arclength_opts_default();
   o.quiet = !w->opt.verbose;
   o.verbose = w->opt.verbose;
@@ -551,6 +553,7 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     st = trace(&A, W1, 0.05 * W0, &o, tr, res);
     if (!st && !tr->reached) st = VEHL_ESTALL;
     if (folds) *folds = tr->nfold;
+    if (W_end && tr->n) *W_end = tr->lambda[tr->n - 1];
     w->stats.iterations += A.total_its;
     w->stats.linear_solves += A.total_its;
   }

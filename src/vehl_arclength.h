@@ -109,7 +109,11 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
 
 /* Internal (the load continuation of vehl_solve, vehl_continuation.c): from the converged state
    of `ws` at load W0 along the curve to the load W1 (through any folds); on success the state
-   is the solution at W1 (residual below tol there). `folds` receives the folds passed. */
-int vehl_arclength_reach_load(vehl_workspace *ws, double W0, double W1, size_t *folds);
+   is the solution at W1 (residual below tol there). `folds` receives the folds passed, `W_end`
+   (may be NULL) the load of the last point traced [N/m] (W1 on success). A trace that stops with
+   VEHL_ENOFILM / VEHL_EOUTOFMODEL followed the curve to the model's validity limit (h_min_valid,
+   e_max_valid) before W1: the branch carries no steady state at W1 within the model. */
+int vehl_arclength_reach_load(vehl_workspace *ws, double W0, double W1, size_t *folds,
+                              double *W_end);
 
 #endif

@@ -148,7 +148,8 @@ static int continuation(vehl_workspace *w, double W0, double W1)
          folds back) or a hard active-set change. Go along the curve by pseudo-arclength
          continuation in W (vehl_arclength.c) to the target load. */
       size_t folds = 0;
-      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds);
+      double Wend = Wc;
+      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
       w->stats.folds += folds;
       if (sa == VEHL_SUCCESS) {
         if (w->opt.verbose)
@@ -163,6 +164,20 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       vehl_ws_set_load(w, Wc, angle);
       vehl_ws_refresh(w);
       w->stats.load_fraction = Wc / W1;
+      if (sa == VEHL_ENOFILM || sa == VEHL_EOUTOFMODEL) {
+        /* the traced curve reached the model's validity limit below the target load (the film
+           collapses or the journal leaves the small-gap range along it): no steady state at
+           this load on the branch, within the model. A correct stop, not a failure to converge. */
+        vehl_errorf(__FILE__, __LINE__, sa,
+                    "no steady state at W = %g N/m within %s %g along the traced branch: the "
+                    "arclength continuation from W = %g N/m (%.1f %% of the load) passed %zu "
+                    "fold(s) and reached the validity limit at W = %g N/m (%.1f %% of the load)",
+                    W1, sa == VEHL_ENOFILM ? "h_min/c >=" : "e/R_B <=",
+                    sa == VEHL_ENOFILM ? w->opt.h_min_valid : w->opt.e_max_valid,
+                    Wc, 100 * Wc / W1, folds, Wend, 100 * Wend / W1);
+        st = sa;
+        break;
+      }
       vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
                   "the load continuation stalled at %.1f %% of the target load (W = %g of %g N/m; "
                   "residual %.3e there, tol %.1e; the arclength continuation from there stopped "
@@ -192,6 +207,36 @@ int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *wher
       if (s2) return s2;
     }
   }
+  return st;
+}
+
+/* the solution on 2N arcs (its own cold solve), averaged onto the N arcs of w, then Newton on N
+   (the inverse of grid sequencing); 0 when it converged to a valid solution */
+static int finer_start(vehl_workspace *w, const vehl_params *par)
+{
+  const size_t N = w->N;
+  vehl_params pf = *par;
+  pf.N = 2 * N;
+  vehl_workspace *wf = vehl_workspace_alloc(2 * N);
+  if (!wf) return VEHL_ENOMEM;
+  wf->no_krylov = w->no_krylov;
+  int st = vehl_solve(wf, &pf, &w->opt, NULL);
+  if (st == VEHL_SUCCESS) {
+    for (size_t i = 0; i < N; i++) w->x[i] = 0.5 * (wf->x[2 * i] + wf->x[2 * i + 1]);
+    w->x[N] = wf->x[2 * N];
+    w->x[N + 1] = wf->x[2 * N + 1];
+    w->stats.iterations += wf->stats.iterations;
+    w->stats.linear_solves += wf->stats.linear_solves;
+    w->stats.steps += wf->stats.steps;
+    vehl_ws_set_load(w, par->W, par->load_angle);
+    w->pc = NULL;
+    vehl_ws_refresh(w);
+    st = vehl_ws_newton(w, w->opt.max_iter);
+    if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    if (w->opt.verbose)
+      fprintf(stderr, " start from the solution on N = %zu: status %d\n", 2 * N, st);
+  }
+  vehl_workspace_free(wf);
   return st;
 }
 
@@ -290,6 +335,25 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     st = VEHL_ESTALL;
   }
   if (st == VEHL_SUCCESS) w->stats.load_fraction = 1;
+  /* A coarse grid (below the sequencing threshold) may have no steady state on the branch
+     traced from the light load although one exists at the target: at N = 128 the light-load
+     curve of HS, |w_J| = 0.25 folds back and forth and ends at the film's validity limit (F =
+     4.18e-3) while the solution on twice the arcs, averaged onto N, converges at F = 5.6e-3
+     (the stability map). So a stopped coarse solve starts once more from the solution on 2N. */
+  if (st > 0 && !w->seq_inner && !w->no_sequence && w->N < 2 * VEHL_SEQ_MIN) {
+    char why[1024];
+    snprintf(why, sizeof why, "%s", vehl_last_error());
+    vehl_stats keep = w->stats;
+    int sf = finer_start(w, par);
+    if (sf == VEHL_SUCCESS) {
+      w->stats.load_fraction = 1;
+      st = VEHL_SUCCESS;
+    } else {
+      w->stats = keep;
+      vehl_errorf(__FILE__, __LINE__, st, "%s (a start from the solution on N = %zu did not "
+                  "converge either)", why, 2 * w->N);
+    }
+  }
   return vehl_ws_finish(w, st, res, "EHL solve");
 }
 

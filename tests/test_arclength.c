@@ -13,6 +13,7 @@ fold (F = 4e-3, w_J = -0.25, stalled at 86 % before) converges at the target loa
 #include "vehl_arclength.h"
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define FW 1e5 /* W = F E0 R_B [N/m] */
 
@@ -87,6 +88,36 @@ void test_arclength(void)
   if (st == 0)
     check_close("cold solve F = 4e-3, w_J = -0.25: chi_B", r->chi_B, 3.32142e-03, 1e-5, 0,
                 "own solve N = 128 (frozen; the arclength trace from F = 1e-3 ends at 3.321419e-3)");
+  /* the stability map's HS points at |w_J| = 0.25, N = 128 (figures/stability.c): from the
+     light load the curve of the 128-arc problem folds back and forth and ends at the film's
+     validity limit (F = 4.18e-3); the solution exists at F = 5.62e-3 on another branch, reached
+     from the solution on 256 arcs (vehl_solve's start from 2N); at F = 1e-2 neither start gives
+     a steady state on 128 arcs: a stop with the reason, not a result */
+  if (N == 128) {
+    vehl_workspace *w2 = vehl_workspace_alloc(2 * N);
+    vehl_result *r2 = vehl_result_alloc(2 * N);
+    const double Fm = 1e-4 * pow(100.0, 7 / 8.0);
+    vehl_params pm = vehl_params_paper(VEHL_PAIR_HS, Fm, 0.2, -0.25, N);
+    vehl_params pm2 = vehl_params_paper(VEHL_PAIR_HS, Fm, 0.2, -0.25, 2 * N);
+    st = vehl_solve(w, &pm, &opt, r);
+    int st2 = w2 && r2 ? vehl_solve(w2, &pm2, &opt, r2) : VEHL_ENOMEM;
+    check_true("stability map HS F = 5.62e-3, |w_J| = 0.25, N = 128 (stopped before) converges",
+               st == 0 && st2 == 0 && r->stats.residual <= opt.tol, "status %d (N = 256: %d), "
+               "residual %.2e: %s", st, st2, r->stats.residual, st ? vehl_last_error() : "");
+    if (st == 0 && st2 == 0)
+      check_close("stability map HS F = 5.62e-3, |w_J| = 0.25: eps at N = 128 vs N = 256",
+                  r->eps, r2->eps, 5e-3, 0, "in-process cold solve on 256 arcs; tolerance: the "
+                  "grid error of 128 arcs");
+    vehl_params ph = vehl_params_paper(VEHL_PAIR_HS, 1e-2, 0.2, -0.25, N);
+    vehl_clear_error();
+    st = vehl_solve(w, &ph, &opt, r);
+    check_true("stability map HS F = 1e-2, |w_J| = 0.25, N = 128: stops at the film's validity "
+               "limit, and says so", st == VEHL_ENOFILM && strstr(vehl_last_error(),
+               "no steady state at W = 1000 N/m within h_min/c >= 0.001 along the traced branch"),
+               "status %d: %s", st, vehl_last_error());
+    vehl_result_free(r2);
+    vehl_workspace_free(w2);
+  }
   vehl_result_free(r);
   vehl_sweep_free(s);
   vehl_trace_free(t);
