@@ -79,6 +79,9 @@ int main(int argc, char **argv)
     snprintf(g, sizeof g, "/F%zu", k);
     vehl_io_write_sweep(f, g, s, "1 (w_J = omega_J tau)");
     vehl_io_attr_double(f, g, "F", F[k], "1");
+    /* branch tracking (issue 11): the sweep group holds branch, jumped, departure */
+    printf("fig6 F = %s: %zu branch jump(s) in %d points (%zu sub-step(s) inserted)\n", Fs[k],
+           s->jumps, NP, s->refined);
     const double *eps = s->q[VEHL_Q_EPS], *cJ = s->q[VEHL_Q_CHI_J], *cB = s->q[VEHL_Q_CHI_B],
                  *vB = s->q[VEHL_Q_CHI_VB], *vB1 = s->q[VEHL_Q_CHI_VB_NO_N1];
     for (int i = 0; i < NP; i++)

@@ -264,7 +264,9 @@ static int record(arc *A, vehl_trace *tr, vehl_result *res, double s, double dld
   tr->chi_B[k] = res->chi_B; tr->chi_J[k] = res->chi_J;
   tr->eps[k] = res->eps; tr->attitude[k] = res->attitude;
   tr->residual[k] = w->resid;
-  tr->cavitated[k] = (double)w->stats.active;
+  size_t cav = 0; /* from the active set itself: a re-plan (a speed trace) clears the stats */
+  for (size_t i = 0; i < w->N; i++) cav += w->act[i] != 0;
+  tr->cavitated[k] = (double)cav;
   tr->zones[k] = (double)count_zones(w);
   tr->iterations[k] = (double)A->its;
   for (int q = 0; q < VEHL_NQ; q++) tr->q[q][k] = vehl_quantity_get(res, q);
