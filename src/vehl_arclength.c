@@ -514,8 +514,17 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
   double u = l1 != l0 ? (lambda - l0) / (l1 - l0) : 0.0;
   vehl_params p = *base;
   set(&p, lambda);
-  int st = vehl_ws_plan(ws, &p, opt);
-  if (st) return st;
+  /* only the load differs from the current plan: rescale it, keep the operators (a re-plan
+     rebuilds the compliance operator: the cost of a point checked against a load trace) */
+  vehl_params q = ws->par;
+  q.W = p.W;
+  int st = VEHL_SUCCESS;
+  if (ws->planned && memcmp(&q, &p, sizeof p) == 0) {
+    ws->opt = opt ? *opt : vehl_solver_opts_default();
+    vehl_ws_set_load(ws, p.W, p.load_angle);
+    memset(&ws->stats, 0, sizeof ws->stats);
+    ws->lcp_predict = 1;
+  } else if ((st = vehl_ws_plan(ws, &p, opt))) return st;
   /* the stored states are scaled by p_s of their own load */
   vehl_params p0 = *base, p1 = *base;
   set(&p0, l0);
@@ -528,6 +537,7 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
   }
   ws->pc = NULL;
   vehl_ws_refresh(ws);
+  vehl_ws_reset_watch(ws);
   st = vehl_ws_newton(ws, ws->opt.max_iter);
   return vehl_ws_finish(ws, st, res, "solve on a traced branch");
 }
@@ -540,6 +550,7 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
   o.quiet = !w->opt.verbose;
   o.verbose = w->opt.verbose;
   o.max_points = 2000;
+  o.fold_rtol = 1e-6; /* the folds are passed, not reported: located loosely */
   vehl_trace *tr = vehl_trace_alloc(w->N, o.max_points);
   vehl_result *res = vehl_result_alloc(w->N);
   arc A;
@@ -552,7 +563,9 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     memcpy(A.y, w->x, A.n1 * sizeof(double));
     A.mu = W0 / W1;
     w->pc = NULL;
-    st = trace(&A, W1, 0.05 * W0, &o, tr, res);
+    /* how far the curve may go back on its way around folds: to 5 % of the start going up,
+       to 20 times it going down */
+    st = trace(&A, W1, W1 > W0 ? 0.05 * W0 : 20 * W0, &o, tr, res);
     if (!st && !tr->reached) st = VEHL_ESTALL;
     if (folds) *folds = tr->nfold;
     if (W_end && tr->n) *W_end = tr->lambda[tr->n - 1];
