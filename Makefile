@@ -34,7 +34,7 @@ LIB = $(B)/libvehl.a
 TESTSRC = $(wildcard tests/*.c)
 TESTOBJ = $(TESTSRC:tests/%.c=$(B)/tests/%.o)
 
-FIGS = fig2 fig3 fig4 fig5 fig6 fig9
+FIGS = fig2 fig3 fig4 fig5 fig6 fig7 fig9
 DRIVERS = $(FIGS:%=$(B)/figures/%)
 
 # Parallelism. The figures are independent (five drivers, five plots), so `make figures` uses
@@ -67,10 +67,8 @@ $(B)/figures/%: figures/%.c $(FIGCFG_SRC) $(FIGCFG_HDR) $(LIB) | $(B)/.dir
 # re-solves that figure only) and writes its HDF5 file through a temporary name (vehl_io)
 data/%.h5: $(B)/figures/% figures/%.ini
 	$< figures/$*.ini $@
-# Fig. 7 (folds and hysteresis, issue 11): an arclength trace of minutes, so not part of
-# `make figures` (the paper's Figs. 2-6): `make fig7`
-data/fig7.h5: $(B)/figures/fig7
-	$< $@
+# Fig. 7 (folds and hysteresis, issue 11; a few seconds since warm solves go past folds by
+# arclength) is in FIGS; `make fig7` makes it alone
 fig7: figures/fig7.pdf
 .PHONY: fig7
 # figures: gnuplot reads the data; re-plotting never re-solves

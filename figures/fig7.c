@@ -10,16 +10,18 @@ the trace (the solution on the traced branch at the same load, by a corrector st
 trace: vehl_arclength_solve_on). Second panel: the fold loads against |w_J| by one trace per
 speed (the fold locus; where the curve has no fold, none is drawn).
 
-Usage: fig7 OUT.h5 [N]   (default N = 512)
+Every parameter (operating point, load range, sweep points, the locus' speeds and grid) is in
+figures/fig7.ini.
+Usage: fig7 fig7.ini OUT.h5 [N]   (N overrides the .ini's grid)
 */
 #include "vehl.h"
 #include "vehl_arclength.h"
+#include "vehl_figini.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-#define E0 1e6
-#define RB 0.1
+static double E0, RB; /* F = W / (E0 R_B): the .ini's reference modulus and radius */
 
 static double on_trace(vehl_workspace *w, const vehl_params *base, const vehl_trace *t,
                        double W, double hmin, vehl_result *r, double *res_out)
@@ -39,18 +41,43 @@ static double on_trace(vehl_workspace *w, const vehl_params *base, const vehl_tr
 int main(int argc, char **argv)
 {
   setvbuf(stdout, NULL, _IOLBF, 0);
-  if (argc < 2) { fprintf(stderr, "usage: fig7 OUT.h5 [N]\n"); return 2; }
-  const size_t N = argc > 2 ? (size_t)atol(argv[2]) : 512;
-  const double wJ = -0.4, F0 = 2e-3, F1 = 4e-3;
-  vehl_params base = vehl_params_paper(VEHL_PAIR_HS, F0, 0.2, wJ, N);
-  vehl_solver_opts opt = vehl_solver_opts_default();
+  if (argc < 3) { fprintf(stderr, "usage: fig7 fig7.ini OUT.h5 [N]\n"); return 2; }
+  vehl_run run;
+  vehl_figini *ini = vehl_figini_read("fig7", argv[1], "F_from F_to sweep_points locus_abs_w_J "
+                                      "locus_F_from locus_F_to locus_N", &run);
+  if (!ini) return 2;
+  double F0, F1, npd, lF0, lF1, lNd, wl[16];
+  size_t NL;
+  if (vehl_figini_num(ini, "F_from", &F0) || vehl_figini_num(ini, "F_to", &F1) ||
+      vehl_figini_num(ini, "sweep_points", &npd) || vehl_figini_num(ini, "locus_F_from", &lF0) ||
+      vehl_figini_num(ini, "locus_F_to", &lF1) || vehl_figini_num(ini, "locus_N", &lNd) ||
+      vehl_figini_list(ini, "locus_abs_w_J", wl, NULL, 16, &NL))
+    return 2;
+  vehl_figini_free(ini);
+  const int NP = (int)npd;
+  if (!(F1 > F0 && F0 > 0 && npd >= 3 && npd <= 201 && npd == NP && lF1 > lF0 && lF0 > 0 &&
+        lNd >= 32 && lNd == floor(lNd))) {
+    fprintf(stderr, "fig7: %s: [figure] needs 0 < F_from < F_to, sweep_points an integer in [3, "
+            "201], 0 < locus_F_from < locus_F_to, locus_N an integer >= 32\n", argv[1]);
+    return 2;
+  }
+  vehl_params base = run.par;
+  const double tau = run.tau;
+  E0 = run.E_ref;
+  RB = base.R_B;
+  const double wJ = base.omega_J * tau, wB = base.omega_B * tau;
+  vehl_solver_opts opt = run.opt;
+  vehl_run_free(&run);
+  if (argc > 3) base.N = (size_t)atol(argv[3]);
+  const size_t N = base.N;
+  base.W = F0 * E0 * RB;
   vehl_arclength_opts ao = vehl_arclength_opts_default();
   ao.keep_states = 1;
   ao.max_points = 1000;
   vehl_workspace *w = vehl_workspace_alloc(N);
   vehl_trace *t = vehl_trace_alloc(N, ao.max_points);
   vehl_result *r = vehl_result_alloc(N);
-  vehl_file *f = vehl_io_create(argv[1], "fig7");
+  vehl_file *f = vehl_io_create(argv[2], "fig7");
   if (!w || !t || !r || !f) { fprintf(stderr, "fig7: %s\n", vehl_last_error()); return 1; }
   int st = vehl_arclength_run(w, &base, vehl_sweep_set_load, F0 * E0 * RB, F1 * E0 * RB, &opt,
                               &ao, t);
@@ -89,8 +116,7 @@ int main(int argc, char **argv)
   vehl_io_write_int_array(f, "/trace", "is_fold", t->is_fold, t->n);
   vehl_io_attr_double(f, "/trace", "folds", (double)t->nfold, "1");
   /* the two load sweeps */
-  enum { NP = 21 };
-  double x[NP], Fx[NP], hx[NP], px[NP];
+  double x[201], Fx[201], hx[201], px[201];
   vehl_sweep *s = vehl_sweep_alloc(NP);
   const char *nm[2] = {"/up", "/down"};
   double worst = 0, worst_res = 0;
@@ -99,7 +125,8 @@ int main(int argc, char **argv)
   size_t nj = 0;
   for (int d = 0; d < 2 && s; d++) {
     for (int k = 0; k < NP; k++) {
-      Fx[k] = d == 0 ? F0 + k * 1e-4 : F1 - k * 1e-4;
+      const double step = (F1 - F0) / (NP - 1);
+      Fx[k] = d == 0 ? F0 + k * step : F1 - k * step;
       x[k] = Fx[k] * E0 * RB;
     }
     int nf = vehl_sweep_run(w, &base, vehl_sweep_set_load, x, NP, &opt, s, NULL, NULL);
@@ -141,18 +168,19 @@ int main(int argc, char **argv)
   printf("fig7: every sweep point lies on the trace: largest relative h_min distance %.2e (the "
          "solution on the traced branch at the same load; its residual <= %.1e)\n", worst, worst_res);
   /* the fold locus: folds against |w_J| (one trace per speed, coarser grid) */
-  const size_t Nl = N > 256 ? 256 : N;
-  enum { NL = 7 };
-  double wl[NL], fl1[NL], fl2[NL];
+  const size_t Nl = (size_t)lNd < N ? (size_t)lNd : N;
+  double fl1[16], fl2[16];
   vehl_workspace *wl_ws = vehl_workspace_alloc(Nl);
   vehl_trace *tl = vehl_trace_alloc(Nl, ao.max_points);
   vehl_arclength_opts al = ao;
   al.keep_states = 0;
   al.quiet = 1;
-  for (int j = 0; j < NL && wl_ws && tl; j++) {
-    wl[j] = 0.3 + 0.05 * j;
-    vehl_params b2 = vehl_params_paper(VEHL_PAIR_HS, 1.5e-3, 0.2, -wl[j], Nl);
-    int s2 = vehl_arclength_run(wl_ws, &b2, vehl_sweep_set_load, 1.5e-3 * E0 * RB, 5e-3 * E0 * RB,
+  for (size_t j = 0; j < NL && wl_ws && tl; j++) {
+    vehl_params b2 = base;
+    b2.N = Nl;
+    b2.omega_J = -wl[j] / tau;
+    b2.W = lF0 * E0 * RB;
+    int s2 = vehl_arclength_run(wl_ws, &b2, vehl_sweep_set_load, lF0 * E0 * RB, lF1 * E0 * RB,
                                 &opt, &al, tl);
     fl1[j] = fl2[j] = NAN;
     if (s2 == 0 && tl->nfold >= 2) {
@@ -168,7 +196,7 @@ int main(int argc, char **argv)
   vehl_io_attr_double(f, "/locus", "N", (double)Nl, "1");
   vehl_io_attr_double(f, "/", "N", (double)N, "1");
   vehl_io_attr_double(f, "/", "w_J", wJ, "1");
-  vehl_io_attr_double(f, "/", "w_B", 0.2, "1");
+  vehl_io_attr_double(f, "/", "w_B", wB, "1");
   vehl_io_attr_double(f, "/", "sweep_max_distance", worst, "1");
   int cs = vehl_io_close(f, 1);
   vehl_trace_free(tl);

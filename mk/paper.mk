@@ -60,6 +60,7 @@ REGRESS_DESC_fig3 = Fig. 3: HS, SH, SS at F = 2.2e-3, w_B = 0.2, w_J = -0.4
 REGRESS_DESC_fig4 = Fig. 4: SS contours at the Fig. 3 point
 REGRESS_DESC_fig5 = Fig. 5: HS, F = 2.2e-3, increasing |w_J|
 REGRESS_DESC_fig6 = Fig. 6: HS sweeps in |w_J| at F = 1e-3, 2.2e-3, 4e-3
+REGRESS_DESC_fig7 = Fig. 7: HS, w_J = -0.4, upward and downward load sweeps across the folds (issue 11)
 REGRESS_DESC_fig9 = Fig. 9: HS with a liner bonded in a rigid housing, t/R_B sweep and the Fig. 3 table (issue 15)
 bless: $(FIGS:%=data/%.h5) $(B)/vehl_regress
 	mkdir -p data/regression
