@@ -118,6 +118,28 @@ void test_arclength(void)
     vehl_result_free(r2);
     vehl_workspace_free(w2);
   }
+  /* the cold solve that stalled at 99.7 % of the load at N = 512 (issue 11): F = 6.35e-3 lies
+     just past the upper fold of a second S-curve (folds at F = 6.3458e-3 and 5.8293e-3 by an
+     arclength trace from F = 5e-3 to 7e-3 at N = 512); the load continuation goes around both
+     and lands on the heavy-load branch, whose h_min/c the trace brackets at the neighbouring
+     points F = 6.2133e-3 (0.0148715) and 6.3864e-3 (0.0146767) */
+  {
+    const size_t N5 = 512;
+    vehl_workspace *w5 = vehl_workspace_alloc(N5);
+    vehl_result *r5 = vehl_result_alloc(N5);
+    vehl_params p5 = vehl_params_paper(VEHL_PAIR_HS, 6.35e-3, 0.2, -0.4, N5);
+    st = w5 && r5 ? vehl_solve(w5, &p5, &opt, r5) : VEHL_ENOMEM;
+    check_true("cold solve F = 6.35e-3, w_J = -0.4, N = 512 (stalled at 99.7 % before) converges "
+               "around 2 folds", st == 0 && r5->stats.residual <= opt.tol && r5->stats.folds == 2,
+               "status %d, residual %.2e, %zu fold(s)", st, st ? NAN : r5->stats.residual,
+               st ? 0 : r5->stats.folds);
+    if (st == 0)
+      check_true("cold solve F = 6.35e-3: on the heavy-load branch (h_min/c within the trace's "
+                 "bracket 0.0146767 ... 0.0148715)", r5->h_min / p5.c > 0.0146767 &&
+                 r5->h_min / p5.c < 0.0148715, "h_min/c = %.7f", r5->h_min / p5.c);
+    vehl_result_free(r5);
+    vehl_workspace_free(w5);
+  }
   vehl_result_free(r);
   vehl_sweep_free(s);
   vehl_trace_free(t);
