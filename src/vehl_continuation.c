@@ -383,7 +383,10 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   /* a warm start that converges does so in a handful of iterations: a short budget, then the
      sequenced cold solve */
   st = vehl_ws_newton(w, 2 * VEHL_STEP_ITER);
-  if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) return vehl_ws_finish(w, st, res, "warm solve");
+  if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) {
+    free(save);
+    return vehl_ws_finish(w, st, res, "warm solve");
+  }
   /* only the load changed and the previous state was a solution: the branch it is on may have
      ended at a fold between the two loads. Go along the curve from it by arclength to the new
      load (a few dozen corrector steps) before a cold solve (a whole load continuation, which
