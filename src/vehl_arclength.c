@@ -36,6 +36,9 @@ vehl_trace *vehl_trace_alloc(size_t N, size_t cap)
   t->branch = calloc(t->cap, sizeof(int));
   t->is_fold = calloc(t->cap, sizeof(int));
   if (!t->reachable || !t->branch || !t->is_fold) { vehl_trace_free(t); return NULL; }
+  double *block = calloc(t->cap * VEHL_NQ, sizeof(double)); /* one block for the quantities */
+  if (!block) { vehl_trace_free(t); return NULL; }
+  for (size_t k = 0; k < VEHL_NQ; k++) t->q[k] = block + k * t->cap;
   return t;
 }
 
@@ -45,7 +48,7 @@ void vehl_trace_free(vehl_trace *t)
   free(t->lambda); free(t->s); free(t->dlds); free(t->h_min); free(t->theta_h_min);
   free(t->p_max); free(t->theta_p_max); free(t->chi_B); free(t->chi_J); free(t->eps);
   free(t->attitude); free(t->residual); free(t->cavitated); free(t->zones); free(t->iterations);
-  free(t->reachable); free(t->branch); free(t->is_fold); free(t->state);
+  free(t->reachable); free(t->branch); free(t->is_fold); free(t->state); free(t->q[0]);
   free(t);
 }
 
@@ -262,9 +265,12 @@ static int record(arc *A, vehl_trace *tr, vehl_result *res, double s, double dld
   tr->chi_B[k] = res->chi_B; tr->chi_J[k] = res->chi_J;
   tr->eps[k] = res->eps; tr->attitude[k] = res->attitude;
   tr->residual[k] = w->resid;
-  tr->cavitated[k] = (double)w->stats.active;
+  size_t cav = 0; /* from the active set itself: a re-plan (a speed trace) clears the stats */
+  for (size_t i = 0; i < w->N; i++) cav += w->act[i] != 0;
+  tr->cavitated[k] = (double)cav;
   tr->zones[k] = (double)count_zones(w);
   tr->iterations[k] = (double)A->its;
+  for (int q = 0; q < VEHL_NQ; q++) tr->q[q][k] = vehl_quantity_get(res, q);
   if (tr->state) memcpy(tr->state + k * A->n1, w->x, A->n1 * sizeof(double));
   tr->n++;
   return VEHL_SUCCESS;
@@ -509,8 +515,19 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
   double u = l1 != l0 ? (lambda - l0) / (l1 - l0) : 0.0;
   vehl_params p = *base;
   set(&p, lambda);
-  int st = vehl_ws_plan(ws, &p, opt);
-  if (st) return st;
+  /* only the load differs from the current plan: rescale it, keep the operators (a re-plan
+     rebuilds the compliance operator: the cost of a point checked against a load trace) */
+  vehl_params q = ws->par;
+  q.W = p.W;
+  int st = VEHL_SUCCESS;
+  if (ws->planned && memcmp(&q, &p, sizeof p) == 0) {
+    if (opt && (st = vehl_solver_opts_check(opt))) return st; /* as vehl_ws_plan would */
+    ws->opt = opt ? *opt : vehl_solver_opts_default();
+    vehl_ws_set_load(ws, p.W, p.load_angle);
+    ws->W_target = p.W; /* the load asked for: a result is checked at it (vehl_ws_validity_model) */
+    memset(&ws->stats, 0, sizeof ws->stats);
+    ws->lcp_predict = 1;
+  } else if ((st = vehl_ws_plan(ws, &p, opt))) return st;
   /* the stored states are scaled by p_s of their own load */
   vehl_params p0 = *base, p1 = *base;
   set(&p0, l0);
@@ -523,16 +540,20 @@ int vehl_arclength_solve_on(vehl_workspace *ws, const vehl_params *base, vehl_sw
   }
   ws->pc = NULL;
   vehl_ws_refresh(ws);
+  vehl_ws_reset_watch(ws);
   st = vehl_ws_newton(ws, ws->opt.max_iter);
   return vehl_ws_finish(ws, st, res, "solve on a traced branch");
 }
 
-int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *folds)
+int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *folds,
+                              double *W_end)
 {
+  if (W_end) *W_end = W0;
   vehl_arclength_opts o = vehl_arclength_opts_default();
   o.quiet = !w->opt.verbose;
   o.verbose = w->opt.verbose;
   o.max_points = 2000;
+  o.fold_rtol = 1e-6; /* the folds are passed, not reported: located loosely */
   vehl_trace *tr = vehl_trace_alloc(w->N, o.max_points);
   vehl_result *res = vehl_result_alloc(w->N);
   arc A;
@@ -545,9 +566,12 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     memcpy(A.y, w->x, A.n1 * sizeof(double));
     A.mu = W0 / W1;
     w->pc = NULL;
-    st = trace(&A, W1, 0.05 * W0, &o, tr, res);
+    /* how far the curve may go back on its way around folds: to 5 % of the start going up,
+       to 20 times it going down */
+    st = trace(&A, W1, W1 > W0 ? 0.05 * W0 : 20 * W0, &o, tr, res);
     if (!st && !tr->reached) st = VEHL_ESTALL;
     if (folds) *folds = tr->nfold;
+    if (W_end && tr->n) *W_end = tr->lambda[tr->n - 1];
     w->stats.iterations += A.total_its;
     w->stats.linear_solves += A.total_its;
   }

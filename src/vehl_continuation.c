@@ -55,6 +55,12 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps)
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
                             512, 1.7x faster at 1024, 40x at 16384) */
 #define VEHL_STEP_ITER 12
+/* the smallest load ratio step - 1 before the continuation goes on by arclength: near a fold
+   each failed step costs up to 3 VEHL_STEP_ITER iterations, and creeping to within 1e-3 of the
+   fold buys nothing the arclength continuation does not do (measured: the sweep step across
+   the fold of Fig. 7, N = 512: 16 s with 1e-3) */
+#define VEHL_RHO_MIN 1e-2
+#define VEHL_ARC_WARM_MAX 2048 /* the arclength corrector's dense LU: grids up to here */
 int vehl_ws_validity(vehl_workspace *w, int report)
 {
   const size_t N = w->N;
@@ -138,7 +144,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     vehl_ws_set_load(w, Wc, angle);
     vehl_ws_refresh(w);
     rho = sqrt(rho);
-    if (rho < 1.0 + 1e-3) {
+    if (rho < 1.0 + VEHL_RHO_MIN) {
       if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
         vehl_ws_set_load(w, Wn, angle);
         vehl_ws_refresh(w);
@@ -150,7 +156,8 @@ static int continuation(vehl_workspace *w, double W0, double W1)
          folds back) or a hard active-set change. Go along the curve by pseudo-arclength
          continuation in W (vehl_arclength.c) to the target load. */
       size_t folds = 0;
-      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds);
+      double Wend = Wc;
+      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
       w->stats.folds += folds;
       if (sa == VEHL_SUCCESS) {
         if (w->opt.verbose)
@@ -165,6 +172,20 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       vehl_ws_set_load(w, Wc, angle);
       vehl_ws_refresh(w);
       w->stats.load_fraction = Wc / W1;
+      if (sa == VEHL_ENOFILM || sa == VEHL_EOUTOFMODEL) {
+        /* the traced curve reached the model's validity limit below the target load (the film
+           collapses or the journal leaves the small-gap range along it): no steady state at
+           this load on the branch, within the model. A correct stop, not a failure to converge. */
+        vehl_errorf(__FILE__, __LINE__, sa,
+                    "no steady state at W = %g N/m within %s %g along the traced branch: the "
+                    "arclength continuation from W = %g N/m (%.1f %% of the load) passed %zu "
+                    "fold(s) and reached the validity limit at W = %g N/m (%.1f %% of the load)",
+                    W1, sa == VEHL_ENOFILM ? "h_min/c >=" : "e/R_B <=",
+                    sa == VEHL_ENOFILM ? w->opt.h_min_valid : w->opt.e_max_valid,
+                    Wc, 100 * Wc / W1, folds, Wend, 100 * Wend / W1);
+        st = sa;
+        break;
+      }
       vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
                   "the load continuation stalled at %.1f %% of the target load (W = %g of %g N/m; "
                   "residual %.3e there, tol %.1e; the arclength continuation from there stopped "
@@ -194,6 +215,36 @@ int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *wher
       if (s2) return s2;
     }
   }
+  return st;
+}
+
+/* the solution on 2N arcs (its own cold solve), averaged onto the N arcs of w, then Newton on N
+   (the inverse of grid sequencing); 0 when it converged to a valid solution */
+static int finer_start(vehl_workspace *w, const vehl_params *par)
+{
+  const size_t N = w->N;
+  vehl_params pf = *par;
+  pf.N = 2 * N;
+  vehl_workspace *wf = vehl_workspace_alloc(2 * N);
+  if (!wf) return VEHL_ENOMEM;
+  wf->no_krylov = w->no_krylov;
+  int st = vehl_solve(wf, &pf, &w->opt, NULL);
+  if (st == VEHL_SUCCESS) {
+    for (size_t i = 0; i < N; i++) w->x[i] = 0.5 * (wf->x[2 * i] + wf->x[2 * i + 1]);
+    w->x[N] = wf->x[2 * N];
+    w->x[N + 1] = wf->x[2 * N + 1];
+    w->stats.iterations += wf->stats.iterations;
+    w->stats.linear_solves += wf->stats.linear_solves;
+    w->stats.steps += wf->stats.steps;
+    vehl_ws_set_load(w, par->W, par->load_angle);
+    w->pc = NULL;
+    vehl_ws_refresh(w);
+    st = vehl_ws_newton(w, w->opt.max_iter);
+    if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    if (w->opt.verbose)
+      fprintf(stderr, " start from the solution on N = %zu: status %d\n", 2 * N, st);
+  }
+  vehl_workspace_free(wf);
   return st;
 }
 
@@ -300,6 +351,25 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     st = VEHL_ESTALL;
   }
   if (st == VEHL_SUCCESS) w->stats.load_fraction = 1;
+  /* A coarse grid (below the sequencing threshold) may have no steady state on the branch
+     traced from the light load although one exists at the target: at N = 128 the light-load
+     curve of HS, |w_J| = 0.25 folds back and forth and ends at the film's validity limit (F =
+     4.18e-3) while the solution on twice the arcs, averaged onto N, converges at F = 5.6e-3
+     (the stability map). So a stopped coarse solve starts once more from the solution on 2N. */
+  if (st > 0 && !w->seq_inner && !w->no_sequence && w->N < 2 * VEHL_SEQ_MIN) {
+    char why[1024];
+    snprintf(why, sizeof why, "%s", vehl_last_error());
+    vehl_stats keep = w->stats;
+    int sf = finer_start(w, par);
+    if (sf == VEHL_SUCCESS) {
+      w->stats.load_fraction = 1;
+      st = VEHL_SUCCESS;
+    } else {
+      w->stats = keep;
+      vehl_errorf(__FILE__, __LINE__, st, "%s (a start from the solution on N = %zu did not "
+                  "converge either)", why, 2 * w->N);
+    }
+  }
   return vehl_ws_finish(w, st, res, "EHL solve");
 }
 
@@ -313,10 +383,10 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   if (!save) VEHL_ERROR("warm start: out of memory", VEHL_ENOMEM);
   memcpy(save, w->x, (N + 2) * sizeof(double));
   const double Wprev = w->par.W;
+  const vehl_params prev = w->par;
   int st = vehl_ws_plan(w, par, opt);
   if (st) { free(save); return st; }
   memcpy(w->x, save, (N + 2) * sizeof(double));
-  free(save);
   /* keep the old pressure scale: pt scales with 1/p_s */
   for (size_t i = 0; i < N; i++)
     if (!vehl_ws_jfo(w) || w->x[i] > 0) w->x[i] *= Wprev / par->W; /* JFO: theta unscaled */
@@ -324,6 +394,35 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   /* a warm start that converges does so in a handful of iterations: a short budget, then the
      sequenced cold solve */
   st = vehl_ws_newton(w, 2 * VEHL_STEP_ITER);
-  if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) return vehl_ws_finish(w, st, res, "warm solve");
+  if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) {
+    free(save);
+    return vehl_ws_finish(w, st, res, "warm solve");
+  }
+  /* only the load changed and the previous state was a solution: the branch it is on may have
+     ended at a fold between the two loads. Go along the curve from it by arclength to the new
+     load (a few dozen corrector steps) before a cold solve (a whole load continuation, which
+     meets the same fold: measured ~500 Newton iterations per sub-step of Fig. 7's sweep) */
+  if (par->mode == VEHL_MODE_EHL && !par->prescribe_e && w->N <= VEHL_ARC_WARM_MAX) {
+    vehl_params q = w->par;
+    q.W = Wprev;
+    if (memcmp(&q, &prev, sizeof q) == 0) {
+      memcpy(w->x, save, (N + 2) * sizeof(double));
+      vehl_ws_set_load(w, Wprev, par->load_angle);
+      w->pc = NULL;
+      vehl_ws_refresh(w);
+      if (w->resid <= w->opt.tol) {
+        size_t folds = 0;
+        memset(&w->stats, 0, sizeof w->stats);
+        int sa = vehl_arclength_reach_load(w, Wprev, par->W, &folds, NULL);
+        if (sa == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) {
+          w->stats.folds = folds;
+          w->stats.load_fraction = 1;
+          free(save);
+          return vehl_ws_finish(w, sa, res, "warm solve (arclength)");
+        }
+      }
+    }
+  }
+  free(save);
   return vehl_solve(w, par, opt, res);
 }
