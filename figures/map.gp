@@ -23,7 +23,11 @@ set cntrlabel onecolor format "%.3g" start 5 interval 30
 unset surface
 set xlabel "|w_J|"; set ylabel "F"
 set key bottom right opaque
-set palette rgbformulae 33,13,10
+# colour-blind-safe, monotone in lightness (viridis), and the axes on the data
+set palette defined (0 "#440154", 1 "#3b528b", 2 "#21918c", 3 "#5ec962", 4 "#fde725")
+stats pts u (-$1):2 nooutput
+set xrange [STATS_min_x:STATS_max_x]; set yrange [STATS_min_y:STATS_max_y]
+set ytics ("0.001" 1e-3, "0.002" 2e-3, "0.003" 3e-3, "0.005" 5e-3)
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 11in,4.5in font ",9" } else { set terminal pngcairo size 1500,620 font ",10" }
   set output sprintf("%s.%s.tmp", out, fmt)
