@@ -23,9 +23,11 @@ from the chosen model's N0 solve, each grid solved only as far as the target nee
 #define TOL_START 1e-6  /* scaled residual at which the algebraic control takes over (the
                            largest tolerance the solver accepts, vehl_solver_opts_check) */
 #define ALG_ITER_MAX 30 /* Newton iterations of the algebraic control per grid */
-/* the Richardson estimate is multiplied by this: before the asymptotic range it was measured to
-   underestimate the error by up to 10 % (make bench-accuracy, the fine-grid references) */
-#define RICHARDSON_SAFETY 1.25
+/* the Richardson estimate is multiplied by this. With 1.25 (Roache's three-grid factor) the
+   estimate of the quantity that decides N was measured to be up to 1.34x below its error against
+   the fine-grid references (make bench-accuracy: EHL Fig. 2, h_min at 1e-3), i.e. not a bound;
+   2 covers the worst measured case with a margin of 1.2 */
+#define RICHARDSON_SAFETY 2.0
 
 const char *const vehl_model_qname[NQ] = {"eps", "h_min", "p_max", "chi_B", "chi_J", "chi_vB",
                                           "chi_vJ"};
