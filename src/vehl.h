@@ -45,8 +45,8 @@ libvehl.so.MAJOR.MINOR while MAJOR is 0).
 #include "vehl_study.h"
 #include "vehl_dynamics.h"
 #define VEHL_VERSION_MAJOR 0
-#define VEHL_VERSION_MINOR 1
+#define VEHL_VERSION_MINOR 2
 #define VEHL_VERSION_PATCH 0
 /* MAJOR.MINOR.PATCH, the release of CHANGELOG.md (mk/install.mk reads this line) */
-#define VEHL_VERSION "0.1.0"
+#define VEHL_VERSION "0.2.0"
 #endif
