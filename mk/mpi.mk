@@ -28,8 +28,21 @@ bench-study: $(B)/vehl $(B)/vehl-mpi
 # the design map (not part of `make figures`: a few hundred solves)
 data/map.h5: examples/map.ini $(B)/vehl
 	rm -f $@.ckpt; ./$(B)/vehl examples/map.ini -o $@; test $$? -le 1
-figures/map.pdf figures/map.png: figures/map.gp data/map.h5 $(B)/h5cols
-	gnuplot -e "data='data/map.h5'; out='figures/map'; h5cols='$(B)/h5cols'" $<
+# the region of coexisting steady states: for every |w_J| column of the map, the turning points
+# of the load curve by arclength (`[sweep] method = arclength`, the map's case: examples/hs.ini
+# at the map's N); between two consecutive folds three steady states coexist
+data/map-folds.txt: data/map.h5 examples/hs.ini $(B)/vehl $(B)/h5cols
+	{ echo "# |w_J| F_fold: turning points of the load curve F = 1e-3 .. 5e-3 (arclength, N = 512)"; \
+	  for w in $$(./$(B)/h5cols data/map.h5 /study case.w_J | awk 'NR > 1 && !s[$$1]++ { print $$1 }'); do \
+	    ./$(B)/vehl examples/hs.ini --N=512 --w_J=$$w --sweep.parameter=F --from=1e-3 --to=5e-3 \
+	      --method=arclength -q | awk -v w=$$w '/^fold / { for (i = 1; i <= NF; i++) if ($$i == "=") { print -w, $$(i + 1); break } }'; \
+	  done; } > $@.tmp && mv $@.tmp $@
+# the coexistence intervals: consecutive folds of one column, paired ("|w_J| F_low F_high")
+data/map-coexist.txt: data/map-folds.txt
+	awk '!/^#/ { n[$$1]++; f[$$1, n[$$1]] = $$2 } END { for (w in n) for (i = 1; i < n[w]; i += 2) \
+	  { a = f[w, i]; b = f[w, i + 1]; print w, (a < b ? a : b), (a < b ? b : a) } }' $< | sort -g > $@.tmp && mv $@.tmp $@
+figures/map.pdf figures/map.png &: figures/map.gp data/map.h5 data/map-folds.txt data/map-coexist.txt $(B)/h5cols
+	gnuplot -e "data='data/map.h5'; folds='data/map-folds.txt'; coex='data/map-coexist.txt'; out='figures/map'; h5cols='$(B)/h5cols'" $<
 map: figures/map.pdf
 
 .PHONY: mpi check-mpi bench-study map
