@@ -52,6 +52,7 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps)
 }
 
 #define VEHL_SEQ_MIN 128
+#define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
                             512, 1.7x faster at 1024, 40x at 16384) */
 #define VEHL_STEP_ITER 12
@@ -315,7 +316,12 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
       if (w->keep) { w->keep = NULL; w->pc = NULL; }
     }
     vehl_workspace_free(wc);
-    if (w->seq_inner) return VEHL_ESTALL; /* the finest level runs the one continuation */
+    /* the finest level runs the one continuation; but an inner level up to VEHL_SEQ_CONT_MAX
+       arcs runs its own when the Newton from its coarser level fails (the two grids' solutions on
+       different sides of a fold): the continuation (and the arclength around folds) then costs a
+       coarse grid's dense steps, not the top grid's (measured: Fig. 6, F = 4e-3, |w_J| = 0.25,
+       N = 1024) */
+    if (w->seq_inner && w->N > VEHL_SEQ_CONT_MAX) return VEHL_ESTALL;
     if (w->opt.verbose) fprintf(stderr, " grid sequencing from N = %zu failed: continuation\n", Nc);
     memset(&w->stats, 0, sizeof w->stats);
   }
