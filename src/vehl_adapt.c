@@ -59,9 +59,11 @@ static int solve_on(const vehl_params *par, const vehl_solver_opts *opt, size_t 
         if (vehl_solver_test(w, opt->tol) == VEHL_SUCCESS) st = VEHL_SUCCESS;
         else if (vehl_solver_iterate(w)) break;
       }
+      /* the same gate as every driver's result (film, eccentricity, load, residual, dry
+         contact: vehl_ws_validity); a state that fails it goes to the full driver, which
+         decides and reports */
+      if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) != VEHL_SUCCESS) st = VEHL_CONTINUE;
       if (st == VEHL_SUCCESS) st = vehl_solver_result(w, r);
-      if (st == VEHL_SUCCESS && p.mode == VEHL_MODE_EHL && r->h_min / p.c < opt->h_min_valid)
-        st = VEHL_CONTINUE; /* let the full driver decide and report */
       if (st == VEHL_SUCCESS) r->stats = *vehl_solver_stats(w);
     }
   }
