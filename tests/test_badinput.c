@@ -16,6 +16,7 @@ solving on two threads at once (FFTW plans under a mutex), bit-identical to the 
 one after the other.
 */
 #include "check.h"
+#include "runcmd.h"
 #include "vehl.h"
 #include "vehl_solver_impl.h"
 #include <math.h>
@@ -30,35 +31,12 @@ one after the other.
 #include <unistd.h>
 
 static char dir[256];
-static char out[65536], err[65536];
+static char *const out = runcmd_out, *const err = runcmd_err; /* runcmd.h */
 
-static const char *bin(void)
-{
-  const char *b = getenv("VEHL_BIN");
-  return b && *b ? b : "build/vehl";
-}
+static const char *bin(void) { return runcmd_bin(); }
 
-static void slurp(const char *path, char *buf, size_t n)
-{
-  buf[0] = '\0';
-  FILE *f = fopen(path, "rb");
-  if (!f) return;
-  size_t k = fread(buf, 1, n - 1, f);
-  buf[k] = '\0';
-  fclose(f);
-}
 
-static int sh(const char *cmd)
-{
-  char full[8192], o[300], e[300];
-  snprintf(o, sizeof o, "%s/stdout", dir);
-  snprintf(e, sizeof e, "%s/stderr", dir);
-  snprintf(full, sizeof full, "{ %s\n} >%s 2>%s", cmd, o, e);
-  int st = system(full);
-  slurp(o, out, sizeof out);
-  slurp(e, err, sizeof err);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-}
+static int sh(const char *cmd) { return runcmd_sh(dir, cmd); }
 
 /* a path, or a glob pattern (the writer's temporary files are FILE.tmp-XXXXXX, mkstemp) */
 static int exists(const char *path)

@@ -16,6 +16,7 @@ The binary (`$VEHL_BIN`, default build/vehl) is run as a user would:
   no file; a stopped solve leaves no CSV.
 */
 #include "check.h"
+#include "runcmd.h"
 #include "vehl.h"
 #include <glob.h>
 #include <math.h>
@@ -27,35 +28,12 @@ The binary (`$VEHL_BIN`, default build/vehl) is run as a user would:
 #include <unistd.h>
 
 static char tmp[256];
-static char out[65536], err[65536];
+static char *const out = runcmd_out, *const err = runcmd_err; /* runcmd.h */
 
-static const char *bin(void)
-{
-  const char *b = getenv("VEHL_BIN");
-  return b && *b ? b : "build/vehl";
-}
+static const char *bin(void) { return runcmd_bin(); }
 
-static void slurp(const char *path, char *buf, size_t n)
-{
-  buf[0] = '\0';
-  FILE *f = fopen(path, "rb");
-  if (!f) return;
-  size_t k = fread(buf, 1, n - 1, f);
-  buf[k] = '\0';
-  fclose(f);
-}
 
-static int sh(const char *cmd)
-{
-  char full[8192], o[300], e[300];
-  snprintf(o, sizeof o, "%s/stdout", tmp);
-  snprintf(e, sizeof e, "%s/stderr", tmp);
-  snprintf(full, sizeof full, "{ %s\n} >%s 2>%s", cmd, o, e);
-  int st = system(full);
-  slurp(o, out, sizeof out);
-  slurp(e, err, sizeof err);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
-}
+static int sh(const char *cmd) { return runcmd_sh(tmp, cmd); }
 
 static int vehl(const char *args)
 {
