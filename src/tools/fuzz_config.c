@@ -17,6 +17,7 @@ line, applied after the file as the command line does.
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
+  vehl_config_study_max_points = 10000; /* one input within the time limit (vehl_config.h) */
   char *text = malloc(size + 1);
   if (!text) return 0;
   memcpy(text, data, size);

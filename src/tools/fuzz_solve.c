@@ -62,6 +62,7 @@ static void verify(const vehl_params *p, const vehl_solver_opts *o, int st, cons
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
+  vehl_config_study_max_points = 10000; /* one input within the time limit (vehl_config.h) */
   if (size > 8192) return 0;
   char *text = malloc(size + 1);
   if (!text) return 0;

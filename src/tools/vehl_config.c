@@ -835,6 +835,8 @@ int vehl_config_study_point(const vehl_config *c, const vehl_study *s, const dou
   return VEHL_EINVAL;
 }
 
+size_t vehl_config_study_max_points = VEHL_STUDY_MAX_POINTS;
+
 static int resolve_study(const vehl_config *c, vehl_run *run)
 {
   const entry *ax[VEHL_STUDY_MAX_AXES + 1];
@@ -863,6 +865,13 @@ static int resolve_study(const vehl_config *c, vehl_run *run)
         st = fail(c, "%s: %s: %s is already swept (%s): sweep a quantity once", ax[k]->where,
                   ax[k]->key, keys[k], keys[j]);
     if (!st) st = study_axis(c, ax[k], &x[k], &n[k]);
+  }
+  if (!st) {
+    double total = 1;
+    for (size_t k = 0; k < na; k++) total *= (double)n[k];
+    if (total > (double)vehl_config_study_max_points)
+      st = fail(c, "%s: [study]: %.0f points: at most %zu", ax[0]->where, total,
+                vehl_config_study_max_points);
   }
   if (!st) {
     run->study = vehl_study_alloc(na, n);

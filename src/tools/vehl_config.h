@@ -77,4 +77,9 @@ const char *vehl_config_error(const vehl_config *c);
 /* Every key with its unit, default and valid range (for --help). */
 void vehl_config_help(FILE *out);
 
+/* The largest [study] accepted, in points (default VEHL_STUDY_MAX_POINTS; every point is resolved
+   and checked before any solve, a few microseconds each). The fuzz harnesses lower it so that one
+   input stays within their time limit. */
+extern size_t vehl_config_study_max_points;
+
 #endif
