@@ -310,17 +310,8 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
   if (!done) { /* the Newton solver's start (vehl_solve) and continuation */
     double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, 0.8));
     for (int attempt = 0; attempt < 6; attempt++, W0 *= 0.25) {
-      double EPS0 = 0.8;
-      if (W0 < vehl_ws_rigid_capacity(w, EPS0)) {
-        double lo = 1e-3, hi = EPS0;
-        for (int k = 0; k < 60; k++) {
-          double mid = 0.5 * (lo + hi);
-          if (vehl_ws_rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
-        }
-        EPS0 = 0.5 * (lo + hi);
-      }
       vehl_ws_set_load(w, W0, par->load_angle);
-      vehl_ws_guess_rigid(w, EPS0);
+      vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0));
       b.Bok = 0;
       st = bl_at_load(w, o, &b, W0 < par->W ? tol_step : tol_here);
       if (st == VEHL_SUCCESS || (st < 0 && st != VEHL_EDIVERGE && st != VEHL_ESING)) break;

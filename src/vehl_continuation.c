@@ -51,6 +51,22 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps)
          (w->par.c * w->par.c);
 }
 
+/* the eccentricity ratio of the start at load W0 [N/m]: 0.8, or at a lighter load the rigid
+   half-Sommerfeld eps that carries W0 (bisection); the Newton solver and the baseline share it */
+double vehl_ws_start_eps(const vehl_workspace *w, double W0)
+{
+  double EPS0 = 0.8;
+  if (W0 < vehl_ws_rigid_capacity(w, EPS0)) {
+    double lo = 1e-3, hi = EPS0;
+    for (int k = 0; k < 60; k++) {
+      double mid = 0.5 * (lo + hi);
+      if (vehl_ws_rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
+    }
+    EPS0 = 0.5 * (lo + hi);
+  }
+  return EPS0;
+}
+
 #define VEHL_SEQ_MIN 128
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
@@ -332,17 +348,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* a soft body already deforms at the starting load: if the rigid start fails there, start
      again at a quarter of the load (a stiffer-looking problem) */
   for (int attempt = 0; attempt < 6; attempt++, W0 *= 0.25) {
-    double EPS0 = 0.8;
-    if (W0 < vehl_ws_rigid_capacity(w, EPS0)) { /* light load: the rigid eps that carries it */
-      double lo = 1e-3, hi = EPS0;
-      for (int k = 0; k < 60; k++) {
-        double mid = 0.5 * (lo + hi);
-        if (vehl_ws_rigid_capacity(w, mid) < W0) lo = mid; else hi = mid;
-      }
-      EPS0 = 0.5 * (lo + hi);
-    }
     vehl_ws_set_load(w, W0, par->load_angle);
-    vehl_ws_guess_rigid(w, EPS0);
+    vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0));
     vehl_ws_refresh(w);
     w->stats.steps++;
     st = vehl_ws_newton(w, w->opt.max_iter);

@@ -100,6 +100,7 @@ int vehl_ws_newton(vehl_workspace *w, size_t max_iter);
 /* vehl_continuation.c */
 void vehl_ws_guess_rigid(vehl_workspace *w, double eps);
 double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps);
+double vehl_ws_start_eps(const vehl_workspace *w, double W0);
 int vehl_ws_validity(vehl_workspace *w, int report);
 int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *where);
 

@@ -34,3 +34,10 @@ int runcmd_sh(const char *dir, const char *cmd)
   runcmd_slurp(e, runcmd_err, sizeof runcmd_err);
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
 }
+
+int runcmd_vehl(const char *dir, const char *args)
+{
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd, "%s %s", runcmd_bin(), args);
+  return runcmd_sh(dir, cmd);
+}

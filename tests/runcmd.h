@@ -13,4 +13,6 @@ void runcmd_slurp(const char *path, char *buf, size_t n);
 /* run `cmd` with sh, stdout and stderr captured through files in `dir`; the exit code, or 128 +
    the signal that ended it */
 int runcmd_sh(const char *dir, const char *cmd);
+/* the same for the vehl binary with `args` */
+int runcmd_vehl(const char *dir, const char *args);
 #endif

@@ -40,13 +40,7 @@ static void slurp(const char *path, char *buf, size_t n) { runcmd_slurp(path, bu
 
 static int sh(const char *cmd) { return runcmd_sh(tmp, cmd); }
 
-/* run the vehl binary with arguments */
-static int vehl(const char *args)
-{
-  char cmd[8192];
-  snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
-  return sh(cmd);
-}
+static int vehl(const char *args) { return runcmd_vehl(tmp, args); }
 
 static int exists(const char *path)
 {

@@ -32,15 +32,9 @@ static char *const out = runcmd_out, *const err = runcmd_err; /* runcmd.h */
 
 static const char *bin(void) { return runcmd_bin(); }
 
-
 static int sh(const char *cmd) { return runcmd_sh(tmp, cmd); }
 
-static int vehl(const char *args)
-{
-  char cmd[8192];
-  snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
-  return sh(cmd);
-}
+static int vehl(const char *args) { return runcmd_vehl(tmp, args); }
 
 static int exists(const char *path)
 {
