@@ -21,7 +21,8 @@ Newton at N = 2048, 4096, 8192; the error of a solve is the largest relative err
 Timings are wall-clock (CLOCK_MONOTONIC), single thread (OpenBLAS set to one thread), medians of
 repeats; benchmarks, printed and stored, never asserted.
 
-Usage: bench OUT.h5 [NMAX]
+Usage: bench OUT.h5 [NMAX [SECTIONS]]   (SECTIONS: the digits of the parts to run, default 1234;
+1 runs 2 too)
 */
 #include "vehl.h"
 #include <cblas.h>
@@ -30,6 +31,9 @@ Usage: bench OUT.h5 [NMAX]
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <time.h>
 
 static double now(void)
@@ -206,13 +210,6 @@ static void equal_accuracy(vehl_file *f, const double lim[4][NQ], const seeds *s
   }
 }
 
-static double peak_mb(void)
-{
-  struct rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
-
 #define ODD_MAX 131072
 static int is_prime(size_t n)
 {
@@ -222,7 +219,7 @@ static int is_prime(size_t n)
 }
 
 /* Newton cold solve of HS at N: median time of `repeat`, GMRES iterations, status */
-static double grow_run(size_t N, int repeat, int krylov, size_t *its, size_t *gm, int *st)
+static double grow_run_here(size_t N, int repeat, int krylov, size_t *its, size_t *gm, int *st)
 {
   double t[8];
   vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
@@ -242,11 +239,45 @@ static double grow_run(size_t N, int repeat, int krylov, size_t *its, size_t *gm
   return median(t, repeat);
 }
 
+/* the same in a child process, so that its peak resident memory (MB, into *mb) is this solve's
+   own and not the largest of the run so far */
+static double grow_run(size_t N, int repeat, int krylov, size_t *its, size_t *gm, int *st,
+                       double *mb)
+{
+  int fd[2];
+  double out[4] = {NAN, 0, 0, VEHL_EFAILED};
+  if (pipe(fd)) return NAN;
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    size_t a = 0, b = 0;
+    int s = 0;
+    out[0] = grow_run_here(N, repeat, krylov, &a, &b, &s);
+    out[1] = (double)a; out[2] = (double)b; out[3] = s;
+    ssize_t wr = write(fd[1], out, sizeof out);
+    _exit(wr == (ssize_t)sizeof out ? 0 : 1);
+  }
+  close(fd[1]);
+  ssize_t rd = pid > 0 ? read(fd[0], out, sizeof out) : -1;
+  close(fd[0]);
+  int wst = 0;
+  struct rusage u = {0};
+  if (pid > 0) wait4(pid, &wst, 0, &u);
+  if (rd != (ssize_t)sizeof out) out[0] = NAN;
+  *its = (size_t)out[1];
+  *gm = (size_t)out[2];
+  *st = (int)out[3];
+  if (mb) *mb = u.ru_maxrss / 1024.0;
+  return out[0];
+}
+
 int main(int argc, char **argv)
 {
   setvbuf(stdout, NULL, _IOLBF, 0);
   openblas_set_num_threads(1);
-  if (argc < 2) { fprintf(stderr, "usage: bench OUT.h5 [NMAX]\n"); return 2; }
+  if (argc < 2) { fprintf(stderr, "usage: bench OUT.h5 [NMAX [SECTIONS]]\n"); return 2; }
+  const char *sec = argc > 3 ? argv[3] : "1234"; /* which sections run (1 includes 2) */
   const size_t NMAX = argc > 2 ? (size_t)atol(argv[2]) : ((size_t)1 << 20);
   vehl_file *f = vehl_io_create(argv[1], "bench");
   if (!f) { fprintf(stderr, "bench: %s\n", vehl_last_error()); return 1; }
@@ -257,6 +288,7 @@ int main(int argc, char **argv)
          "# matrices, Irons-Tuck factor in [1e-3, 1], damped Broyden load balance. error = max relative\n"
          "# error of eps, h_min, p_max, chi_B, chi_J against the Richardson limit (Newton, N = 2048,\n"
          "# 4096, 8192); |dp| = max |p_paper - p_newton| / max p; medians of 5 (Newton), 3 (paper)\n");
+  if (strchr(sec, '1')) {
   double lim[4][NQ];
   for (int c = 0; c < 4; c++)
     if (richardson(c, 2048, lim[c])) { fprintf(stderr, "bench: reference failed\n"); return 1; }
@@ -305,7 +337,9 @@ int main(int argc, char **argv)
   }
   /* 2. equal accuracy */
   equal_accuracy(f, lim, sd);
+  }
   /* 3. the operating-point targets: a cold point at N = 1024; a warm sweep point */
+  if (strchr(sec, '3')) {
   printf("\n# operating points, N = 1024 (Newton; median of 7 cold solves): target <= 5 ms\n");
   for (int c = 0; c < 4; c++) {
     outcome a = run(0, paper_point(c, 1024), 7, NULL);
@@ -380,41 +414,43 @@ int main(int argc, char **argv)
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
+  }
   /* 4. cost against N */
-  {
+  if (strchr(sec, '4')) {
     double Nd[32], t[32], to[32], tq[32], Nq[32], td[32], its[32], gms[32], mem[32];
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     size_t n = 0, nf = 0;
     printf("\n# Newton cost against N (Fig. 3 HS, cold, grid sequencing from N = 128, Newton-Krylov with\n"
            "# the multigrid preconditioner from N = 1024; medians of 3 up to N = 16384, then one run):\n"
            "# a power of two, an odd N (2^k + 1) and the largest prime below 2^k side by side (to 2^17); the dense\n"
-           "# reduced Newton up to N = 4096; peak memory of the process so far\n");
-    printf("%8s | %9s %4s %5s | %9s %6s | %9s %8s %6s | %9s | %8s\n", "N", "time s", "its", "GMRES",
-           "2^k+1 s", "ratio", "prime s", "prime", "ratio", "dense s", "peak MB");
+           "# reduced Newton up to N = 4096; peak memory: the resident peak of the power-of-two solve's own\n"
+           "# process (each row runs in a child); bytes per unknown = peak / N\n");
+    printf("%8s | %9s %4s %5s | %9s %6s | %9s %8s %6s | %9s | %8s %7s\n", "N", "time s", "its",
+           "GMRES", "2^k+1 s", "ratio", "prime s", "prime", "ratio", "dense s", "peak MB", "kB/arc");
     for (size_t N = 1024; N <= NMAX; N *= 2, n++) {
       const int rep = N <= 16384 ? 3 : 1;
       size_t it, gm, it2, gm2;
       int st, st2;
       fprintf(stderr, "bench: cost against N: N = %zu ...\n", N);
-      t[n] = grow_run(N, rep, 1, &it, &gm, &st);
+      t[n] = grow_run(N, rep, 1, &it, &gm, &st, &mem[n]);
       size_t P = N - 1;
       while (!is_prime(P)) P--;
       int st3 = 0;
       st2 = 0;
       to[n] = tq[n] = NAN;
       if (N <= ODD_MAX) { /* odd and prime N: up to ODD_MAX (the budget of the run) */
-        to[n] = grow_run(N + 1, rep, 1, &it2, &gm2, &st2);
-        tq[n] = grow_run(P, rep, 1, &it2, &gm2, &st3);
+        to[n] = grow_run(N + 1, rep, 1, &it2, &gm2, &st2, NULL);
+        tq[n] = grow_run(P, rep, 1, &it2, &gm2, &st3, NULL);
       }
       Nq[n] = (double)P;
       td[n] = NAN;
-      if (N <= 4096) { int s4; td[n] = grow_run(N, rep, 0, &it2, &gm2, &s4); }
+      if (N <= 4096) { int s4; td[n] = grow_run(N, rep, 0, &it2, &gm2, &s4, NULL); }
       Nd[n] = (double)N;
       its[n] = (double)it;
       gms[n] = (double)gm;
-      mem[n] = peak_mb();
-      printf("%8zu | %9.4f %4zu %5zu | %9.4f %6.2f | %9.4f %8zu %6.2f | %9.4f | %8.0f%s\n", N, t[n],
-             it, gm, to[n], to[n] / t[n], tq[n], P, tq[n] / t[n], td[n], mem[n],
+      printf("%8zu | %9.4f %4zu %5zu | %9.4f %6.2f | %9.4f %8zu %6.2f | %9.4f | %8.0f %7.2f%s\n", N,
+             t[n], it, gm, to[n], to[n] / t[n], tq[n], P, tq[n] / t[n], td[n], mem[n],
+             1024.0 * mem[n] / (double)N,
              st || st2 || st3 ? "  (a solve failed)" : "");
       double x = log(Nd[n]), y = log(t[n]);
       sx += x; sy += y; sxx += x * x; sxy += x * y; nf++;
