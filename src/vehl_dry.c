@@ -108,12 +108,24 @@ int vehl_ws_validity_dry(vehl_workspace *w, int report)
                   P->W);
     return VEHL_EOUTOFMODEL;
   }
-  /* the parabola through the smallest gap and its neighbours (as vehl_post.c reports h_min) */
-  const double a = w->h[(imin + N - 1) % N], b = w->h[imin], c = w->h[(imin + 1) % N];
-  const double den = a - 2 * b + c;
-  double d = den != 0 ? 0.5 * (a - c) / den : 0;
-  d = d > 0.5 ? 0.5 : d < -0.5 ? -0.5 : d;
-  const double gmin = fmin(b, b - 0.25 * (a - c) * d);
+  /* the smallest gap: at the arcs, and between arcs at the parabolic minimum through a separated
+     local minimum (as vehl_post.c reports h_min). Not through an arc next to the contact: the
+     gap has a (theta - a)^(3/2) kink at the edge, and the parabola through (g_out, 0, 0) dips to
+     about -g_out/8 (measured: -4.4e-6 c at the edge of the SS, a = 20 deg contact, N = 4096,
+     which the arc at the edge or one inside the contact became the smallest gap by round-off,
+     depending on the BLAS thread count) */
+  double gmin = w->h[imin];
+  for (size_t i = 0; i < N; i++) {
+    const size_t im = (i + N - 1) % N, ip = (i + 1) % N;
+    if (w->x[i] > 0 || w->x[im] > 0 || w->x[ip] > 0) continue;
+    const double a = w->h[im], b = w->h[i], c = w->h[ip];
+    if (!(b <= a && b <= c)) continue;
+    const double den = a - 2 * b + c;
+    double d = den != 0 ? 0.5 * (a - c) / den : 0;
+    d = d > 0.5 ? 0.5 : d < -0.5 ? -0.5 : d;
+    const double g = b - 0.25 * (a - c) * d;
+    if (g < gmin) { gmin = g; imin = i; }
+  }
   if (gmin < -VEHL_DRY_GAP_TOL) {
     if (report)
       vehl_errorf(__FILE__, __LINE__, VEHL_EOUTOFMODEL,

@@ -58,6 +58,11 @@ int vehl_solver_result(vehl_workspace *w, vehl_result *res)
   }
   double off, val;
   parabola(res->h[(imin + N - 1) % N], res->h[imin], res->h[(imin + 1) % N], &off, &val);
+  /* dry contact: no parabola through the contact edge's kink (vehl_ws_validity_dry) */
+  if (!ehl && (res->p[imin] > 0 || res->p[(imin + N - 1) % N] > 0 || res->p[(imin + 1) % N] > 0)) {
+    off = 0;
+    val = res->h[imin];
+  }
   res->h_min = val;
   res->theta_h_min = vehl_wrap_angle(w->th[imin] + off * dth);
   parabola(res->p[(imax + N - 1) % N], res->p[imax], res->p[(imax + 1) % N], &off, &val);

@@ -10,6 +10,7 @@ linearised geometry of the reference.
 #include "check.h"
 #include "refdata.h"
 #include "vehl.h"
+#include <cblas.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -73,5 +74,23 @@ void test_dry(void)
       check_close(name, o.q0, refdata_get(&t, k, cols[pr][1]), 1e-2, 0,
                   "independent Chebyshev solution, pin_in_hole.csv");
     }
+  /* the answer must not depend on the BLAS thread count (round-off): at SS, a = 20 deg, N = 4096
+     the arc at the contact edge or one inside became the smallest gap by round-off, and the
+     validity check's parabola through the edge's kink (-4.4e-6 c) refused the 1-thread answer */
+  for (size_t k = 0; k < t.nrow; k++) {
+    if (fabs(refdata_get(&t, k, "a_deg") - 20) > 1e-9) continue;
+    const int nt = openblas_get_num_threads();
+    dry_out o[2];
+    for (int j = 0; j < 2; j++) {
+      openblas_set_num_threads(j + 1);
+      o[j] = dry_point(1, refdata_get(&t, k, cols[1][0]), 4096);
+    }
+    openblas_set_num_threads(nt);
+    check_true("dry SS a=20 deg: converged with 1 and with 2 BLAS threads",
+               o[0].status == 0 && o[1].status == 0, "status %d (1 thread), %d (2 threads)",
+               o[0].status, o[1].status);
+    check_close("dry SS a=20 deg: contact angle, 1 vs 2 BLAS threads", o[0].a, o[1].a, 1e-9, 0,
+                "the same discrete problem (round-off)");
+  }
   refdata_free(&t);
 }
