@@ -15,6 +15,13 @@ a = load direction. The film's dependence on pressure is the circulant `Mt = (p_
 #include <lapacke.h>
 
 
+/* the inputs of a body's operator build (vehl_workspace.c: an unchanged body is not rebuilt) */
+typedef struct {
+  int kernel;
+  vehl_material m;
+  double radius, omega, ref, outer;
+} vehl_opkey;
+
 struct vehl_workspace {
   size_t N;
   vehl_params par;
@@ -70,6 +77,14 @@ struct vehl_workspace {
   /* JFO (vehl_jfo.c): x_i is the universal variable (pt = max(x, 0), theta = 1 + min(x, 0)) */
   double *jp;              /* scratch: the pressure max(x, 0) of a state (film, load rows) */
   int jfo_inner;           /* 1: vehl_solve runs its own path (inside vehl_ws_jfo_solve) */
+  /* plan reuse (vehl_workspace.c): the inputs of the operators built last */
+  vehl_opkey keyB, keyJ;
+  int ops_ok;              /* opB, opJ, opM and Mext are those of keyB, keyJ */
+  /* warm starts (vehl_warm.c): the solution a warm solve started from, and its parameters, for
+     the secant predictor of the next one */
+  double *wprev;           /* (N + 2), allocated on first use */
+  vehl_params wprev_par;
+  int wprev_ok;
 };
 
 /* angle reduced to [0, 2 pi) */
@@ -86,6 +101,9 @@ int vehl_ws_validity_model(vehl_workspace *w, int report);
 
 /* vehl_workspace.c */
 int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt);
+/* the same; keep_levels = 1 keeps the sequencing levels of the preconditioner (w->keep, w->pc) */
+int vehl_ws_plan_levels(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+                        int keep_levels);
 void vehl_ws_set_load(vehl_workspace *w, double W, double angle);
 void vehl_ws_reset_memory(vehl_workspace *w);
 void vehl_ws_reset_watch(vehl_workspace *w);

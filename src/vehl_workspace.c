@@ -5,7 +5,9 @@
 The plan (STYLE.md: plan once, apply many) validates the parameters, builds the compliance
 operators of both bodies at their material speeds (vehl_operator.h) and the film operator
 L_B - L_J, and sets the Reynolds problem (vehl_reynolds.h: K, flow direction, supply arc). A change
-of load only rescales (p_s = W/(2 R_B), K); the operators are kept.
+of load only rescales (p_s = W/(2 R_B), K); the operators are kept. A new plan rebuilds a body's
+operator only when its inputs (kernel, material, radius, speed, reference length) changed: the
+FFT plans are made once, at allocation.
 */
 #include "vehl_solver_impl.h"
 #include "vehl_error.h"
@@ -90,6 +92,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->act); free(w->act_prev); free(w->idx); free(w->lcpw); free(w->A); free(w->b); free(w->ipiv);
   free(w->kc); free(w->kz); free(w->kMz); free(w->kV); free(w->cpos);
   free(w->kx); free(w->kw); free(w->kt); free(w->jp); free(w->kB); free(w->kBpiv);
+  free(w->wprev);
   vehl_workspace_free(w->keep);
   free(w);
 }
@@ -134,7 +137,68 @@ void vehl_ws_set_load(vehl_workspace *w, double W, double angle)
 }
 
 
-int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+/* the inputs a body's operator is built from, in a comparable form (zeroed padding) */
+static vehl_opkey op_key(int kernel, const vehl_material *m, double radius, double omega,
+                         double ref, double outer)
+{
+  vehl_opkey k;
+  memset(&k, 0, sizeof k);
+  k.kernel = kernel;
+  memcpy(&k.m, m, sizeof k.m);
+  k.radius = radius;
+  k.omega = omega;
+  k.ref = ref;
+  k.outer = outer;
+  return k;
+}
+
+/* build the operators of both bodies and the film operator, each only if its inputs changed
+   since the last build (a sweep in the other body's speed or in the load keeps them: the alias
+   sums of a viscoelastic body cost about 0.7 ms at N = 1024, the rest of a plan 0.02 ms) */
+static int plan_operators(vehl_workspace *w, const vehl_params *par)
+{
+  const double RJ = par->R_B - par->c;
+  const double LrefB = par->n1 == VEHL_N1_PAPER ? 1.0 : par->housing_radius;
+  const double LrefJ = par->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+  const int liner = par->liner_thickness > 0; /* issue 15: liner bonded in a rigid housing */
+  vehl_opkey kB = liner ? op_key(VEHL_KERNEL_LINER, &par->bearing, par->R_B,
+                                 par->omega_B, 0.0, par->R_B + par->liner_thickness)
+                        : op_key((int)par->bearing_kernel, &par->bearing, par->R_B, par->omega_B,
+                                 LrefB, 0.0);
+  vehl_opkey kJ = op_key(VEHL_KERNEL_JOURNAL, &par->journal, RJ, par->omega_J, LrefJ, 0.0);
+  int st = VEHL_SUCCESS, built = 0;
+  if (!w->ops_ok || memcmp(&kB, &w->keyB, sizeof kB) != 0) {
+    w->ops_ok = 0;
+    if (liner)
+      st = vehl_operator_build_liner(w->opB, &par->bearing, par->R_B,
+                                     par->R_B + par->liner_thickness, par->omega_B);
+    else
+      st = vehl_operator_build(w->opB, par->bearing_kernel, &par->bearing, par->R_B,
+                               par->omega_B, LrefB);
+    if (st) return st;
+    w->keyB = kB;
+    built = 1;
+  }
+  if (!w->ops_ok || memcmp(&kJ, &w->keyJ, sizeof kJ) != 0) {
+    w->ops_ok = 0;
+    st = vehl_operator_build(w->opJ, VEHL_KERNEL_JOURNAL, &par->journal, RJ, par->omega_J, LrefJ);
+    if (st) return st;
+    w->keyJ = kJ;
+    built = 1;
+  }
+  if (built || !w->ops_ok) {
+    vehl_operator_combine(w->opM, 1.0, w->opB, -1.0, w->opJ);
+    /* doubled Mt column for the Jacobian (without p_s/c; applied in assembly) */
+    const double *col = vehl_operator_column(w->opM);
+    const size_t N = w->N;
+    for (size_t j = 0; j < N; j++) { w->Mext[N + j] = col[j]; w->Mext[j] = col[j]; }
+    w->ops_ok = 1;
+  }
+  return VEHL_SUCCESS;
+}
+
+int vehl_ws_plan_levels(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+                        int keep_levels)
 {
   int st = vehl_params_check(par);
   if (st) return st;
@@ -144,19 +208,9 @@ int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_op
     st = vehl_solver_opts_check(opt);
     if (st) return st;
   }
+  st = plan_operators(w, par);
+  if (st) return st;
   const double RJ = par->R_B - par->c;
-  const double LrefB = par->n1 == VEHL_N1_PAPER ? 1.0 : par->housing_radius;
-  const double LrefJ = par->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-  if (par->liner_thickness > 0) /* issue 15: liner bonded in a rigid housing */
-    st = vehl_operator_build_liner(w->opB, &par->bearing, par->R_B,
-                                   par->R_B + par->liner_thickness, par->omega_B);
-  else
-    st = vehl_operator_build(w->opB, par->bearing_kernel, &par->bearing, par->R_B, par->omega_B,
-                             LrefB);
-  if (st) return st;
-  st = vehl_operator_build(w->opJ, VEHL_KERNEL_JOURNAL, &par->journal, RJ, par->omega_J, LrefJ);
-  if (st) return st;
-  vehl_operator_combine(w->opM, 1.0, w->opB, -1.0, w->opJ);
   w->par = *par;
   w->opt = opt ? *opt : vehl_solver_opts_default();
   w->ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
@@ -170,18 +224,22 @@ int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_op
   w->rey.p_groove = 0;
   vehl_ws_set_load(w, par->W, par->load_angle);
   w->W_target = par->W;
-  /* doubled Mt column for the Jacobian (without p_s/c; applied in assembly) */
-  const double *col = vehl_operator_column(w->opM);
-  const size_t N = w->N;
-  for (size_t j = 0; j < N; j++) { w->Mext[N + j] = col[j]; w->Mext[j] = col[j]; }
   w->planned = 1;
   w->lcp_predict = 1;
-  /* a preconditioner belongs to the sequenced solve that built it */
-  vehl_workspace_free(w->keep);
-  w->keep = NULL;
-  w->pc = NULL;
+  /* a preconditioner belongs to the sequenced solve that built it (a warm start may keep it:
+     vehl_warm.c) */
+  if (!keep_levels) {
+    vehl_workspace_free(w->keep);
+    w->keep = NULL;
+    w->pc = NULL;
+  }
   memset(&w->stats, 0, sizeof w->stats);
   return VEHL_SUCCESS;
+}
+
+int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+{
+  return vehl_ws_plan_levels(w, par, opt, 0);
 }
 
 int vehl_solver_set(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
