@@ -83,6 +83,8 @@ struct vehl_workspace {
   /* warm starts (vehl_warm.c): the solution a warm solve started from, and its parameters, for
      the secant predictor of the next one */
   double *wprev;           /* (N + 2), allocated on first use */
+  double *wlast;           /* (N + 2): the solution the last warm solve's Newton left (the secant
+                              applies only if the next warm solve starts from it) */
   vehl_params wprev_par;
   int wprev_ok;
 };
@@ -121,6 +123,11 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps);
 double vehl_ws_start_eps(const vehl_workspace *w, double W0);
 int vehl_ws_validity(vehl_workspace *w, int report);
 int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *where);
+
+/* vehl_warm.c: back to the state x (a solution at par, of an earlier warm solve) for another warm
+   solve from there, keeping the sequencing levels (a sweep's sub-steps: vehl_sweep.c) */
+int vehl_ws_warm_reset(vehl_workspace *w, const double *x, const vehl_params *par,
+                       const vehl_solver_opts *opt);
 
 /* vehl_jfo.c: JFO cavitation in the coupled problem (vehl_reynolds.h for the scheme) */
 int vehl_ws_jfo(const vehl_workspace *w);       /* 1 if the EHL problem uses JFO */

@@ -167,9 +167,7 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
     return st;
   }
   /* back to pa, then two half steps */
-  memcpy(ws->x, save, n1 * sizeof(double));
-  st = vehl_ws_plan(ws, &psave, opt);
-  if (!st) { vehl_ws_refresh(ws); ws->planned = 1; }
+  st = vehl_ws_warm_reset(ws, save, &psave, opt); /* keeps the levels of a fine grid */
   const double tm = 0.5 * (ta + tb);
   out->refined++;
   if (!st) st = advance(ws, T, pa, &pm, ta, tm, depth + 1, opt, r, out, jump, dep);

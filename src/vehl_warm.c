@@ -4,8 +4,8 @@
 
 A sweep point's solution is close to its neighbour's: vehl_solve_warm starts Newton from there.
 
-*Predictor.* With two previous solutions (the one this solve starts from and the one the previous
-warm solve started from) at parameters that lie on one line with the new ones (they differ only in
+*Predictor.* With two previous solutions (the one this solve starts from, left by the previous
+warm solve's Newton, and the one that solve started from) at parameters that lie on one line with the new ones (they differ only in
 the load and the speeds, in the coordinates log W and log|omega| (omega when a speed changes
 sign), all three collinear), the start is the secant extrapolation of the pressure p (not p/p_s:
 the load may change) and of the eccentricity; otherwise the previous state, its scaled pressure
@@ -83,13 +83,19 @@ static double secant_step(const vehl_params *a, const vehl_params *b, const vehl
 }
 
 /* Newton at the current load as vehl_ws_newton, but stops after a step whose GMRES failed (the
-   step then went dense, and so would the following ones: w->pc is cleared); *lost = 1 then */
+   step then went dense, and so would the following ones: w->pc is cleared; *lost = 1 then), and
+   when VEHL_WARM_PROGRESS iterations have not brought the residual below the start's (a warm
+   start that converges gains orders of magnitude in as many: measured at N = 1024, HS sweep; one
+   that does not, diverges: the first step of the sweep, |F| 2.6e-2 -> 8.6) */
+#define VEHL_WARM_PROGRESS 4
 static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
 {
   *lost = 0;
+  const double r0 = w->resid;
   vehl_ws_reset_watch(w);
   for (size_t it = 0; it < max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
+    if (it == VEHL_WARM_PROGRESS && !(w->resid < r0)) return VEHL_ESTALL;
     int st = vehl_solver_iterate(w);
     if (st) return st;
     if (!w->pc) { *lost = 1; return VEHL_CONTINUE; }
@@ -196,7 +202,8 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
   const int solved = w->resid <= w->opt.tol && w->par.W == w->W_target;
   const int ehl = par->mode == VEHL_MODE_EHL && !par->prescribe_e;
   /* the secant through the previous warm solve's start (Reynolds cavitation: p >= 0) */
-  const double s = solved && ehl && par->cavitation == VEHL_CAV_REYNOLDS && w->wprev_ok &&
+  const int chain = w->wprev_ok && memcmp(w->x, w->wlast, (N + 2) * sizeof(double)) == 0;
+  const double s = solved && ehl && par->cavitation == VEHL_CAV_REYNOLDS && chain &&
                    prev.cavitation == VEHL_CAV_REYNOLDS
                        ? secant_step(&w->wprev_par, &prev, par) : 0.0;
   /* Newton-Krylov on the kept levels (fine grids after a sequenced solve) */
@@ -237,6 +244,20 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
   return st;
 }
 
+int vehl_ws_warm_reset(vehl_workspace *w, const double *x, const vehl_params *par,
+                       const vehl_solver_opts *opt)
+{
+  const int lvl = w->keep && w->pc;
+  vehl_workspace *const pc = w->pc;
+  int st = vehl_ws_plan_levels(w, par, opt, lvl);
+  if (!st && lvl) st = plan_levels(w, par, opt);
+  if (st) return st;
+  w->pc = pc;
+  memcpy(w->x, x, (w->N + 2) * sizeof(double));
+  vehl_ws_refresh(w);
+  return VEHL_SUCCESS;
+}
+
 int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                     vehl_result *res)
 {
@@ -246,9 +267,10 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   double *save = malloc((N + 2) * sizeof(double)), *start = malloc((N + 2) * sizeof(double));
   if (!w->wprev) {
     w->wprev = malloc((N + 2) * sizeof(double));
+    w->wlast = malloc((N + 2) * sizeof(double));
     w->wprev_ok = 0;
   }
-  if (!save || !start || !w->wprev) {
+  if (!save || !start || !w->wprev || !w->wlast) {
     free(save);
     free(start);
     VEHL_ERROR("warm start: out of memory", VEHL_ENOMEM);
@@ -262,8 +284,14 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   if (st == VEHL_SUCCESS) {
     free(save);
     free(start);
-    return vehl_ws_finish(w, st, res, "warm solve");
+    st = vehl_ws_finish(w, st, res, "warm solve");
+    /* the next warm solve's secant: from this solution, if it is still the state then */
+    if (st == VEHL_SUCCESS) memcpy(w->wlast, w->x, (N + 2) * sizeof(double));
+    else w->wprev_ok = 0;
+    return st;
   }
+  /* a solution by the fallbacks below may be on another branch: no secant through it */
+  w->wprev_ok = 0;
   free(start);
   if (memcmp(&w->par, par, sizeof *par) != 0) { /* the fallbacks below start from the plan of par */
     st = vehl_ws_plan(w, par, opt);

@@ -92,7 +92,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->act); free(w->act_prev); free(w->idx); free(w->lcpw); free(w->A); free(w->b); free(w->ipiv);
   free(w->kc); free(w->kz); free(w->kMz); free(w->kV); free(w->cpos);
   free(w->kx); free(w->kw); free(w->kt); free(w->jp); free(w->kB); free(w->kBpiv);
-  free(w->wprev);
+  free(w->wprev); free(w->wlast);
   vehl_workspace_free(w->keep);
   free(w);
 }
