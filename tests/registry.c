@@ -22,6 +22,7 @@ void test_arclength(void);
 void test_badinput(void);
 void test_adapt(void);
 void test_dyncli(void);
+void test_warm(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -43,6 +44,7 @@ const test_entry vehl_tests[] = {
   {"study", test_study},
   {"adapt", test_adapt},
   {"dyncli", test_dyncli},
+  {"warm", test_warm},
   {"examples", test_examples},
   {0, 0}
 };
