@@ -4,27 +4,29 @@
 
 A sweep point's solution is close to its neighbour's: vehl_solve_warm starts Newton from there.
 
-*Predictor.* With two previous solutions (the one this solve starts from, left by the previous
-warm solve's Newton, and the one that solve started from) at parameters that lie on one line with the new ones (they differ only in
-the load and the speeds, in the coordinates log W and log|omega| (omega when a speed changes
-sign), all three collinear), the start is the secant extrapolation of the pressure p (not p/p_s:
-the load may change) and of the eccentricity; otherwise the previous state, its scaled pressure
-pt = p/p_s rescaled to the new load.
+*Predictor.* With two previous solutions (the one this solve starts from, as the previous warm
+solve's Newton left it, and the one that solve started from) at parameters on one line with the
+new ones (only the load and the speeds differ; coordinates log W and log|omega|, omega where a
+speed changes sign), the start is the secant extrapolation of the pressure p (not p/p_s: the load
+may change) and of the eccentricity. Otherwise (or when the secant's film is not positive) it is
+the previous state, its scaled pressure pt = p/p_s rescaled to the new load. A state left by a
+cold solve, an arclength walk or a reset starts no secant (it may lie on another branch).
 
 *Levels kept.* A fine grid's cold solve (vehl_solve, grid sequencing) leaves the coarser levels
 whose Newton systems precondition its Newton-Krylov steps (w->keep, w->pc; vehl_krylov.c). The
 warm solve keeps them: its plan rebuilds only the operators whose inputs changed (vehl_workspace.c)
-and keeps the levels, so its Newton steps are Krylov steps (measured at N = 1024: 1 ms a step,
-against 26 ms for the dense reduced LU of the ~600 pressurised arcs). The levels' systems are of
-the previous point: still a good preconditioner for a neighbouring point. When GMRES does not
-converge with them (the dense step is then taken once), the levels are refreshed at the current
-state (each level's state the restriction of the finer one, one Newton system per level, bottom
-up) and the Newton-Krylov steps go on.
+and re-plans the levels without solving them, so its Newton steps are Krylov steps (measured at
+N = 1024: about 1 ms a step, against 26 ms for the dense reduced LU of the ~600 pressurised arcs).
+The levels' systems are of an earlier point: still a good preconditioner nearby (HS sweep: 12-16
+GMRES iterations a step instead of 7). When GMRES does not converge with them (that step is
+dense), the levels are refreshed at the current state (each level's state the restriction of the
+finer one, one Newton system per level, bottom up) and the Newton-Krylov steps go on.
 
-*Fallbacks.* A warm Newton that does not converge within its short budget goes, when only the
-load changed, along the load curve by arclength from the previous solution (the branch may have
-ended at a fold between the two loads), and last to the sequenced cold solve (vehl_solve,
-vehl_continuation.c).
+*Fallbacks.* A warm Newton-Krylov that has not gone below its start residual in
+VEHL_WARM_PROGRESS iterations, or does not converge in VEHL_STEP_ITER, stops; a dense warm
+Newton has 2 VEHL_STEP_ITER. Then, when only the load changed, the solve goes along the load
+curve by arclength from the previous solution (the branch may have ended at a fold between the two
+loads), and last to the sequenced cold solve (vehl_solve, vehl_continuation.c).
 */
 #include "vehl_solver_impl.h"
 #include "vehl_arclength.h"
@@ -190,8 +192,9 @@ static int predict(vehl_workspace *w, const double *a, double Wa, const double *
 }
 
 /* One warm solve from the state of w (its last solve's) to par: plan (the kept levels too, when
-   the Newton-Krylov path applies: *kry = 1; the plan failed: -1), predictor, Newton with a short budget (a warm start
-   that converges does so in a handful of iterations). VEHL_SUCCESS: converged to a valid state. */
+   the Newton-Krylov path applies: *kry = 1; the plan failed: -1), predictor, Newton with a short
+   budget (a warm start that converges does so in a handful of iterations). VEHL_SUCCESS: converged
+   to a valid state. */
 static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                      double *start, int *kry)
 {
@@ -209,7 +212,8 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
   /* Newton-Krylov on the kept levels (fine grids after a sequenced solve) */
   vehl_workspace *const pc = w->pc;
   const int lvl = solved && ehl && par->cavitation != VEHL_CAV_JFO && w->keep && pc &&
-                  prev.mode == VEHL_MODE_EHL && !prev.prescribe_e && prev.cavitation != VEHL_CAV_JFO;
+                  prev.mode == VEHL_MODE_EHL && !prev.prescribe_e &&
+                  prev.cavitation != VEHL_CAV_JFO;
   *kry = lvl;
   int st = vehl_ws_plan_levels(w, par, opt, lvl);
   if (!st && lvl) st = plan_levels(w, par, opt);
