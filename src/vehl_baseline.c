@@ -246,10 +246,20 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
 {
   const size_t N = par->N;
   double *xw = NULL, Wprev = w->par.W;
+  const vehl_params prevpar = w->par;
+  int solved = 0;
   if (o->warm && w->planned) {
     xw = malloc((N + 2) * sizeof(double));
-    if (!xw) VEHL_ERROR("baseline: out of memory", VEHL_ENOMEM);
+    if (!w->wprev) {
+      w->wprev = malloc((N + 2) * sizeof(double));
+      w->wlast = malloc((N + 2) * sizeof(double));
+      w->wprev_ok = 0;
+    }
+    if (!xw || !w->wprev || !w->wlast) { free(xw); VEHL_ERROR("baseline: out of memory", VEHL_ENOMEM); }
     memcpy(xw, w->x, (N + 2) * sizeof(double));
+    solved = w->resid <= w->opt.tol && w->par.W == w->W_target;
+  } else if (!inner) {
+    w->wprev_ok = 0; /* a cold solve: no secant through it (as vehl_solve_warm) */
   }
   int st = vehl_ws_plan(w, par, opt);
   if (st) { free(xw); return st; }
@@ -277,12 +287,20 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
   for (size_t i = 0; i < N; i++) w->act[i] = 0;
   w->act[w->rey.supply] = 1;
   int done = 0;
-  if (xw) { /* warm: the previous state at the new parameters */
-    memcpy(w->x, xw, (N + 2) * sizeof(double));
-    for (size_t i = 0; i < N; i++) w->x[i] *= Wprev / par->W;
+  if (xw) { /* warm: Newton's warm start (vehl_warm.c): the secant through the last two warm
+               solutions, else the previous state rescaled to the new load */
+    const int chain = w->wprev_ok && memcmp(xw, w->wlast, (N + 2) * sizeof(double)) == 0;
+    const double s = solved && chain && par->cavitation == VEHL_CAV_REYNOLDS &&
+                     prevpar.cavitation == VEHL_CAV_REYNOLDS && !par->prescribe_e
+                         ? vehl_ws_secant_step(&w->wprev_par, &prevpar, par) : 0.0;
+    vehl_ws_predict(w, w->wprev, w->wprev_par.W, xw, Wprev, s);
+    w->wprev_ok = solved;
+    if (solved) { memcpy(w->wprev, xw, (N + 2) * sizeof(double)); w->wprev_par = prevpar; }
     st = bl_at_load(w, o, &b, tol_here);
     if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
     done = st == VEHL_SUCCESS;
+    if (done) memcpy(w->wlast, w->x, (N + 2) * sizeof(double));
+    else w->wprev_ok = 0;
     free(xw);
   }
   if (!done && o->sequencing && N >= 256 && N % 2 == 0) {

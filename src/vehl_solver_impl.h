@@ -140,6 +140,13 @@ int vehl_ws_jfo_post(vehl_workspace *w, vehl_result *res); /* film fraction, fro
 int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                       vehl_result *res);
 
+/* vehl_warm.c: the warm start's secant predictor, shared with the baseline's warm solves (the
+   same start): the step s of parameters c from b from a (0: none), and the start in w->x (0 if
+   the secant was used, else b rescaled to the new load) */
+double vehl_ws_secant_step(const vehl_params *a, const vehl_params *b, const vehl_params *c);
+int vehl_ws_predict(vehl_workspace *w, const double *a, double Wa, const double *b, double Wb,
+                    double s);
+
 /* vehl_dry.c */
 void vehl_ws_guess_dry_depth(vehl_workspace *w, double depth);
 int vehl_ws_solve_dry(vehl_workspace *w, vehl_result *res);

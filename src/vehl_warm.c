@@ -55,7 +55,7 @@ static void coords(double a, double b, double c, double *u)
 /* the secant step s: the new parameters c = b + s (b - a) in the coordinates (log W, omega_B,
    omega_J) (coords); 0 when a, b, c differ in another field, are not collinear or s is outside
    (0, VEHL_SECANT_MAX] */
-static double secant_step(const vehl_params *a, const vehl_params *b, const vehl_params *c)
+double vehl_ws_secant_step(const vehl_params *a, const vehl_params *b, const vehl_params *c)
 {
   vehl_params qb = *b, qc = *c;
   qb.W = qc.W = a->W;
@@ -168,8 +168,8 @@ static int refresh_levels(vehl_workspace *w)
 /* the warm start's state in w->x (planned for the new parameters): the secant predictor through
    a (older) and b (the previous solution, at load Wb) with step s > 0, else b rescaled to the new
    load; x < 0 (JFO film fraction) unscaled. 0 if the secant was used. */
-static int predict(vehl_workspace *w, const double *a, double Wa, const double *b, double Wb,
-                   double s)
+int vehl_ws_predict(vehl_workspace *w, const double *a, double Wa, const double *b, double Wb,
+                    double s)
 {
   const size_t N = w->N;
   const double W = w->par.W;
@@ -208,7 +208,7 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
   const int chain = w->wprev_ok && memcmp(w->x, w->wlast, (N + 2) * sizeof(double)) == 0;
   const double s = solved && ehl && par->cavitation == VEHL_CAV_REYNOLDS && chain &&
                    prev.cavitation == VEHL_CAV_REYNOLDS
-                       ? secant_step(&w->wprev_par, &prev, par) : 0.0;
+                       ? vehl_ws_secant_step(&w->wprev_par, &prev, par) : 0.0;
   /* Newton-Krylov on the kept levels (fine grids after a sequenced solve) */
   vehl_workspace *const pc = w->pc;
   const int lvl = solved && ehl && par->cavitation != VEHL_CAV_JFO && w->keep && pc &&
@@ -218,7 +218,7 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
   int st = vehl_ws_plan_levels(w, par, opt, lvl);
   if (!st && lvl) st = plan_levels(w, par, opt);
   if (st) { *kry = -1; return st; }
-  const int sec = predict(w, w->wprev, w->wprev_par.W, start, prev.W, s) == 0;
+  const int sec = vehl_ws_predict(w, w->wprev, w->wprev_par.W, start, prev.W, s) == 0;
   /* the start becomes the older point of the next warm solve's secant */
   w->wprev_ok = solved;
   if (solved) { memcpy(w->wprev, start, (N + 2) * sizeof(double)); w->wprev_par = prev; }
