@@ -18,7 +18,7 @@ the damping is `C = Im dZ/dOmega`, from the same LU: `A dX/dOmega = dB/dOmega - 
 On fine grids (N >= DYN_KRYLOV_MIN) the same systems are solved by GMRES (below).
 */
 #include "vehl_dynamics.h"
-#include "vehl_solver_impl.h"
+#include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
 #include <complex.h>
 #include <fftw3.h>
@@ -32,20 +32,8 @@ On fine grids (N >= DYN_KRYLOV_MIN) the same systems are solved by GMRES (below)
 static int film_column(const vehl_params *P, size_t N, double Omega, double complex *col,
                        double complex *tmp)
 {
-  const double RJ = P->R_B - P->c;
-  const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
-  const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-  int st = P->liner_thickness > 0 /* issue 15: liner bonded in a rigid housing */
-               ? vehl_operator_eigenvalues_shift_liner(&P->bearing, P->R_B,
-                                                       P->R_B + P->liner_thickness, P->omega_B,
-                                                       Omega, N, col)
-               : vehl_operator_eigenvalues_shift(P->bearing_kernel, &P->bearing, P->R_B,
-                                                 P->omega_B, Omega, LrefB, N, col);
+  int st = vehl_dyn_film_eigenvalues(P, N, Omega, tmp, col);
   if (st) return st;
-  st = vehl_operator_eigenvalues_shift(VEHL_KERNEL_JOURNAL, &P->journal, RJ, P->omega_J, Omega,
-                                       LrefJ, N, tmp);
-  if (st) return st;
-  for (size_t j = 0; j < N; j++) tmp[j] = col[j] - tmp[j];
   fftw_plan pl = fftw_plan_dft_1d((int)N, (fftw_complex *)tmp, (fftw_complex *)col, FFTW_BACKWARD,
                                   FFTW_ESTIMATE);
   if (!pl) VEHL_ERROR("dynamics: FFTW plan failed", VEHL_EFAILED);
@@ -134,268 +122,12 @@ static int check_state(const vehl_workspace *w, double Omega)
   return VEHL_SUCCESS;
 }
 
-/* ------------------------------------------------------------------ GMRES (fine grids)
-   On fine grids one complex LU of the n pressurised arcs (8/3 n^3 flops) costs several times
-   the steady Newton step. There the system is solved by right-preconditioned GMRES: A x costs
-   two complex FFTs (the film compliance is circulant) and the 3-point stencils; the
-   preconditioner is two-level: the Galerkin aggregate A_c = R A P of DYN_AGG consecutive
-   pressurised arcs (R sums, P repeats; assembled from block sums of the compliance column in
-   O(n^2 / DYN_AGG)), factorised by one small complex LU, then one damped Jacobi sweep. */
-#define DYN_KRYLOV_MIN 512 /* N from which GMRES replaces the dense LU */
-#define DYN_AGG 4          /* pressurised arcs per coarse unknown (measured: 2 -> 13 GMRES its
-                              per solve, 4 -> 27, 8 -> 60, independent of N) */
-#define DYN_M 50           /* GMRES restart length */
-#define DYN_RESTARTS 8
-#define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */
-
-typedef struct {
-  const vehl_workspace *w;
-  const size_t *idx;
-  size_t n, N, nc;
-  const double complex *lam1, *lam2; /* eigenvalues for the stencil and the squeeze products */
-  double complex s;                  /* squeeze factor of the diagonal */
-  int tq;                            /* include the pressure stencil (0: the Omega-derivative) */
-  double *row;                       /* per row: tq[3], Dq[3] */
-  double complex *z, *zh, *t, *M1, *M2, *diag, *Ac, *rc, *V, *u, *wv;
-  lapack_int *pivc;
-  fftw_plan fw, bw;
-} kry;
-
-static void kry_matvec(kry *k, const double complex *x, double complex *y)
-{
-  const size_t N = k->N, n = k->n;
-  const double f = k->w->ps / k->w->par.c;
-  memset(k->z, 0, N * sizeof *k->z);
-  for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
-  fftw_execute_dft(k->fw, k->z, k->zh);
-  for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam1[m];
-  fftw_execute_dft(k->bw, k->t, k->M1);
-  double complex *M2 = k->M1;
-  if (k->lam2 != k->lam1) {
-    for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam2[m];
-    fftw_execute_dft(k->bw, k->t, k->M2);
-    M2 = k->M2;
-  }
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
-    const double *r = k->row + 6 * ii;
-    double complex v = f * (r[3] * k->M1[ip] + r[4] * k->M1[i] + r[5] * k->M1[im]) +
-                       k->s * f * M2[i];
-    if (k->tq) v += r[0] * k->z[ip] + r[1] * k->z[i] + r[2] * k->z[im];
-    y[ii] = v;
-  }
-}
-
-static void kry_precond(kry *k, const double complex *v, double complex *u)
-{
-  const size_t n = k->n;
-  memset(k->rc, 0, k->nc * sizeof *k->rc);
-  for (size_t kk = 0; kk < n; kk++) k->rc[kk / DYN_AGG] += v[kk];
-  LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)k->nc, 1, k->Ac, (lapack_int)k->nc,
-                      k->pivc, k->rc, (lapack_int)k->nc);
-  for (size_t kk = 0; kk < n; kk++) u[kk] = k->rc[kk / DYN_AGG];
-  kry_matvec(k, u, k->wv);
-  for (size_t kk = 0; kk < n; kk++) u[kk] += 0.7 * (v[kk] - k->wv[kk]) * k->diag[kk]; /* diag: the inverse */
-}
-
-/* the coarse matrix and the diagonal from the column `col` at the operating frequency */
-static int kry_setup(kry *k, const double complex *col)
-{
-  const size_t N = k->N, n = k->n, nc = k->nc;
-  const double f = k->w->ps / k->w->par.c;
-  /* colR[N + d] = sum_{r < DYN_AGG} col[d - r], d in (-N, N): no modulo in the loop below */
-  double complex *colR = k->V, *colx = k->V + 2 * N;
-  for (size_t d = 0; d < N; d++) {
-    double complex a = 0;
-    for (size_t r = 0; r < DYN_AGG; r++) a += col[(d + N - r) % N];
-    colR[d] = colR[N + d] = a;
-    colx[d] = colx[N + d] = col[d];
-  }
-  long *pos = (long *)k->u, *a0 = pos + N; /* position of each arc in idx (-1: none); block starts */
-  for (size_t i = 0; i < N; i++) pos[i] = -1;
-  for (size_t kk = 0; kk < n; kk++) pos[k->idx[kk]] = (long)kk;
-  for (size_t bk = 0; bk < nc; bk++) {
-    const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-    a0[bk] = k1 - k0 == DYN_AGG && (k->idx[k1 - 1] + N - k->idx[k0]) % N == DYN_AGG - 1
-             ? (long)k->idx[k0] : -1; /* consecutive arcs a0 .. a0 + DYN_AGG - 1 */
-  }
-  memset(k->Ac, 0, nc * nc * sizeof *k->Ac);
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N, bi = ii / DYN_AGG;
-    const double *r = k->row + 6 * ii;
-    const double complex D0 = r[4] + k->s, Dp = f * r[3], Dc = f * D0, Dm = f * r[5];
-    k->diag[ii] = 1 / (r[1] + f * (r[3] * col[1] + D0 * col[0] + r[5] * col[N - 1]));
-    double complex *Arow = k->Ac + bi;
-    for (size_t bk = 0; bk < nc; bk++) {
-      double complex v = 0;
-      if (a0[bk] >= 0) {
-        const long a = a0[bk];
-        v = Dp * colR[(long)N + (long)ip - a] + Dc * colR[(long)N + (long)i - a] +
-            Dm * colR[(long)N + (long)im - a];
-      } else {
-        const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-        for (size_t kk = k0; kk < k1; kk++) {
-          const long q = (long)k->idx[kk];
-          v += Dp * colx[(long)N + (long)ip - q] + Dc * colx[(long)N + (long)i - q] +
-               Dm * colx[(long)N + (long)im - q];
-        }
-      }
-      Arow[bk * nc] += v;
-    }
-    const size_t nb[3] = {ip, i, im};
-    for (int t = 0; t < 3; t++)
-      if (pos[nb[t]] >= 0) Arow[(size_t)pos[nb[t]] / DYN_AGG * nc] += r[t];
-  }
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, k->Ac,
-                                   (lapack_int)nc, k->pivc);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
-}
-
-/* x = A^{-1} b by GMRES(DYN_M); 0 or VEHL_EMAXITER */
-static int kry_solve(kry *k, const double complex *b, double complex *x, size_t *its)
-{
-  const size_t n = k->n, M = DYN_M;
-  double complex H[(DYN_M + 1) * DYN_M], g[DYN_M + 1], sn[DYN_M], y[DYN_M];
-  double cs[DYN_M], bn = 0;
-  for (size_t i = 0; i < n; i++) bn += creal(b[i] * conj(b[i]));
-  bn = sqrt(bn);
-  memset(x, 0, n * sizeof *x);
-  if (bn == 0) return VEHL_SUCCESS;
-  for (int rs = 0; rs < DYN_RESTARTS; rs++) {
-    double complex *V0 = k->V;
-    kry_matvec(k, x, k->u);
-    double beta = 0;
-    for (size_t i = 0; i < n; i++) { V0[i] = b[i] - k->u[i]; beta += creal(V0[i] * conj(V0[i])); }
-    beta = sqrt(beta);
-    if (beta <= DYN_RTOL * bn) return VEHL_SUCCESS;
-    for (size_t i = 0; i < n; i++) V0[i] /= beta;
-    memset(g, 0, sizeof g);
-    g[0] = beta;
-    size_t j = 0;
-    int done = 0;
-    for (; j < M && !done; j++) {
-      double complex *Vj = k->V + j * n, *Vn = k->V + (j + 1) * n, *zj = k->V + (M + 1 + j) * n;
-      kry_precond(k, Vj, zj); /* flexible: keep each preconditioned vector */
-      kry_matvec(k, zj, Vn);
-      (*its)++;
-      for (size_t i = 0; i <= j; i++) { /* modified Gram-Schmidt */
-        const double complex *Vi = k->V + i * n;
-        double complex h, mh;
-        cblas_zdotc_sub((blasint)n, Vi, 1, Vn, 1, &h);
-        H[i * M + j] = h;
-        mh = -h;
-        cblas_zaxpy((blasint)n, &mh, Vi, 1, Vn, 1);
-      }
-      const double hn = cblas_dznrm2((blasint)n, Vn, 1);
-      H[(j + 1) * M + j] = hn;
-      if (hn > 0) cblas_zdscal((blasint)n, 1 / hn, Vn, 1);
-      for (size_t i = 0; i < j; i++) { /* the previous rotations */
-        const double complex a = H[i * M + j], c = H[(i + 1) * M + j];
-        H[i * M + j] = cs[i] * a + sn[i] * c;
-        H[(i + 1) * M + j] = -conj(sn[i]) * a + cs[i] * c;
-      }
-      const double complex a = H[j * M + j], c = H[(j + 1) * M + j];
-      const double r = sqrt(creal(a * conj(a)) + creal(c * conj(c))), aa = cabs(a);
-      cs[j] = r > 0 ? aa / r : 1;
-      sn[j] = r > 0 ? (aa > 0 ? a / aa : 1) * conj(c) / r : 0;
-      H[j * M + j] = cs[j] * a + sn[j] * c;
-      H[(j + 1) * M + j] = 0;
-      g[j + 1] = -conj(sn[j]) * g[j];
-      g[j] = cs[j] * g[j];
-      done = cabs(g[j + 1]) <= DYN_RTOL * bn;
-    }
-    for (size_t i = j; i-- > 0;) {
-      double complex t = g[i];
-      for (size_t q = i + 1; q < j; q++) t -= H[i * M + q] * y[q];
-      y[i] = t / H[i * M + i];
-    }
-    for (size_t i = 0; i < j; i++) cblas_zaxpy((blasint)n, &y[i], k->V + (M + 1 + i) * n, 1, x, 1);
-  }
-  kry_matvec(k, x, k->u); /* the true residual decides */
-  double rr = 0;
-  for (size_t i = 0; i < n; i++) rr += creal((b[i] - k->u[i]) * conj(b[i] - k->u[i]));
-  return sqrt(rr) <= 10 * DYN_RTOL * bn ? VEHL_SUCCESS : VEHL_EMAXITER;
-}
-
-static void kry_free(kry *k)
-{
-  if (k->fw) fftw_destroy_plan(k->fw);
-  if (k->bw) fftw_destroy_plan(k->bw);
-  fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
-  free(k->row); free(k->diag); free(k->Ac); free(k->rc); free(k->V); free(k->u); free(k->wv);
-  free(k->pivc);
-}
-
-static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t n)
-{
-  memset(k, 0, sizeof *k);
-  const size_t N = w->N;
-  k->w = w; k->idx = idx; k->n = n; k->N = N; k->nc = (n + DYN_AGG - 1) / DYN_AGG;
-  k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
-  k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N);
-  k->row = malloc(6 * n * sizeof *k->row);
-  k->diag = malloc(n * sizeof *k->diag);
-  k->Ac = malloc(k->nc * k->nc * sizeof *k->Ac);
-  k->rc = malloc(k->nc * sizeof *k->rc);
-  k->pivc = malloc(k->nc * sizeof *k->pivc);
-  k->V = malloc(((2 * DYN_M + 1) * n > 4 * N ? (2 * DYN_M + 1) * n : 4 * N) * sizeof *k->V);
-  k->u = malloc((2 * N > n ? 2 * N : n) * sizeof *k->u); /* also the setup's 2N longs */
-  k->wv = malloc(n * sizeof *k->wv);
-  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->row || !k->diag || !k->Ac || !k->rc ||
-      !k->pivc || !k->V || !k->u || !k->wv) { kry_free(k); return VEHL_ENOMEM; }
-  k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
-  k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
-  if (!k->fw || !k->bw) { kry_free(k); return VEHL_EFAILED; }
-  for (size_t ii = 0; ii < n; ii++)
-    vehl_reynolds_row(&w->rey, w->h, w->x, idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
-  return VEHL_SUCCESS;
-}
-
-/* the solves of `respond` by GMRES: X (n x 2) from B; with dX also the Omega-derivative solve
-   (dB holds dB/dOmega on entry). lam: eigenvalues at Omega (unnormalised), dlam their
-   derivative. Returns 0, or non-zero for the dense fallback. */
-static int kry_respond(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
-                       double complex ds, const double complex *col, double complex *lam,
-                       double complex *dlam, double complex *B, double complex *dB)
-{
-  kry k;
-  if (kry_alloc(&k, w, idx, n)) return VEHL_ENOMEM;
-  const size_t N = w->N;
-  for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
-  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
-  k.lam1 = k.lam2 = lam;
-  k.s = s;
-  k.tq = 1;
-  size_t its = 0;
-  int st = kry_setup(&k, col);
-  double complex *X = malloc(2 * n * sizeof *X);
-  if (!X) st = VEHL_ENOMEM;
-  for (int b = 0; b < 2 && !st; b++) st = kry_solve(&k, B + b * n, X + b * n, &its);
-  if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
-    double complex *y = malloc(n * sizeof *y);
-    k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;
-    for (int b = 0; b < 2 && y; b++) {
-      kry_matvec(&k, X + b * n, y);
-      for (size_t i = 0; i < n; i++) dB[b * n + i] -= y[i];
-    }
-    k.lam1 = k.lam2 = lam; k.s = s; k.tq = 1;
-    if (!y) st = VEHL_ENOMEM;
-    for (int b = 0; b < 2 && !st; b++) {
-      memcpy(y, dB + b * n, n * sizeof *y);
-      st = kry_solve(&k, y, dB + b * n, &its);
-    }
-    free(y);
-  }
-  if (!st) memcpy(B, X, 2 * n * sizeof *X);
-  free(X);
-  kry_free(&k);
-  return st;
-}
+#define DYN_KRYLOV_MIN 512 /* N from which GMRES (vehl_dynamics_krylov.c) replaces the dense LU */
 
 /* The response at Omega; with dZ != NULL also dZ/dOmega by the same LU (one more pair of
    back-substitutions: A dX = dB - dA X). */
 static int respond(vehl_workspace *w, double Omega, double complex Z[4], double complex dZ[4],
-                   double complex *dp)
+                   double complex *dp, size_t *its)
 {
   int st = check_state(w, Omega);
   if (st) return st;
@@ -411,19 +143,22 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
     free(idx); free(col); free(A); free(B); free(piv);
     VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
-  st = film_column(P, N, Omega, col, col + N);
+  /* fine grids: GMRES (falls back to the dense LU if it does not converge); it needs the
+     eigenvalues only (col + N), the dense solve the column */
+  const int kry = N >= DYN_KRYLOV_MIN && n >= 16 && !w->no_krylov;
+  st = kry ? vehl_dyn_film_eigenvalues(P, N, Omega, col + N, col)
+           : film_column(P, N, Omega, col, col + N);
   const double complex s = I * Omega * P->R_B * w->dth / fabs(w->ubar);
   const double dOm = 1e-6 * fmax(fmax(fabs(P->omega_B), fabs(P->omega_J)), 1e-3);
   const double complex ds = I * P->R_B * w->dth / fabs(w->ubar);
-  /* fine grids: GMRES (falls back to the dense LU if it does not converge) */
-  if (!st && N >= DYN_KRYLOV_MIN && n >= 4 * DYN_AGG && !w->no_krylov) {
+  if (!st && kry) {
     double complex *dlam = NULL;
     int sk = 0;
     if (dZ) { /* dlam/dOmega by a central difference of the eigenvalues */
       dlam = col + 2 * N;
       double complex *lp = col + 4 * N;
-      sk = film_column(P, N, Omega + dOm, col + 3 * N, lp);
-      if (!sk) sk = film_column(P, N, Omega - dOm, col + 3 * N, dlam);
+      sk = vehl_dyn_film_eigenvalues(P, N, Omega + dOm, lp, col + 3 * N);
+      if (!sk) sk = vehl_dyn_film_eigenvalues(P, N, Omega - dOm, dlam, col + 3 * N);
       if (!sk) for (size_t m = 0; m < N; m++) dlam[m] = (lp[m] - dlam[m]) / (2 * dOm);
     }
     for (size_t ii = 0; ii < n && !sk; ii++) {
@@ -435,8 +170,10 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       B[2 * nn + ii] = ds * w->cs[i];
       B[3 * nn + ii] = ds * w->sn[i];
     }
-    if (!sk && !st) sk = kry_respond(w, idx, n, s, ds, col, col + N, dlam, B, dZ ? B + 2 * nn : NULL);
-    if (!sk && !st) {
+    size_t kits = 0;
+    if (!sk) sk = vehl_dyn_krylov(w, idx, n, s, ds, col + N, dlam, B, dZ ? B + 2 * nn : NULL, &kits);
+    if (its) *its = kits;
+    if (!sk) {
       impedance_of(w, idx, n, B, Z);
       if (dZ) impedance_of(w, idx, n, B + 2 * nn, dZ);
       if (dp) {
@@ -447,7 +184,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       free(idx); free(col); free(A); free(B); free(piv);
       return VEHL_SUCCESS;
     }
-    if (!st) st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
+    st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
   }
   if (!st) assemble(w, idx, n, col, NULL, s, 0, A, B);
   lapack_int info = 0;
@@ -499,14 +236,21 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
 int vehl_dynamics_impedance(vehl_workspace *w, double Omega, double complex Z[4])
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
-  return respond(w, Omega, Z, NULL, NULL);
+  return respond(w, Omega, Z, NULL, NULL, NULL);
+}
+
+int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its)
+{
+  if (!w || !Z || !its) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  *its = 0;
+  return respond(w, Omega, Z, NULL, NULL, its);
 }
 
 int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
                            double complex *dp)
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
-  return respond(w, Omega, Z, NULL, dp);
+  return respond(w, Omega, Z, NULL, dp, NULL);
 }
 
 int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
@@ -516,7 +260,7 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
   for (size_t k = 0; k < n; k++) {
     /* C(0) = d Im Z / d Omega at 0 (Z = K + i Omega C, K even in Omega): from the same LU */
     double complex Z[4], dZ[4];
-    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL);
+    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL, NULL);
     if (st) return st;
     out[k].Omega = Omega[k];
     for (int j = 0; j < 4; j++) {

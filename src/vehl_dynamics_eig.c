@@ -1,0 +1,195 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dynamics_eig.c: the film compliance's eigenvalues at a perturbation frequency, fast
+
+The perturbed problem needs, at every frequency, each body's circulant eigenvalues with every
+alias term at its own shifted frequency (vehl_operator_eigenvalues_shift, MODEL.md s. 8):
+
+    lambda_m = R [ gt(m) sinc(m pi/N) + sin(m pi/N) U(m) ],
+    U(m) = sum_{s = +-1} sum_{q >= 1} (-1)^q gt(m + s q N) / ((m + s q N) pi/N),
+
+gt(n) = g_n Jhat(n omega + Omega). The library sums U for each of the N modes (80 terms, Euler's
+transform): 1-2 ms a body at N = 512-1024, more than a steady Newton step. Here U, as a function
+of a real m on [-N/2, N/2], is analytic: its singularities (the poles of g_n, of 1/n and of Jhat)
+sit near m = -+N (|q| = 1), at twice the half-width of the interval from its centre, so a
+Chebyshev interpolant of DYN_EIG_NODES points is exact to round-off (3.7^-32). U is summed, as
+in the library (the same Euler weights, 40 terms a side), at the nodes only; the central terms
+gt(m) are evaluated at every mode. The interpolant is checked against the direct sum at three
+modes between the nodes (frequencies with |Omega / omega_b| near N/4 bring a pole of Jhat close):
+if it misses by more than 1e-14 max |U|, U is summed at every mode. gt is written out for the
+rational kernels (|n| >= 2: bearing, journal, half-plane) with the material's Prony compliance;
+both are checked against vehl_kernel_g and vehl_material_compliance_shift on every call (a
+mismatch above 1e-13, e.g. a kernel or material law added later, means the library's sums are
+used). The liner kernel and small grids use the library. Measured against it: 1e-15 relative
+per mode (N = 512 ... 2048, Omega / omega_J = -2 ... 50).
+*/
+#include "vehl_dynamics_impl.h"
+#include "vehl_error.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DYN_EIG_NODES 33   /* Chebyshev points of the alias sum's interpolant */
+#define DYN_EIG_MIN 128    /* from this N on (smaller grids: the library's per-mode sums) */
+#define ALIAS_Q 40         /* the library's alias terms a side and Euler averaging depth */
+#define ALIAS_K 20
+
+typedef struct {
+  vehl_kernel kernel;
+  const vehl_material *m;
+  double R, omega, Omega, Lref, N;
+  double a, b;                      /* g_n = a/(|n| - 1) + b/(|n| + 1) (half-plane: a/|n|) */
+  double Einv, Cf[VEHL_MAX_PRONY];  /* Jhat = Einv + sum_k Cf_k / (1 + i nu tau_k) */
+  double wq[ALIAS_Q + 1];           /* Euler weights of the alias terms */
+} eig_ctx;
+
+/* gt(n) for |n| >= 2, n real */
+static double complex gt_fast(const eig_ctx *c, double n)
+{
+  const double an = fabs(n);
+  const double g = c->kernel == VEHL_KERNEL_HALFPLANE ? c->a / an
+                                                      : c->a / (an - 1.0) + c->b / (an + 1.0);
+  double re = c->Einv, im = 0;
+  if (c->m->kind == VEHL_VISCOELASTIC)
+    for (size_t k = 0; k < c->m->nterms; k++) {
+      const double x = (n * c->omega + c->Omega) * c->m->tau[k], d = c->Cf[k] / (1.0 + x * x);
+      re += d;
+      im -= d * x;
+    }
+  return g * CMPLX(re, im);
+}
+
+static double complex gt_lib(const eig_ctx *c, long n)
+{
+  return vehl_kernel_g(c->kernel, n, c->m->nu, c->R, c->Lref) *
+         vehl_material_compliance_shift(c->m, n, c->omega, c->Omega);
+}
+
+/* U(m) of the header, the library's Euler-transformed sums written as weights */
+static double complex alias_u(const eig_ctx *c, double m)
+{
+  double complex tot = 0;
+  for (int s = -1; s <= 1; s += 2) {
+    double complex acc = 0;
+    for (int q = 1; q <= ALIAS_Q; q++) {
+      const double n = m + s * q * c->N;
+      acc += c->wq[q] * ((q & 1) ? -1.0 : 1.0) / (M_PI * n / c->N) * gt_fast(c, n);
+    }
+    tot += acc;
+  }
+  return tot;
+}
+
+static int eig_setup(eig_ctx *c, vehl_kernel kernel, const vehl_material *m, double R,
+                     double omega, double Omega, double Lref, size_t N)
+{
+  *c = (eig_ctx){.kernel = kernel, .m = m, .R = R, .omega = omega, .Omega = Omega, .Lref = Lref,
+                 .N = (double)N};
+  const double nu = m->nu, kappa = 3 - 4 * nu;
+  switch (kernel) {
+  case VEHL_KERNEL_BEARING: c->a = 0.5 * (1 + nu) * kappa; c->b = 0.5 * (1 + nu); break;
+  case VEHL_KERNEL_JOURNAL: c->a = -0.5 * (1 + nu); c->b = -0.5 * (1 + nu) * kappa; break;
+  case VEHL_KERNEL_HALFPLANE: c->a = 2 * (1 - nu * nu); break;
+  default: return 0;
+  }
+  if (m->kind != VEHL_ELASTIC && m->kind != VEHL_VISCOELASTIC) return 0;
+  c->Einv = 1.0 / m->E_inf;
+  if (m->kind == VEHL_VISCOELASTIC)
+    for (size_t k = 0; k < m->nterms; k++)
+      c->Cf[k] = m->C[k] * (m->history == VEHL_HISTORY_TRUNCATED && omega != 0
+                                ? -expm1(-2 * M_PI / (fabs(omega) * m->tau[k])) : 1.0);
+  /* repeated averaging of the last ALIAS_K + 1 partial sums ALIAS_K times = binomial weights */
+  double bin[ALIAS_K + 1];
+  bin[0] = ldexp(1.0, -ALIAS_K);
+  for (int j = 1; j <= ALIAS_K; j++) bin[j] = bin[j - 1] * (ALIAS_K - j + 1) / j;
+  for (int q = 1; q <= ALIAS_Q; q++) {
+    double wsum = 0;
+    for (int j = 0; j <= ALIAS_K; j++)
+      if (ALIAS_Q - ALIAS_K + j >= q) wsum += bin[j];
+    c->wq[q] = wsum;
+  }
+  /* the written-out kernel and compliance must be the library's */
+  const long nt[3] = {(long)N + 3, -(long)N - 5, 7};
+  for (int t = 0; t < 3; t++) {
+    const double complex a = gt_fast(c, (double)nt[t]), b = gt_lib(c, nt[t]);
+    if (!(cabs(a - b) <= 1e-13 * cabs(b))) return 0;
+  }
+  return 1;
+}
+
+/* Clenshaw: sum'_j a_j T_j(t) */
+static double complex cheb_eval(const double complex *a, int K, double t)
+{
+  double complex b1 = 0, b2 = 0;
+  for (int j = K - 1; j >= 1; j--) {
+    const double complex b0 = a[j] + 2 * t * b1 - b2;
+    b2 = b1;
+    b1 = b0;
+  }
+  return a[0] + t * b1 - b2;
+}
+
+/* the eigenvalues of one body (as vehl_operator_eigenvalues_shift: lambda[j], mode j for
+   j <= N/2, j - N above) */
+static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R, double Ro,
+                            double omega, double Omega, double Lref, size_t N,
+                            double complex *lam)
+{
+  eig_ctx c;
+  if (kernel == VEHL_KERNEL_LINER)
+    return vehl_operator_eigenvalues_shift_liner(m, R, Ro, omega, Omega, N, lam);
+  int st = vehl_material_check(m, "material");
+  if (st) return st;
+  if (m->kind == VEHL_RIGID) { memset(lam, 0, N * sizeof *lam); return VEHL_SUCCESS; }
+  if (N < DYN_EIG_MIN || !isfinite(Omega) || !eig_setup(&c, kernel, m, R, omega, Omega, Lref, N))
+    return vehl_operator_eigenvalues_shift(kernel, m, R, omega, Omega, Lref, N, lam);
+  const int K = DYN_EIG_NODES;
+  const double lo = -(double)((N - 1) / 2), hi = (double)(N / 2);
+  const double ctr = 0.5 * (lo + hi), hw = 0.5 * (hi - lo);
+  double complex U[DYN_EIG_NODES], a[DYN_EIG_NODES];
+  double umax = 0;
+  for (int k = 0; k < K; k++) {
+    U[k] = alias_u(&c, ctr + hw * cos(M_PI * k / (K - 1)));
+    umax = fmax(umax, cabs(U[k]));
+  }
+  for (int j = 0; j < K; j++) { /* Chebyshev coefficients (DCT-I of the values at the nodes) */
+    double complex s = 0.5 * (U[0] + ((j & 1) ? -U[K - 1] : U[K - 1]));
+    for (int k = 1; k < K - 1; k++) s += U[k] * cos(M_PI * j * k / (K - 1));
+    a[j] = s * 2.0 / (K - 1);
+  }
+  a[0] *= 0.5;
+  a[K - 1] *= 0.5;
+  int interp = 1;
+  const int chk[3] = {3, K / 2, K - 5};
+  for (int t = 0; t < 3 && interp; t++) {
+    const double mm = round(ctr + hw * cos(M_PI * (chk[t] + 0.5) / (K - 1)));
+    interp = cabs(cheb_eval(a, K, (mm - ctr) / hw) - alias_u(&c, mm)) <= 1e-14 * umax;
+  }
+  for (size_t j = 0; j < N; j++) {
+    const long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
+    const double x = M_PI * (double)mm / (double)N, sm = sin(x);
+    double complex l = labs(mm) >= 2 ? gt_fast(&c, (double)mm) : gt_lib(&c, mm);
+    if (mm != 0) {
+      l *= sm / x;
+      l += sm * (interp ? cheb_eval(a, K, ((double)mm - ctr) / hw) : alias_u(&c, (double)mm));
+    }
+    lam[j] = R * l;
+  }
+  return VEHL_SUCCESS;
+}
+
+int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, double complex *lam,
+                              double complex *tmp)
+{
+  const double RJ = P->R_B - P->c;
+  const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
+  const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+  int st = body_eigenvalues(P->liner_thickness > 0 ? VEHL_KERNEL_LINER : P->bearing_kernel,
+                            &P->bearing, P->R_B, P->R_B + P->liner_thickness, P->omega_B, Omega,
+                            LrefB, N, lam);
+  if (!st) st = body_eigenvalues(VEHL_KERNEL_JOURNAL, &P->journal, RJ, 0.0, P->omega_J, Omega,
+                                 LrefJ, N, tmp);
+  if (st) return st;
+  for (size_t j = 0; j < N; j++) lam[j] -= tmp[j];
+  return VEHL_SUCCESS;
+}

@@ -1,0 +1,31 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dynamics_impl.h: the pieces of the dynamic coefficients shared by their files (private)
+
+vehl_dynamics.c (the public functions, the dense solve), vehl_dynamics_eig.c (the compliance's
+eigenvalues at a frequency), vehl_dynamics_krylov.c (the GMRES solves on fine grids).
+*/
+#ifndef VEHL_DYNAMICS_IMPL_H
+#define VEHL_DYNAMICS_IMPL_H
+#include "vehl_solver_impl.h"
+#include "vehl_operator.h"
+#include <complex.h>
+
+/* The film compliance's eigenvalues at Omega, lambda = lambda^B - lambda^J [m/Pa] (unnormalised,
+   the order of vehl_operator_eigenvalues_shift); tmp: N of scratch. */
+int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, double complex *lam,
+                              double complex *tmp);
+
+/* The perturbed systems on the pressurised arcs idx (n) by GMRES: B (n x 2) holds the right-hand
+   sides on entry, the scaled pressure responses on return; with dB (n x 2, dB/dOmega on entry)
+   also the Omega-derivative solve. lam: the eigenvalues at Omega (vehl_dyn_film_eigenvalues),
+   dlam their derivative (or NULL); s, ds the squeeze factor and its derivative. *its counts the
+   GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
+int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+                    double complex ds, double complex *lam, double complex *dlam,
+                    double complex *B, double complex *dB, size_t *its);
+
+/* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
+int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);
+
+#endif

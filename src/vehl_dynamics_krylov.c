@@ -1,0 +1,568 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dynamics_krylov.c: the perturbed systems on fine grids by GMRES (paper/MODEL.md s. 8)
+
+On fine grids one complex LU of the n pressurised arcs (8/3 n^3 flops) costs many steady Newton
+steps. There the system `A(Omega) x = b` is solved by right-preconditioned (flexible) GMRES:
+A x costs two complex FFTs (the film compliance is circulant) and the 3-point stencils.
+
+The preconditioner is the steady Newton system, already factorised by the steady solve: A(Omega)
+differs from the steady reduced Jacobian A_0 = dr/dpt + (p_s/c) dr/dht M(0) by the squeeze term
+`s (p_s/c) M(Omega)` and by `(p_s/c) dr/dht (M(Omega) - M(0))`, both smoothing (the compliance's
+eigenvalues fall like 1/|m| and their change with frequency like 1/|m|^3, against the Poiseuille
+stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part and GMRES converges in
+a few iterations. Which factorisation:
+- the grid's own dense LU (N up to 512, where the steady Newton steps are dense): the bordered
+  system [A_0, -dr/de; load rows, 0] of the last Newton step (w->A), its inverse on the arcs
+  obtained by a rank-2 correction (A_0^{-1} v = y - Y Z^{-1} z, [y; z] = K^{-1} [v; 0],
+  [Y; Z] = K^{-1} [0; I]);
+- on Newton-Krylov grids (N >= 1024) the same LU of the dense level at the bottom of the steady
+  multigrid (w->pc), as a two-grid cycle: restrict (a coarse arc's balance is the sum of the fine
+  arcs' whose centres it holds), solve there, prolong piecewise-constantly, then smooth with the
+  banded part of A(Omega) (half-bandwidth DYN_BW, complex band LU);
+- without a usable steady LU (a state set from outside, a stale factorisation): the Galerkin
+  aggregate of DYN_AGG consecutive arcs factorised per frequency (one complex LU of n/4).
+The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
+active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
+changes only the iterations, never the answer: the true residual decides.
+*/
+#include "vehl_dynamics_impl.h"
+#include "vehl_error.h"
+#include <fftw3.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <stdio.h>
+
+#define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
+#define DYN_BW 3           /* half-bandwidth of the two-grid smoother */
+#define DYN_M 40           /* GMRES restart length */
+#define DYN_RESTARTS 8
+#define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */
+
+enum { PC_LU, PC_TWOGRID, PC_AGG };
+
+typedef struct {
+  const vehl_workspace *w;
+  const size_t *idx;
+  size_t n, N;
+  const double complex *lam1, *lam2; /* eigenvalues for the stencil and the squeeze products */
+  double complex s;                  /* squeeze factor of the diagonal */
+  int tq;                            /* include the pressure stencil (0: the Omega-derivative) */
+  double *row;                       /* per row: tq[3], Dq[3] */
+  double complex *z, *zh, *t, *M1, *M2, *col, *diag, *V, *Zv, *u, *wv;
+  fftw_plan fw, bw;
+  int pc;
+  /* PC_LU, PC_TWOGRID: the steady level L's LU (m0 rows, n0 arcs), our arc -> its row */
+  const vehl_workspace *L;
+  size_t m0, n0;
+  long *lpos;
+  double *Y, *rr, Zi[4];
+  double complex *AB; /* PC_TWOGRID: band LU of A(Omega) */
+  lapack_int *bpiv;
+  /* PC_AGG */
+  size_t nc;
+  double complex *Ac, *rc;
+  lapack_int *pivc;
+} kry;
+
+static void kry_matvec(kry *k, const double complex *x, double complex *y)
+{
+  const size_t N = k->N, n = k->n;
+  const double f = k->w->ps / k->w->par.c;
+  memset(k->z, 0, N * sizeof *k->z);
+  for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
+  fftw_execute_dft(k->fw, k->z, k->zh);
+  for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam1[m];
+  fftw_execute_dft(k->bw, k->t, k->M1);
+  double complex *M2 = k->M1;
+  if (k->lam2 != k->lam1) {
+    for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam2[m];
+    fftw_execute_dft(k->bw, k->t, k->M2);
+    M2 = k->M2;
+  }
+  for (size_t ii = 0; ii < n; ii++) {
+    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const double *r = k->row + 6 * ii;
+    double complex v = f * (r[3] * k->M1[ip] + r[4] * k->M1[i] + r[5] * k->M1[im]) +
+                       k->s * f * M2[i];
+    if (k->tq) v += r[0] * k->z[ip] + r[1] * k->z[i] + r[2] * k->z[im];
+    y[ii] = v;
+  }
+}
+
+/* ------------------------------------------------------------ the steady LU as preconditioner */
+
+/* the level whose dense LU is usable: its last Newton step was dense and factorised the system
+   of its current active-set record (sizes agree), EHL */
+static int lu_usable(const vehl_workspace *L)
+{
+  if (!L || !L->A || !L->ipiv || L->last_m == 0 || L->last_m > L->Acap ||
+      L->par.mode != VEHL_MODE_EHL)
+    return 0;
+  const size_t n0 = L->N - L->stats.active;
+  return n0 >= 4 && L->last_m == n0 + (L->par.prescribe_e ? 0 : 2);
+}
+
+/* the coarse arc holding the centre of fine arc i (as the steady V-cycle, vehl_krylov.c) */
+static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * Nc) / (2 * N); }
+
+static int lu_setup(kry *k, const vehl_workspace *L)
+{
+  const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
+  k->L = L; k->n0 = n0; k->m0 = m0;
+  k->lpos = malloc(k->n * sizeof *k->lpos);
+  k->Y = malloc(2 * m0 * sizeof *k->Y);
+  k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
+  long *cp = malloc(Nc * sizeof *cp); /* L's arc -> its row in the LU */
+  if (!k->lpos || !k->Y || !k->rr || !cp) { free(cp); return VEHL_ENOMEM; }
+  for (size_t j = 0; j < Nc; j++) cp[j] = -1;
+  for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
+  for (size_t ii = 0; ii < k->n; ii++) {
+    const size_t i = k->idx[ii];
+    k->lpos[ii] = cp[Nc == N ? i : coarse_arc(i, N, Nc)];
+  }
+  free(cp);
+  if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */
+  memset(k->Y, 0, 2 * m0 * sizeof *k->Y);
+  k->Y[n0] = k->Y[m0 + n0 + 1] = 1;
+  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)m0, 2, L->A, (lapack_int)m0, L->ipiv,
+                      k->Y, (lapack_int)m0);
+  const double a = k->Y[n0], b = k->Y[m0 + n0], c = k->Y[n0 + 1], d = k->Y[m0 + n0 + 1];
+  const double det = a * d - b * c;
+  if (!(fabs(det) > 0) || !isfinite(det)) return VEHL_ESING;
+  k->Zi[0] = d / det; k->Zi[1] = -b / det; k->Zi[2] = -c / det; k->Zi[3] = a / det;
+  return VEHL_SUCCESS;
+}
+
+/* LU x = P b for four right-hand sides, row-interleaved (r[4 i + c]): dgetrs's algorithm
+   written out; the matrix is streamed once for all four (LAPACK's dtrsm packs it on every call,
+   which costs more than the arithmetic for so few columns) */
+typedef double v4d __attribute__((vector_size(32))); /* the four columns of a row */
+#define LU_SOLVE4(NAME, ATTR)                                                                    \
+  ATTR static void NAME(const double *restrict LU, const lapack_int *restrict ipiv, size_t m,   \
+                        v4d *restrict r)                                                        \
+  {                                                                                              \
+    for (size_t i = 0; i < m; i++) {                                                             \
+      const size_t l = (size_t)ipiv[i] - 1;                                                      \
+      if (l != i) { const v4d t = r[i]; r[i] = r[l]; r[l] = t; }                                 \
+    }                                                                                            \
+    for (size_t j = 0; j < m; j++) { /* L: unit lower, by columns */                             \
+      const double *restrict col = LU + j * m;                                                   \
+      const v4d x = r[j];                                                                        \
+      for (size_t i = j + 1; i < m; i++) r[i] -= col[i] * x;                                     \
+    }                                                                                            \
+    for (size_t j = m; j-- > 0;) { /* U, by columns */                                           \
+      const double *restrict col = LU + j * m;                                                   \
+      const v4d x = r[j] / col[j];                                                               \
+      r[j] = x;                                                                                  \
+      for (size_t i = 0; i < j; i++) r[i] -= col[i] * x;                                         \
+    }                                                                                            \
+  }
+LU_SOLVE4(lu_solve4_generic, )
+#if defined(__GNUC__) && defined(__x86_64__)
+LU_SOLVE4(lu_solve4_avx2, __attribute__((target("avx2"))))
+#endif
+static void lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r)
+{
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2")) { lu_solve4_avx2(LU, ipiv, m, (v4d *)r); return; }
+#endif
+  lu_solve4_generic(LU, ipiv, m, (v4d *)r);
+}
+
+/* uc = A_0^{-1} rc on L's arcs for four real columns in k->rr (interleaved) */
+static void lu_apply(kry *k)
+{
+  const size_t m0 = k->m0, n0 = k->n0;
+  double *r = k->rr;
+  lu_solve4(k->L->A, k->L->ipiv, m0, r);
+  if (m0 == n0) return;
+  for (int c = 0; c < 4; c++) {
+    const double z0 = r[4 * n0 + c], z1 = r[4 * (n0 + 1) + c];
+    const double c0 = k->Zi[0] * z0 + k->Zi[1] * z1, c1 = k->Zi[2] * z0 + k->Zi[3] * z1;
+    for (size_t i = 0; i < n0; i++) r[4 * i + c] -= k->Y[i] * c0 + k->Y[m0 + i] * c1;
+  }
+}
+
+/* the banded part of A(Omega) in the order of idx, factorised (LAPACK band storage) */
+static int band_setup(kry *k)
+{
+  const size_t N = k->N, n = k->n, ld = 3 * DYN_BW + 1;
+  const double f = k->w->ps / k->w->par.c;
+  k->AB = calloc(ld * n, sizeof *k->AB);
+  k->bpiv = malloc(n * sizeof *k->bpiv);
+  if (!k->AB || !k->bpiv) return VEHL_ENOMEM;
+  for (size_t ii = 0; ii < n; ii++) {
+    const double *r = k->row + 6 * ii;
+    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t k0 = ii > DYN_BW ? ii - DYN_BW : 0, k1 = ii + DYN_BW < n ? ii + DYN_BW : n - 1;
+    for (size_t kk = k0; kk <= k1; kk++) {
+      const size_t j = k->idx[kk];
+      double complex v = f * (r[3] * k->col[(ip + N - j) % N] + (r[4] + k->s) * k->col[(i + N - j) % N] +
+                              r[5] * k->col[(im + N - j) % N]);
+      if (j == ip) v += r[0];
+      if (j == i) v += r[1];
+      if (j == im) v += r[2];
+      k->AB[kk * ld + 2 * DYN_BW + ii - kk] = v;
+    }
+  }
+  lapack_int info = LAPACKE_zgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, DYN_BW,
+                                        DYN_BW, k->AB, (lapack_int)ld, k->bpiv);
+  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+}
+
+/* solve with the band LU (zgbtrs's algorithm written out, as vehl_krylov.c's band_solve) */
+static void band_solve(const kry *k, double complex *b)
+{
+  const size_t n = k->n, kl = DYN_BW, kv = 2 * DYN_BW, ld = 3 * DYN_BW + 1;
+  for (size_t j = 0; j + 1 < n; j++) {
+    const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
+    if (l != j) { double complex tmp = b[l]; b[l] = b[j]; b[j] = tmp; }
+    const double complex bj = b[j], *c = k->AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= c[i] * bj;
+  }
+  for (size_t j = n; j-- > 0;) {
+    const double complex *c = k->AB + j * ld;
+    b[j] /= c[kv];
+    const double complex bj = b[j];
+    const size_t lm = kv < j ? kv : j;
+    for (size_t i = 1; i <= lm; i++) b[j - i] -= c[kv - i] * bj;
+  }
+}
+
+/* ------------------------------------------- fallback: the aggregate coarse LU per frequency */
+static int agg_setup(kry *k)
+{
+  const size_t N = k->N, n = k->n, nc = k->nc = (n + DYN_AGG - 1) / DYN_AGG;
+  const double f = k->w->ps / k->w->par.c;
+  const double complex *col = k->col;
+  k->Ac = malloc(nc * nc * sizeof *k->Ac);
+  k->rc = malloc(nc * sizeof *k->rc);
+  k->pivc = malloc(nc * sizeof *k->pivc);
+  double complex *colR = malloc(4 * N * sizeof *colR), *colx = colR ? colR + 2 * N : NULL;
+  long *pos = malloc(2 * N * sizeof *pos), *a0 = pos ? pos + N : NULL;
+  if (!k->Ac || !k->rc || !k->pivc || !colR || !pos) { free(colR); free(pos); return VEHL_ENOMEM; }
+  /* colR[N + d] = sum_{r < DYN_AGG} col[d - r], d in (-N, N): no modulo in the loop below */
+  for (size_t d = 0; d < N; d++) {
+    double complex a = 0;
+    for (size_t r = 0; r < DYN_AGG; r++) a += col[(d + N - r) % N];
+    colR[d] = colR[N + d] = a;
+    colx[d] = colx[N + d] = col[d];
+  }
+  for (size_t i = 0; i < N; i++) pos[i] = -1;
+  for (size_t kk = 0; kk < n; kk++) pos[k->idx[kk]] = (long)kk;
+  for (size_t bk = 0; bk < nc; bk++) { /* block starts of consecutive arcs (-1: not) */
+    const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
+    a0[bk] = k1 - k0 == DYN_AGG && (k->idx[k1 - 1] + N - k->idx[k0]) % N == DYN_AGG - 1
+             ? (long)k->idx[k0] : -1;
+  }
+  memset(k->Ac, 0, nc * nc * sizeof *k->Ac);
+  for (size_t ii = 0; ii < n; ii++) {
+    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N, bi = ii / DYN_AGG;
+    const double *r = k->row + 6 * ii;
+    const double complex Dp = f * r[3], Dc = f * (r[4] + k->s), Dm = f * r[5];
+    double complex *Arow = k->Ac + bi;
+    for (size_t bk = 0; bk < nc; bk++) {
+      double complex v = 0;
+      if (a0[bk] >= 0) {
+        const long a = a0[bk];
+        v = Dp * colR[(long)N + (long)ip - a] + Dc * colR[(long)N + (long)i - a] +
+            Dm * colR[(long)N + (long)im - a];
+      } else {
+        const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
+        for (size_t kk = k0; kk < k1; kk++) {
+          const long q = (long)k->idx[kk];
+          v += Dp * colx[(long)N + (long)ip - q] + Dc * colx[(long)N + (long)i - q] +
+               Dm * colx[(long)N + (long)im - q];
+        }
+      }
+      Arow[bk * nc] += v;
+    }
+    const size_t nb[3] = {ip, i, im};
+    for (int t = 0; t < 3; t++)
+      if (pos[nb[t]] >= 0) Arow[(size_t)pos[nb[t]] / DYN_AGG * nc] += r[t];
+  }
+  free(colR); free(pos);
+  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, k->Ac,
+                                   (lapack_int)nc, k->pivc);
+  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+}
+
+/* u = P^{-1} v for the pair (v0, v1) (v1 may be NULL) */
+static void kry_precond(kry *k, const double complex *v0, const double complex *v1,
+                        double complex *u0, double complex *u1)
+{
+  const size_t n = k->n;
+  const double complex *v[2] = {v0, v1};
+  double complex *u[2] = {u0, u1};
+  const int nv = v1 ? 2 : 1;
+  if (k->pc == PC_AGG) {
+    for (int b = 0; b < nv; b++) {
+      memset(k->rc, 0, k->nc * sizeof *k->rc);
+      for (size_t kk = 0; kk < n; kk++) k->rc[kk / DYN_AGG] += v[b][kk];
+      LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)k->nc, 1, k->Ac, (lapack_int)k->nc,
+                          k->pivc, k->rc, (lapack_int)k->nc);
+      for (size_t kk = 0; kk < n; kk++) u[b][kk] = k->rc[kk / DYN_AGG];
+      kry_matvec(k, u[b], k->wv);
+      for (size_t kk = 0; kk < n; kk++) u[b][kk] += 0.7 * (v[b][kk] - k->wv[kk]) * k->diag[kk];
+    }
+    return;
+  }
+  double *r = k->rr;
+  memset(r, 0, 4 * k->m0 * sizeof *r);
+  for (int b = 0; b < nv; b++)
+    for (size_t ii = 0; ii < n; ii++) {
+      const long p = k->lpos[ii];
+      if (p >= 0) { r[4 * p + 2 * b] += creal(v[b][ii]); r[4 * p + 2 * b + 1] += cimag(v[b][ii]); }
+    }
+  lu_apply(k);
+  for (int b = 0; b < nv; b++) {
+    for (size_t ii = 0; ii < n; ii++) {
+      const long p = k->lpos[ii];
+      u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1])
+                        : (k->pc == PC_LU ? v[b][ii] * k->diag[ii] : 0);
+    }
+    if (k->pc == PC_TWOGRID) { /* smoothing: u += B^{-1} (v - A u) */
+      kry_matvec(k, u[b], k->wv);
+      for (size_t ii = 0; ii < n; ii++) k->wv[ii] = v[b][ii] - k->wv[ii];
+      band_solve(k, k->wv);
+      for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[ii];
+    }
+  }
+}
+
+static double znorm(size_t n, const double complex *a)
+{
+  double s = 0;
+  for (size_t i = 0; i < n; i++) s += creal(a[i]) * creal(a[i]) + cimag(a[i]) * cimag(a[i]);
+  return sqrt(s);
+}
+
+/* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
+static void givens(double complex a, double complex b, double *c, double complex *s)
+{
+  const double r = sqrt(creal(a * conj(a)) + creal(b * conj(b))), aa = cabs(a);
+  *c = r > 0 ? aa / r : 1;
+  *s = r > 0 ? (aa > 0 ? a / aa : 1) * conj(b) / r : 0;
+}
+static void rotate(double c, double complex s, double complex *a, double complex *b)
+{
+  const double complex t = c * *a + s * *b;
+  *b = -conj(s) * *a + c * *b;
+  *a = t;
+}
+
+/* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
+static void residuals(kry *k, const double complex *B, const double complex *X, int nb,
+                      double complex *R, double *rn)
+{
+  const size_t n = k->n;
+  for (int c = 0; c < nb; c++) {
+    kry_matvec(k, X + c * n, R + c * n);
+    for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
+    rn[c] = znorm(n, R + c * n);
+  }
+}
+
+/* X = A^{-1} B for nb = 1 or 2 right-hand sides at once (B, X: n x nb) by flexible block GMRES
+   from X = 0, in Ruhe's band form: one basis vector per step, each new vector A M^{-1} v_j
+   orthogonalised against all before it, the block Hessenberg matrix banded with nb
+   sub-diagonals; the preconditioner is applied to v_j, v_{j+1} together (one pass over the LU
+   for both). The two solves share their Krylov space: the few directions in which A_0 and
+   A(Omega) differ are found once. 0 or VEHL_EMAXITER (the true residuals decide). */
+static int kry_block(kry *k, const double complex *B, double complex *X, int nb, size_t *its)
+{
+  const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
+  double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
+  double cs[2 * DYN_M], bn[2], rn[2];
+  double complex *R = k->V; /* the residuals become the first basis vectors */
+  memset(X, 0, (size_t)nb * n * sizeof *X);
+  for (int c = 0; c < nb; c++) bn[c] = znorm(n, B + c * n);
+  for (int rs = 0; rs < DYN_RESTARTS; rs++) {
+    residuals(k, B, X, nb, R, rn);
+    int conv = 1;
+    for (int c = 0; c < nb; c++) conv &= rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c];
+    if (conv) return VEHL_SUCCESS;
+    /* QR of the residuals: R = V_0..nb-1 S, G = [S; 0] */
+    memset(G, 0, sizeof G);
+    int q = nb;
+    for (int c = 0; c < nb; c++) {
+      double complex *v = k->V + c * n;
+      for (int i = 0; i < c; i++) {
+        double complex h = 0;
+        for (size_t t = 0; t < n; t++) h += conj(k->V[i * n + t]) * v[t];
+        for (size_t t = 0; t < n; t++) v[t] -= h * k->V[i * n + t];
+        G[c * ld + i] = h;
+      }
+      const double r = znorm(n, v);
+      G[c * ld + c] = r;
+      if (!(r > 1e-14 * (bn[c] > 0 ? bn[c] : 1))) { q = c; break; } /* dependent: fewer columns */
+      for (size_t t = 0; t < n; t++) v[t] /= r;
+    }
+    if (q < nb) { /* one residual in the span of the other (or zero): solve them one at a time */
+      if (nb == 1) return VEHL_SUCCESS;
+      for (int c = 0; c < 2; c++) {
+        int st = kry_block(k, B + c * n, X + c * n, 1, its);
+        if (st) return st;
+      }
+      return VEHL_SUCCESS;
+    }
+    size_t j = 0;
+    int done = 0;
+    for (; j + nb <= M + nb - 1 && j < M && !done; j++) {
+      if (j % 2 == 0) /* the preconditioner for v_j and v_{j+1} together */
+        kry_precond(k, k->V + j * n, j + 1 < M && nb == 2 ? k->V + (j + 1) * n : NULL,
+                    k->Zv + j * n, j + 1 < M ? k->Zv + (j + 1) * n : NULL);
+      else if (nb == 1)
+        kry_precond(k, k->V + j * n, NULL, k->Zv + j * n, NULL);
+      double complex *Vn = k->V + (j + nb) * n;
+      kry_matvec(k, k->Zv + j * n, Vn);
+      (*its)++;
+      double complex *h = H + j * ld;
+      memset(h, 0, ld * sizeof *h);
+      for (size_t i = 0; i < j + nb; i++) { /* modified Gram-Schmidt */
+        const double complex *Vi = k->V + i * n;
+        double complex d = 0;
+        for (size_t t = 0; t < n; t++) d += conj(Vi[t]) * Vn[t];
+        h[i] = d;
+        for (size_t t = 0; t < n; t++) Vn[t] -= d * Vi[t];
+      }
+      const double hn = znorm(n, Vn);
+      h[j + nb] = hn;
+      if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
+      /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
+      for (size_t l = 0; l < j; l++)
+        for (int b = nb; b >= 1; b--) {
+          const size_t rI = l + (size_t)b - 1;
+          rotate(cs[l * 2 + (size_t)(nb - b)], sn[l * 2 + (size_t)(nb - b)], &h[rI], &h[rI + 1]);
+        }
+      for (int b = nb; b >= 1; b--) {
+        const size_t rI = j + (size_t)b - 1, r = j * 2 + (size_t)(nb - b);
+        givens(h[rI], h[rI + 1], &cs[r], &sn[r]);
+        rotate(cs[r], sn[r], &h[rI], &h[rI + 1]);
+        h[rI + 1] = 0;
+        for (int c = 0; c < nb; c++) rotate(cs[r], sn[r], &G[c * ld + rI], &G[c * ld + rI + 1]);
+      }
+      done = 1;
+      for (int c = 0; c < nb; c++) {
+        double e = 0;
+        for (int b = 1; b <= nb; b++) e += creal(G[c * ld + j + b] * conj(G[c * ld + j + b]));
+        done &= sqrt(e) <= DYN_RTOL * bn[c];
+      }
+      if (!(hn > 1e-14 * cabs(h[j]))) { j++; break; } /* the space is exhausted */
+    }
+    for (int c = 0; c < nb; c++) { /* back-substitution, X += Z Y */
+      for (size_t i = j; i-- > 0;) {
+        double complex t = G[c * ld + i];
+        for (size_t l = i + 1; l < j; l++) t -= H[l * ld + i] * Y[l];
+        Y[i] = t / H[i * ld + i];
+      }
+      for (size_t i = 0; i < j; i++) {
+        const double complex *zi = k->Zv + i * n;
+        for (size_t t = 0; t < n; t++) X[c * n + t] += Y[i] * zi[t];
+      }
+    }
+  }
+  residuals(k, B, X, nb, R, rn); /* the true residuals decide */
+  for (int c = 0; c < nb; c++)
+    if (!(rn[c] <= 10 * DYN_RTOL * bn[c])) return VEHL_EMAXITER;
+  return VEHL_SUCCESS;
+}
+
+static void kry_free(kry *k)
+{
+  if (k->fw) fftw_destroy_plan(k->fw);
+  if (k->bw) fftw_destroy_plan(k->bw);
+  fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
+  fftw_free(k->col);
+  free(k->row); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
+  free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv);
+  free(k->Ac); free(k->rc); free(k->pivc);
+}
+
+static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t n)
+{
+  memset(k, 0, sizeof *k);
+  const size_t N = w->N;
+  k->w = w; k->idx = idx; k->n = n; k->N = N;
+  k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
+  k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N); k->col = fftw_alloc_complex(N);
+  k->row = malloc(6 * n * sizeof *k->row);
+  k->diag = malloc(n * sizeof *k->diag);
+  k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
+  k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
+  k->u = malloc(n * sizeof *k->u);
+  k->wv = malloc(n * sizeof *k->wv);
+  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->diag || !k->V ||
+      !k->Zv || !k->u || !k->wv)
+    return VEHL_ENOMEM;
+  k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
+  k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
+  if (!k->fw || !k->bw) return VEHL_EFAILED;
+  for (size_t ii = 0; ii < n; ii++)
+    vehl_reynolds_row(&w->rey, w->h, w->x, idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
+  return VEHL_SUCCESS;
+}
+
+/* the preconditioner for the operator at (lam1 = lam2, s) */
+static int kry_setup(kry *k)
+{
+  const size_t N = k->N, n = k->n;
+  const double f = k->w->ps / k->w->par.c;
+  memcpy(k->t, k->lam1, N * sizeof *k->t); /* the compliance column */
+  fftw_execute_dft(k->bw, k->t, k->col);
+  for (size_t ii = 0; ii < n; ii++) {
+    const double *r = k->row + 6 * ii;
+    k->diag[ii] = 1 / (r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
+                                   r[5] * k->col[N - 1]));
+  }
+  const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
+  int st = VEHL_EFAILED;
+  if (lu_usable(L)) {
+    k->pc = L == w ? PC_LU : PC_TWOGRID;
+    st = lu_setup(k, L);
+    if (!st && k->pc == PC_TWOGRID) st = band_setup(k);
+  }
+  if (st == VEHL_ENOMEM) return st;
+  if (st) { k->pc = PC_AGG; st = agg_setup(k); }
+  return st;
+}
+
+int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+                    double complex ds, double complex *lam, double complex *dlam,
+                    double complex *B, double complex *dB, size_t *its)
+{
+  kry k;
+  int st = kry_alloc(&k, w, idx, n);
+  const size_t N = w->N;
+  for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
+  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
+  k.lam1 = k.lam2 = lam;
+  k.s = s;
+  k.tq = 1;
+  if (!st) st = kry_setup(&k);
+  double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
+  if (!st && !X) st = VEHL_ENOMEM;
+  if (!st) st = kry_block(&k, B, X, 2, its);
+  if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
+    double complex *y = malloc(n * sizeof *y);
+    k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;
+    for (int b = 0; b < 2 && y; b++) {
+      kry_matvec(&k, X + b * n, y);
+      for (size_t i = 0; i < n; i++) dB[b * n + i] -= y[i];
+    }
+    k.lam1 = k.lam2 = lam; k.s = s; k.tq = 1;
+    if (!y) st = VEHL_ENOMEM;
+    free(y);
+    double complex *D = st ? NULL : malloc(2 * n * sizeof *D);
+    if (!st && !D) st = VEHL_ENOMEM;
+    if (!st) { memcpy(D, dB, 2 * n * sizeof *D); st = kry_block(&k, D, dB, 2, its); }
+    free(D);
+  }
+  if (!st) memcpy(B, X, 2 * n * sizeof *X);
+  free(X);
+  kry_free(&k);
+  return st;
+}
