@@ -67,6 +67,30 @@ typedef struct {
   lapack_int *pivc;
 } kry;
 
+/* complex products without the C99 Annex G inf/nan recovery (a call per product otherwise) */
+static inline double complex cmul(double complex a, double complex b)
+{
+  return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
+}
+/* sum_t conj(a_t) b_t */
+static double complex zdotc(size_t n, const double complex *a, const double complex *b)
+{
+  double re = 0, im = 0;
+  for (size_t t = 0; t < n; t++) {
+    re += creal(a[t]) * creal(b[t]) + cimag(a[t]) * cimag(b[t]);
+    im += creal(a[t]) * cimag(b[t]) - cimag(a[t]) * creal(b[t]);
+  }
+  return CMPLX(re, im);
+}
+/* y -= d x */
+static void zaxmy(size_t n, double complex d, const double complex *x, double complex *y)
+{
+  const double dr = creal(d), di = cimag(d);
+  for (size_t t = 0; t < n; t++)
+    y[t] = CMPLX(creal(y[t]) - (dr * creal(x[t]) - di * cimag(x[t])),
+                 cimag(y[t]) - (dr * cimag(x[t]) + di * creal(x[t])));
+}
+
 static void kry_matvec(kry *k, const double complex *x, double complex *y)
 {
   const size_t N = k->N, n = k->n;
@@ -74,11 +98,11 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
   memset(k->z, 0, N * sizeof *k->z);
   for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
   fftw_execute_dft(k->fw, k->z, k->zh);
-  for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam1[m];
+  for (size_t m = 0; m < N; m++) k->t[m] = cmul(k->zh[m], k->lam1[m]);
   fftw_execute_dft(k->bw, k->t, k->M1);
   double complex *M2 = k->M1;
   if (k->lam2 != k->lam1) {
-    for (size_t m = 0; m < N; m++) k->t[m] = k->zh[m] * k->lam2[m];
+    for (size_t m = 0; m < N; m++) k->t[m] = cmul(k->zh[m], k->lam2[m]);
     fftw_execute_dft(k->bw, k->t, k->M2);
     M2 = k->M2;
   }
@@ -140,6 +164,7 @@ static int lu_setup(kry *k, const vehl_workspace *L)
    written out; the matrix is streamed once for all four (LAPACK's dtrsm packs it on every call,
    which costs more than the arithmetic for so few columns) */
 typedef double v4d __attribute__((vector_size(32))); /* the four columns of a row */
+/* four columns of L (U) at a time: one load and store of r[i] per four matrix entries */
 #define LU_SOLVE4(NAME, ATTR)                                                                    \
   ATTR static void NAME(const double *restrict LU, const lapack_int *restrict ipiv, size_t m,   \
                         v4d *restrict r)                                                        \
@@ -148,16 +173,36 @@ typedef double v4d __attribute__((vector_size(32))); /* the four columns of a ro
       const size_t l = (size_t)ipiv[i] - 1;                                                      \
       if (l != i) { const v4d t = r[i]; r[i] = r[l]; r[l] = t; }                                 \
     }                                                                                            \
-    for (size_t j = 0; j < m; j++) { /* L: unit lower, by columns */                             \
-      const double *restrict col = LU + j * m;                                                   \
-      const v4d x = r[j];                                                                        \
-      for (size_t i = j + 1; i < m; i++) r[i] -= col[i] * x;                                     \
+    size_t j = 0;                                                                                \
+    for (; j + 4 <= m; j += 4) { /* L: unit lower */                                             \
+      const double *c0 = LU + j * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;                   \
+      r[j + 1] -= c0[j + 1] * r[j];                                                              \
+      r[j + 2] -= c0[j + 2] * r[j] + c1[j + 2] * r[j + 1];                                       \
+      r[j + 3] -= c0[j + 3] * r[j] + c1[j + 3] * r[j + 1] + c2[j + 3] * r[j + 2];                \
+      const v4d x0 = r[j], x1 = r[j + 1], x2 = r[j + 2], x3 = r[j + 3];                          \
+      for (size_t i = j + 4; i < m; i++)                                                         \
+        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
     }                                                                                            \
-    for (size_t j = m; j-- > 0;) { /* U, by columns */                                           \
-      const double *restrict col = LU + j * m;                                                   \
-      const v4d x = r[j] / col[j];                                                               \
-      r[j] = x;                                                                                  \
-      for (size_t i = 0; i < j; i++) r[i] -= col[i] * x;                                         \
+    for (; j < m; j++) {                                                                         \
+      const double *c0 = LU + j * m;                                                             \
+      for (size_t i = j + 1; i < m; i++) r[i] -= c0[i] * r[j];                                   \
+    }                                                                                            \
+    j = m;                                                                                       \
+    for (; j >= 4; j -= 4) { /* U: columns j-4 .. j-1 */                                         \
+      const double *c0 = LU + (j - 4) * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;             \
+      r[j - 1] /= c3[j - 1];                                                                     \
+      r[j - 2] = (r[j - 2] - c3[j - 2] * r[j - 1]) / c2[j - 2];                                  \
+      r[j - 3] = (r[j - 3] - c3[j - 3] * r[j - 1] - c2[j - 3] * r[j - 2]) / c1[j - 3];           \
+      r[j - 4] = (r[j - 4] - c3[j - 4] * r[j - 1] - c2[j - 4] * r[j - 2] -                       \
+                  c1[j - 4] * r[j - 3]) / c0[j - 4];                                             \
+      const v4d x0 = r[j - 4], x1 = r[j - 3], x2 = r[j - 2], x3 = r[j - 1];                      \
+      for (size_t i = 0; i + 4 < j; i++)                                                         \
+        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
+    }                                                                                            \
+    for (; j-- > 0;) {                                                                           \
+      const double *c0 = LU + j * m;                                                             \
+      r[j] /= c0[j];                                                                             \
+      for (size_t i = 0; i < j; i++) r[i] -= c0[i] * r[j];                                       \
     }                                                                                            \
   }
 LU_SOLVE4(lu_solve4_generic, )
@@ -210,7 +255,9 @@ static int band_setup(kry *k)
   }
   lapack_int info = LAPACKE_zgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, DYN_BW,
                                         DYN_BW, k->AB, (lapack_int)ld, k->bpiv);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+  if (info != 0) return VEHL_ESING;
+  for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = 1 / k->AB[j * ld + 2 * DYN_BW];
+  return VEHL_SUCCESS;
 }
 
 /* solve with the band LU (zgbtrs's algorithm written out, as vehl_krylov.c's band_solve) */
@@ -221,14 +268,14 @@ static void band_solve(const kry *k, double complex *b)
     const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
     if (l != j) { double complex tmp = b[l]; b[l] = b[j]; b[j] = tmp; }
     const double complex bj = b[j], *c = k->AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= c[i] * bj;
+    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= cmul(c[i], bj);
   }
   for (size_t j = n; j-- > 0;) {
     const double complex *c = k->AB + j * ld;
-    b[j] /= c[kv];
+    b[j] = cmul(b[j], c[kv]); /* the inverse pivot (band_setup) */
     const double complex bj = b[j];
     const size_t lm = kv < j ? kv : j;
-    for (size_t i = 1; i <= lm; i++) b[j - i] -= c[kv - i] * bj;
+    for (size_t i = 1; i <= lm; i++) b[j - i] -= cmul(c[kv - i], bj);
   }
 }
 
@@ -391,9 +438,8 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     for (int c = 0; c < nb; c++) {
       double complex *v = k->V + c * n;
       for (int i = 0; i < c; i++) {
-        double complex h = 0;
-        for (size_t t = 0; t < n; t++) h += conj(k->V[i * n + t]) * v[t];
-        for (size_t t = 0; t < n; t++) v[t] -= h * k->V[i * n + t];
+        const double complex h = zdotc(n, k->V + i * n, v);
+        zaxmy(n, h, k->V + i * n, v);
         G[c * ld + i] = h;
       }
       const double r = znorm(n, v);
@@ -424,10 +470,8 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       memset(h, 0, ld * sizeof *h);
       for (size_t i = 0; i < j + nb; i++) { /* modified Gram-Schmidt */
         const double complex *Vi = k->V + i * n;
-        double complex d = 0;
-        for (size_t t = 0; t < n; t++) d += conj(Vi[t]) * Vn[t];
-        h[i] = d;
-        for (size_t t = 0; t < n; t++) Vn[t] -= d * Vi[t];
+        h[i] = zdotc(n, Vi, Vn);
+        zaxmy(n, h[i], Vi, Vn);
       }
       const double hn = znorm(n, Vn);
       h[j + nb] = hn;
@@ -461,7 +505,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       }
       for (size_t i = 0; i < j; i++) {
         const double complex *zi = k->Zv + i * n;
-        for (size_t t = 0; t < n; t++) X[c * n + t] += Y[i] * zi[t];
+        zaxmy(n, -Y[i], zi, X + c * n);
       }
     }
   }
