@@ -16,9 +16,11 @@ SI units per unit length: K [N/m^2], C [N s/m^2]). The linearised problem (paper
 
 One complex linear system (two right-hand sides, delta e_x and delta e_y) per frequency, with the
 steady Newton matrix's structure: the 3-point Reynolds stencils (vehl_reynolds_row) and the film
-compliance circulant at the shifted frequencies. N < 512: one dense complex LU; N >= 512: GMRES
-with FFT products and a two-level preconditioner (falls back to the LU if it does not converge;
-vehl_solver_krylov(ws, 0) makes it dense, as for the steady solver). At Omega = 0 the damping
+compliance circulant at the shifted frequencies. N < 512: one dense complex LU; N >= 512: block
+GMRES with FFT products, preconditioned by the steady solve's own Newton LU (its grid's, or on
+Newton-Krylov grids the kept coarse level's in a two-grid cycle; falls back to the LU if it does
+not converge; vehl_solver_krylov(ws, 0) makes it dense, as for the steady solver). The
+preconditioner is read from the workspace as the steady solve left it. At Omega = 0 the damping
 C(0) = Im dZ/dOmega comes from the same factorisation or preconditioner.
 */
 #ifndef VEHL_DYNAMICS_H

@@ -25,6 +25,18 @@ int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, size_t *its);
 
+/* vehl_dynamics_la.c: sum_t conj(a_t) b_t; y -= d x; the 2-norm; LU x = P b (dgetrf's factors,
+   m x m) for four right-hand sides stored row by row, r[4 i + c], r 32-byte aligned */
+double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b);
+void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
+double vehl_dyn_znorm(size_t n, const double complex *a);
+void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
+/* a complex product without the C99 Annex G inf/nan recovery (a library call otherwise) */
+static inline double complex vehl_dyn_cmul(double complex a, double complex b)
+{
+  return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
+}
+
 /* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);
 

@@ -33,7 +33,6 @@ changes only the iterations, never the answer: the true residual decides.
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <stdio.h>
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
 #define DYN_BW 3           /* half-bandwidth of the two-grid smoother */
@@ -67,30 +66,6 @@ typedef struct {
   lapack_int *pivc;
 } kry;
 
-/* complex products without the C99 Annex G inf/nan recovery (a call per product otherwise) */
-static inline double complex cmul(double complex a, double complex b)
-{
-  return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
-}
-/* sum_t conj(a_t) b_t */
-static double complex zdotc(size_t n, const double complex *a, const double complex *b)
-{
-  double re = 0, im = 0;
-  for (size_t t = 0; t < n; t++) {
-    re += creal(a[t]) * creal(b[t]) + cimag(a[t]) * cimag(b[t]);
-    im += creal(a[t]) * cimag(b[t]) - cimag(a[t]) * creal(b[t]);
-  }
-  return CMPLX(re, im);
-}
-/* y -= d x */
-static void zaxmy(size_t n, double complex d, const double complex *x, double complex *y)
-{
-  const double dr = creal(d), di = cimag(d);
-  for (size_t t = 0; t < n; t++)
-    y[t] = CMPLX(creal(y[t]) - (dr * creal(x[t]) - di * cimag(x[t])),
-                 cimag(y[t]) - (dr * cimag(x[t]) + di * creal(x[t])));
-}
-
 static void kry_matvec(kry *k, const double complex *x, double complex *y)
 {
   const size_t N = k->N, n = k->n;
@@ -98,11 +73,11 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
   memset(k->z, 0, N * sizeof *k->z);
   for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
   fftw_execute_dft(k->fw, k->z, k->zh);
-  for (size_t m = 0; m < N; m++) k->t[m] = cmul(k->zh[m], k->lam1[m]);
+  for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam1[m]);
   fftw_execute_dft(k->bw, k->t, k->M1);
   double complex *M2 = k->M1;
   if (k->lam2 != k->lam1) {
-    for (size_t m = 0; m < N; m++) k->t[m] = cmul(k->zh[m], k->lam2[m]);
+    for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam2[m]);
     fftw_execute_dft(k->bw, k->t, k->M2);
     M2 = k->M2;
   }
@@ -149,10 +124,11 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   }
   free(cp);
   if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */
-  memset(k->Y, 0, 2 * m0 * sizeof *k->Y);
-  k->Y[n0] = k->Y[m0 + n0 + 1] = 1;
-  LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)m0, 2, L->A, (lapack_int)m0, L->ipiv,
-                      k->Y, (lapack_int)m0);
+  double *r = k->rr;
+  memset(r, 0, 4 * m0 * sizeof *r);
+  r[4 * n0] = r[4 * (n0 + 1) + 1] = 1;
+  vehl_dyn_lu_solve4(L->A, L->ipiv, m0, r);
+  for (size_t i = 0; i < m0; i++) { k->Y[i] = r[4 * i]; k->Y[m0 + i] = r[4 * i + 1]; }
   const double a = k->Y[n0], b = k->Y[m0 + n0], c = k->Y[n0 + 1], d = k->Y[m0 + n0 + 1];
   const double det = a * d - b * c;
   if (!(fabs(det) > 0) || !isfinite(det)) return VEHL_ESING;
@@ -160,69 +136,12 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   return VEHL_SUCCESS;
 }
 
-/* LU x = P b for four right-hand sides, row-interleaved (r[4 i + c]): dgetrs's algorithm
-   written out; the matrix is streamed once for all four (LAPACK's dtrsm packs it on every call,
-   which costs more than the arithmetic for so few columns) */
-typedef double v4d __attribute__((vector_size(32))); /* the four columns of a row */
-/* four columns of L (U) at a time: one load and store of r[i] per four matrix entries */
-#define LU_SOLVE4(NAME, ATTR)                                                                    \
-  ATTR static void NAME(const double *restrict LU, const lapack_int *restrict ipiv, size_t m,   \
-                        v4d *restrict r)                                                        \
-  {                                                                                              \
-    for (size_t i = 0; i < m; i++) {                                                             \
-      const size_t l = (size_t)ipiv[i] - 1;                                                      \
-      if (l != i) { const v4d t = r[i]; r[i] = r[l]; r[l] = t; }                                 \
-    }                                                                                            \
-    size_t j = 0;                                                                                \
-    for (; j + 4 <= m; j += 4) { /* L: unit lower */                                             \
-      const double *c0 = LU + j * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;                   \
-      r[j + 1] -= c0[j + 1] * r[j];                                                              \
-      r[j + 2] -= c0[j + 2] * r[j] + c1[j + 2] * r[j + 1];                                       \
-      r[j + 3] -= c0[j + 3] * r[j] + c1[j + 3] * r[j + 1] + c2[j + 3] * r[j + 2];                \
-      const v4d x0 = r[j], x1 = r[j + 1], x2 = r[j + 2], x3 = r[j + 3];                          \
-      for (size_t i = j + 4; i < m; i++)                                                         \
-        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
-    }                                                                                            \
-    for (; j < m; j++) {                                                                         \
-      const double *c0 = LU + j * m;                                                             \
-      for (size_t i = j + 1; i < m; i++) r[i] -= c0[i] * r[j];                                   \
-    }                                                                                            \
-    j = m;                                                                                       \
-    for (; j >= 4; j -= 4) { /* U: columns j-4 .. j-1 */                                         \
-      const double *c0 = LU + (j - 4) * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;             \
-      r[j - 1] /= c3[j - 1];                                                                     \
-      r[j - 2] = (r[j - 2] - c3[j - 2] * r[j - 1]) / c2[j - 2];                                  \
-      r[j - 3] = (r[j - 3] - c3[j - 3] * r[j - 1] - c2[j - 3] * r[j - 2]) / c1[j - 3];           \
-      r[j - 4] = (r[j - 4] - c3[j - 4] * r[j - 1] - c2[j - 4] * r[j - 2] -                       \
-                  c1[j - 4] * r[j - 3]) / c0[j - 4];                                             \
-      const v4d x0 = r[j - 4], x1 = r[j - 3], x2 = r[j - 2], x3 = r[j - 1];                      \
-      for (size_t i = 0; i + 4 < j; i++)                                                         \
-        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
-    }                                                                                            \
-    for (; j-- > 0;) {                                                                           \
-      const double *c0 = LU + j * m;                                                             \
-      r[j] /= c0[j];                                                                             \
-      for (size_t i = 0; i < j; i++) r[i] -= c0[i] * r[j];                                       \
-    }                                                                                            \
-  }
-LU_SOLVE4(lu_solve4_generic, )
-#if defined(__GNUC__) && defined(__x86_64__)
-LU_SOLVE4(lu_solve4_avx2, __attribute__((target("avx2"))))
-#endif
-static void lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r)
-{
-#if defined(__GNUC__) && defined(__x86_64__)
-  if (__builtin_cpu_supports("avx2")) { lu_solve4_avx2(LU, ipiv, m, (v4d *)r); return; }
-#endif
-  lu_solve4_generic(LU, ipiv, m, (v4d *)r);
-}
-
 /* uc = A_0^{-1} rc on L's arcs for four real columns in k->rr (interleaved) */
 static void lu_apply(kry *k)
 {
   const size_t m0 = k->m0, n0 = k->n0;
   double *r = k->rr;
-  lu_solve4(k->L->A, k->L->ipiv, m0, r);
+  vehl_dyn_lu_solve4(k->L->A, k->L->ipiv, m0, r);
   if (m0 == n0) return;
   for (int c = 0; c < 4; c++) {
     const double z0 = r[4 * n0 + c], z1 = r[4 * (n0 + 1) + c];
@@ -268,14 +187,14 @@ static void band_solve(const kry *k, double complex *b)
     const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
     if (l != j) { double complex tmp = b[l]; b[l] = b[j]; b[j] = tmp; }
     const double complex bj = b[j], *c = k->AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= cmul(c[i], bj);
+    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= vehl_dyn_cmul(c[i], bj);
   }
   for (size_t j = n; j-- > 0;) {
     const double complex *c = k->AB + j * ld;
-    b[j] = cmul(b[j], c[kv]); /* the inverse pivot (band_setup) */
+    b[j] = vehl_dyn_cmul(b[j], c[kv]); /* the inverse pivot (band_setup) */
     const double complex bj = b[j];
     const size_t lm = kv < j ? kv : j;
-    for (size_t i = 1; i <= lm; i++) b[j - i] -= cmul(c[kv - i], bj);
+    for (size_t i = 1; i <= lm; i++) b[j - i] -= vehl_dyn_cmul(c[kv - i], bj);
   }
 }
 
@@ -380,13 +299,6 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
   }
 }
 
-static double znorm(size_t n, const double complex *a)
-{
-  double s = 0;
-  for (size_t i = 0; i < n; i++) s += creal(a[i]) * creal(a[i]) + cimag(a[i]) * cimag(a[i]);
-  return sqrt(s);
-}
-
 /* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
 static void givens(double complex a, double complex b, double *c, double complex *s)
 {
@@ -409,7 +321,7 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
   for (int c = 0; c < nb; c++) {
     kry_matvec(k, X + c * n, R + c * n);
     for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
-    rn[c] = znorm(n, R + c * n);
+    rn[c] = vehl_dyn_znorm(n, R + c * n);
   }
 }
 
@@ -426,7 +338,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
   double cs[2 * DYN_M], bn[2], rn[2];
   double complex *R = k->V; /* the residuals become the first basis vectors */
   memset(X, 0, (size_t)nb * n * sizeof *X);
-  for (int c = 0; c < nb; c++) bn[c] = znorm(n, B + c * n);
+  for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
     residuals(k, B, X, nb, R, rn);
     int conv = 1;
@@ -438,11 +350,11 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     for (int c = 0; c < nb; c++) {
       double complex *v = k->V + c * n;
       for (int i = 0; i < c; i++) {
-        const double complex h = zdotc(n, k->V + i * n, v);
-        zaxmy(n, h, k->V + i * n, v);
+        const double complex h = vehl_dyn_zdotc(n, k->V + i * n, v);
+        vehl_dyn_zaxmy(n, h, k->V + i * n, v);
         G[c * ld + i] = h;
       }
-      const double r = znorm(n, v);
+      const double r = vehl_dyn_znorm(n, v);
       G[c * ld + c] = r;
       if (!(r > 1e-14 * (bn[c] > 0 ? bn[c] : 1))) { q = c; break; } /* dependent: fewer columns */
       for (size_t t = 0; t < n; t++) v[t] /= r;
@@ -470,10 +382,10 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       memset(h, 0, ld * sizeof *h);
       for (size_t i = 0; i < j + nb; i++) { /* modified Gram-Schmidt */
         const double complex *Vi = k->V + i * n;
-        h[i] = zdotc(n, Vi, Vn);
-        zaxmy(n, h[i], Vi, Vn);
+        h[i] = vehl_dyn_zdotc(n, Vi, Vn);
+        vehl_dyn_zaxmy(n, h[i], Vi, Vn);
       }
-      const double hn = znorm(n, Vn);
+      const double hn = vehl_dyn_znorm(n, Vn);
       h[j + nb] = hn;
       if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
       /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
@@ -505,7 +417,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       }
       for (size_t i = 0; i < j; i++) {
         const double complex *zi = k->Zv + i * n;
-        zaxmy(n, -Y[i], zi, X + c * n);
+        vehl_dyn_zaxmy(n, -Y[i], zi, X + c * n);
       }
     }
   }
