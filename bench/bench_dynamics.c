@@ -7,8 +7,11 @@
    the Fig. 3 point and N = 512, 1024, one steady Newton step of the converged problem's own path
    (vehl_ws_newton_direction: assembly + dense reduced LU at N = 512, Newton-Krylov GMRES with the
    two-grid preconditioner at N = 1024; taken at the converged state with e_x nudged by 1e-4 c, a
-   state mid-iteration), one frequency (vehl_dynamics_impedance at Omega = omega_J) and the pair
-   K(0), C(0) (vehl_dynamics_coefficients at Omega = 0: one LU plus the derivative solve).
+   state mid-iteration; it leaves that state's LU in the workspace, from which the dynamics'
+   GMRES is then preconditioned at N = 512: a conservative stand-in for the LU the solve leaves),
+   one frequency (vehl_dynamics_impedance at Omega = omega_J; "its": its GMRES iterations, both
+   right-hand sides together) and the pair K(0), C(0) (vehl_dynamics_coefficients at Omega = 0:
+   the solve plus the derivative solve).
 2. The cavitation boundary: K(0), computed with the boundary held, against central finite
    differences of steady solutions (prescribed eccentricity) at de/c = 1e-7 ... 1e-2, which move
    the boundary: the number of arcs whose state (pressurised or cavitated) differs between the +de
@@ -18,6 +21,7 @@ Benchmarks are printed, never asserted. Usage: bench_dynamics [REPEAT]
 */
 #include "vehl.h"
 #include "vehl_dynamics.h"
+#include "vehl_dynamics_impl.h"
 #include "vehl_solver_impl.h"
 #include <complex.h>
 #include <math.h>
@@ -70,8 +74,8 @@ int main(int argc, char **argv)
   const char *pn[3] = {"HS", "SH", "SS"};
   printf("# bench_dynamics, revision %s: one frequency vs one steady Newton step (best of %d)\n",
          vehl_revision(), REPEAT);
-  printf("%-4s %5s %5s | %10s %10s | %10s %6s | %10s %6s\n", "case", "N", "arcs", "solve s",
-         "newton s", "1 freq s", "ratio", "K,C(0) s", "ratio");
+  printf("%-4s %5s %5s | %10s %10s | %10s %6s %4s | %10s %6s\n", "case", "N", "arcs", "solve s",
+         "newton s", "1 freq s", "ratio", "its", "K,C(0) s", "ratio");
   for (size_t N = 512; N <= 1024; N *= 2)
     for (int q = 0; q < 3; q++) {
       vehl_params p = vehl_params_paper(pair[q], 2.2e-3, 0.2, -0.4, N);
@@ -83,6 +87,7 @@ int main(int argc, char **argv)
       const double tsolve = now() - t0;
       if (st) { printf("%s N = %zu: steady solve failed (%d)\n", pn[q], N, st); continue; }
       double tn = INFINITY, td = INFINITY, t0c = INFINITY;
+      size_t its = 0;
       double *xs = malloc((N + 2) * sizeof(double));
       memcpy(xs, w->x, (N + 2) * sizeof(double));
       const double Om = p.omega_J, zero = 0;
@@ -97,15 +102,15 @@ int main(int argc, char **argv)
         double complex Z[4];
         vehl_coefficients c;
         t0 = now();
-        int sd = vehl_dynamics_impedance(w, Om, Z);
+        int sd = vehl_dyn_impedance_its(w, Om, Z, &its);
         td = fmin(td, now() - t0);
         t0 = now();
         sd |= vehl_dynamics_coefficients(w, &zero, 1, &c);
         t0c = fmin(t0c, now() - t0);
         if (sn || sd) printf("  (status: newton %d, dynamics %d)\n", sn, sd);
       }
-      printf("%-4s %5zu %5zu | %10.4f %10.5f | %10.5f %6.1f | %10.5f %6.1f\n", pn[q], N,
-             N - w->stats.active, tsolve, tn, td, td / tn, t0c, t0c / tn);
+      printf("%-4s %5zu %5zu | %10.4f %10.5f | %10.5f %6.2f %4zu | %10.5f %6.2f\n", pn[q], N,
+             N - w->stats.active, tsolve, tn, td, td / tn, its, t0c, t0c / tn);
       free(xs);
       vehl_result_free(r);
       vehl_workspace_free(w);
