@@ -11,8 +11,8 @@ columns.
 #include "vehl_dynamics_impl.h"
 #include <math.h>
 
-/* sum_t conj(a_t) b_t */
-double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b)
+/* sum_t conj(a_t) b_t and y -= d x, scalar (the reference) */
+static double complex zdotc_scalar(size_t n, const double complex *a, const double complex *b)
 {
   double re = 0, im = 0;
   for (size_t t = 0; t < n; t++) {
@@ -21,13 +21,64 @@ double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double co
   }
   return CMPLX(re, im);
 }
-/* y -= d x */
-void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y)
+static void zaxmy_scalar(size_t n, double complex d, const double complex *x, double complex *y)
 {
   const double dr = creal(d), di = cimag(d);
   for (size_t t = 0; t < n; t++)
     y[t] = CMPLX(creal(y[t]) - (dr * creal(x[t]) - di * cimag(x[t])),
                  cimag(y[t]) - (dr * cimag(x[t]) + di * creal(x[t])));
+}
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define DYN_AVX2 1
+/* the same two complex numbers at a time in AVX2 registers (unaligned: malloc'ed vectors) */
+typedef double v4u __attribute__((vector_size(32), aligned(8)));
+typedef long long v4i __attribute__((vector_size(32)));
+__attribute__((target("avx2"))) static double complex zdotc_avx2(size_t n, const double complex *a,
+                                                                  const double complex *b)
+{
+  const double *pa = (const double *)a, *pb = (const double *)b;
+  v4u p = {0, 0, 0, 0}, q = {0, 0, 0, 0};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) {
+    const v4u A = *(const v4u *)(pa + 2 * t), B = *(const v4u *)(pb + 2 * t);
+    p += A * B;                                        /* ar br, ai bi */
+    q += A * __builtin_shuffle(B, (v4i){1, 0, 3, 2}); /* ar bi, ai br */
+  }
+  double re = (p[0] + p[1]) + (p[2] + p[3]), im = (q[0] - q[1]) + (q[2] - q[3]);
+  for (; t < n; t++) {
+    re += creal(a[t]) * creal(b[t]) + cimag(a[t]) * cimag(b[t]);
+    im += creal(a[t]) * cimag(b[t]) - cimag(a[t]) * creal(b[t]);
+  }
+  return CMPLX(re, im);
+}
+__attribute__((target("avx2"))) static void zaxmy_avx2(size_t n, double complex d,
+                                                       const double complex *x, double complex *y)
+{
+  const double dr = creal(d), di = cimag(d), *px = (const double *)x;
+  double *py = (double *)y;
+  const v4u D1 = {dr, dr, dr, dr}, D2 = {-di, di, -di, di};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) {
+    const v4u X = *(const v4u *)(px + 2 * t);
+    *(v4u *)(py + 2 * t) -= D1 * X + D2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2});
+  }
+  if (t < n) zaxmy_scalar(n - t, d, x + t, y + t);
+}
+#endif
+
+double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) return zdotc_avx2(n, a, b);
+#endif
+  return zdotc_scalar(n, a, b);
+}
+void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) { zaxmy_avx2(n, d, x, y); return; }
+#endif
+  zaxmy_scalar(n, d, x, y);
 }
 
 double vehl_dyn_znorm(size_t n, const double complex *a)
@@ -83,12 +134,12 @@ typedef double v4d __attribute__((vector_size(32))); /* the four columns of a ro
     }                                                                                            \
   }
 LU_SOLVE4(lu_solve4_generic, )
-#if defined(__GNUC__) && defined(__x86_64__)
+#ifdef DYN_AVX2
 LU_SOLVE4(lu_solve4_avx2, __attribute__((target("avx2"))))
 #endif
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r)
 {
-#if defined(__GNUC__) && defined(__x86_64__)
+#ifdef DYN_AVX2
   if (__builtin_cpu_supports("avx2")) { lu_solve4_avx2(LU, ipiv, m, (v4d *)r); return; }
 #endif
   lu_solve4_generic(LU, ipiv, m, (v4d *)r);
