@@ -10,8 +10,12 @@ The preconditioner is the steady Newton system, already factorised by the steady
 differs from the steady reduced Jacobian A_0 = dr/dpt + (p_s/c) dr/dht M(0) by the squeeze term
 `s (p_s/c) M(Omega)` and by `(p_s/c) dr/dht (M(Omega) - M(0))`, both smoothing (the compliance's
 eigenvalues fall like 1/|m| and their change with frequency like 1/|m|^3, against the Poiseuille
-stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part and GMRES converges in
-a few iterations. Which factorisation:
+stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part: its eigenvalues
+leave 1 in conjugate-like pairs, |mu - 1| falling from ~1 like 1/k^2 (measured, SS N = 512,
+Omega = omega_J), the squeeze term's, so GMRES converges superlinearly: 14-17 iterations for both
+right-hand sides at N = 512 (4 at Omega = 0), 18-23 at N = 1024 (Fig. 3 point). Deflating the
+lowest Fourier modes or A_0^{-1} dr/de, or a wider smoother, saved at most 3 (not kept).
+Which factorisation:
 - the grid's own dense LU (N up to 512, where the steady Newton steps are dense): the bordered
   system [A_0, -dr/de; load rows, 0] of the last Newton step (w->A), its inverse on the arcs
   obtained by a rank-2 correction (A_0^{-1} v = y - Y Z^{-1} z, [y; z] = K^{-1} [v; 0],
@@ -329,8 +333,9 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
    from X = 0, in Ruhe's band form: one basis vector per step, each new vector A M^{-1} v_j
    orthogonalised against all before it, the block Hessenberg matrix banded with nb
    sub-diagonals; the preconditioner is applied to v_j, v_{j+1} together (one pass over the LU
-   for both). The two solves share their Krylov space: the few directions in which A_0 and
-   A(Omega) differ are found once. 0 or VEHL_EMAXITER (the true residuals decide). */
+   for both). The two solves share their Krylov space: the directions in which A_0 and A(Omega)
+   differ are found once (two separate solves took 24 iterations at N = 512, the block 14-17).
+   0 or VEHL_EMAXITER (the true residuals decide). */
 static int kry_block(kry *k, const double complex *B, double complex *X, int nb, size_t *its)
 {
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
@@ -369,7 +374,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     }
     size_t j = 0;
     int done = 0;
-    for (; j + nb <= M + nb - 1 && j < M && !done; j++) {
+    for (; j < M && !done; j++) {
       if (j % 2 == 0) /* the preconditioner for v_j and v_{j+1} together */
         kry_precond(k, k->V + j * n, j + 1 < M && nb == 2 ? k->V + (j + 1) * n : NULL,
                     k->Zv + j * n, j + 1 < M ? k->Zv + (j + 1) * n : NULL);
