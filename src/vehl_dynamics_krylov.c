@@ -184,21 +184,32 @@ static int band_setup(kry *k)
 }
 
 /* solve with the band LU (zgbtrs's algorithm written out, as vehl_krylov.c's band_solve) */
-static void band_solve(const kry *k, double complex *b)
+static void band_solve(const kry *k, double complex *b0, double complex *b1)
 {
   const size_t n = k->n, kl = DYN_BW, kv = 2 * DYN_BW, ld = 3 * DYN_BW + 1;
+  const int two = b1 != NULL; /* two right-hand sides: independent chains interleaved */
+  if (!two) b1 = b0;
   for (size_t j = 0; j + 1 < n; j++) {
     const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
-    if (l != j) { double complex tmp = b[l]; b[l] = b[j]; b[j] = tmp; }
-    const double complex bj = b[j], *c = k->AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= vehl_dyn_cmul(c[i], bj);
+    if (l != j) {
+      double complex t = b0[l]; b0[l] = b0[j]; b0[j] = t;
+      if (two) { t = b1[l]; b1[l] = b1[j]; b1[j] = t; }
+    }
+    const double complex x0 = b0[j], x1 = b1[j], *c = k->AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) {
+      b0[j + 1 + i] -= vehl_dyn_cmul(c[i], x0);
+      if (two) b1[j + 1 + i] -= vehl_dyn_cmul(c[i], x1);
+    }
   }
   for (size_t j = n; j-- > 0;) {
     const double complex *c = k->AB + j * ld;
-    b[j] = vehl_dyn_cmul(b[j], c[kv]); /* the inverse pivot (band_setup) */
-    const double complex bj = b[j];
+    const double complex x0 = b0[j] = vehl_dyn_cmul(b0[j], c[kv]); /* inverse pivot (band_setup) */
+    const double complex x1 = two ? (b1[j] = vehl_dyn_cmul(b1[j], c[kv])) : 0;
     const size_t lm = kv < j ? kv : j;
-    for (size_t i = 1; i <= lm; i++) b[j - i] -= vehl_dyn_cmul(c[kv - i], bj);
+    for (size_t i = 1; i <= lm; i++) {
+      b0[j - i] -= vehl_dyn_cmul(c[kv - i], x0);
+      if (two) b1[j - i] -= vehl_dyn_cmul(c[kv - i], x1);
+    }
   }
 }
 
@@ -295,11 +306,15 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
                         : (k->pc == PC_LU ? v[b][ii] * k->diag[ii] : 0);
     }
     if (k->pc == PC_TWOGRID) { /* smoothing: u += B^{-1} (v - A u) */
-      kry_matvec(k, u[b], k->wv);
-      for (size_t ii = 0; ii < n; ii++) k->wv[ii] = v[b][ii] - k->wv[ii];
-      band_solve(k, k->wv);
-      for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[ii];
+      double complex *wb = k->wv + (size_t)b * n;
+      kry_matvec(k, u[b], wb);
+      for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
     }
+  }
+  if (k->pc == PC_TWOGRID) {
+    band_solve(k, k->wv, nv == 2 ? k->wv + n : NULL);
+    for (int b = 0; b < nv; b++)
+      for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
   }
 }
 
@@ -455,7 +470,7 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t 
   k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
   k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
-  k->wv = malloc(n * sizeof *k->wv);
+  k->wv = malloc(2 * n * sizeof *k->wv);
   if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->diag || !k->V ||
       !k->Zv || !k->u || !k->wv)
     return VEHL_ENOMEM;
