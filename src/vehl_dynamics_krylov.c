@@ -39,7 +39,7 @@ changes only the iterations, never the answer: the true residual decides.
 #include <string.h>
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
-#define DYN_BW 3           /* half-bandwidth of the two-grid smoother */
+#define DYN_BW 2           /* half-bandwidth of the two-grid smoother (3, 5, 8: the same iterations) */
 #define DYN_M 40           /* GMRES restart length */
 #define DYN_RESTARTS 8
 #define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */
