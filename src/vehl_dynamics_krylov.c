@@ -105,7 +105,9 @@ static int lu_usable(const vehl_workspace *L)
       L->par.mode != VEHL_MODE_EHL)
     return 0;
   const size_t n0 = L->N - L->stats.active;
-  return n0 >= 4 && L->last_m == n0 + (L->par.prescribe_e ? 0 : 2);
+  /* n0 + 2: bordered by the load rows; n0: a prescribed-eccentricity step (the flag may have
+     been reset since, as by a re-solve at prescribed eccentricity inside a caller) */
+  return n0 >= 4 && (L->last_m == n0 + 2 || L->last_m == n0);
 }
 
 /* the coarse arc holding the centre of fine arc i (as the steady V-cycle, vehl_krylov.c) */
