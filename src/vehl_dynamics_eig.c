@@ -20,8 +20,10 @@ if it misses by more than 1e-14 max |U|, U is summed at every mode. gt is writte
 rational kernels (|n| >= 2: bearing, journal, half-plane) with the material's Prony compliance;
 both are checked against vehl_kernel_g and vehl_material_compliance_shift on every call (a
 mismatch above 1e-13, e.g. a kernel or material law added later, means the library's sums are
-used). The liner kernel and small grids use the library. Measured against it: 1e-15 relative
-per mode (N = 512 ... 2048, Omega / omega_J = -2 ... 50).
+used). The liner kernel and small grids use the library. Measured against it (Fig. 3 point,
+lambda^B - lambda^J): at most 1.7e-15 relative per mode for N = 512 ... 2048 and Omega / omega_J
+= -2 ... 1000 (from about 300 the unchecked interpolant would miss, a pole of Jhat near the
+interval: the check sends those to the direct sums); about 10 times faster at N = 512.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
