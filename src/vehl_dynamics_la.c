@@ -1,0 +1,147 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# vehl_dynamics_la.c: the small linear-algebra kernels of the GMRES solves (vehl_dynamics_krylov.c)
+
+Complex dot products and updates written out (C99 complex products call a recovery routine for
+inf/nan operands; OpenBLAS's are not the cblas symbols the link resolves), and the LU solve for
+four right-hand sides at once (the real and imaginary parts of two complex vectors): LAPACK's
+dgetrs packs the whole matrix on every call, which costs more than its arithmetic for so few
+columns.
+*/
+#include "vehl_dynamics_impl.h"
+#include <math.h>
+
+/* sum_t conj(a_t) b_t and y -= d x, scalar (the reference) */
+static double complex zdotc_scalar(size_t n, const double complex *a, const double complex *b)
+{
+  double re = 0, im = 0;
+  for (size_t t = 0; t < n; t++) {
+    re += creal(a[t]) * creal(b[t]) + cimag(a[t]) * cimag(b[t]);
+    im += creal(a[t]) * cimag(b[t]) - cimag(a[t]) * creal(b[t]);
+  }
+  return CMPLX(re, im);
+}
+static void zaxmy_scalar(size_t n, double complex d, const double complex *x, double complex *y)
+{
+  const double dr = creal(d), di = cimag(d);
+  for (size_t t = 0; t < n; t++)
+    y[t] = CMPLX(creal(y[t]) - (dr * creal(x[t]) - di * cimag(x[t])),
+                 cimag(y[t]) - (dr * cimag(x[t]) + di * creal(x[t])));
+}
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define DYN_AVX2 1
+/* the same two complex numbers at a time in AVX2 registers (unaligned: malloc'ed vectors) */
+typedef double v4u __attribute__((vector_size(32), aligned(8)));
+typedef long long v4i __attribute__((vector_size(32)));
+__attribute__((target("avx2"))) static double complex zdotc_avx2(size_t n, const double complex *a,
+                                                                  const double complex *b)
+{
+  const double *pa = (const double *)a, *pb = (const double *)b;
+  v4u p = {0, 0, 0, 0}, q = {0, 0, 0, 0};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) {
+    const v4u A = *(const v4u *)(pa + 2 * t), B = *(const v4u *)(pb + 2 * t);
+    p += A * B;                                        /* ar br, ai bi */
+    q += A * __builtin_shuffle(B, (v4i){1, 0, 3, 2}); /* ar bi, ai br */
+  }
+  double re = (p[0] + p[1]) + (p[2] + p[3]), im = (q[0] - q[1]) + (q[2] - q[3]);
+  for (; t < n; t++) {
+    re += creal(a[t]) * creal(b[t]) + cimag(a[t]) * cimag(b[t]);
+    im += creal(a[t]) * cimag(b[t]) - cimag(a[t]) * creal(b[t]);
+  }
+  return CMPLX(re, im);
+}
+__attribute__((target("avx2"))) static void zaxmy_avx2(size_t n, double complex d,
+                                                       const double complex *x, double complex *y)
+{
+  const double dr = creal(d), di = cimag(d), *px = (const double *)x;
+  double *py = (double *)y;
+  const v4u D1 = {dr, dr, dr, dr}, D2 = {-di, di, -di, di};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) {
+    const v4u X = *(const v4u *)(px + 2 * t);
+    *(v4u *)(py + 2 * t) -= D1 * X + D2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2});
+  }
+  if (t < n) zaxmy_scalar(n - t, d, x + t, y + t);
+}
+#endif
+
+double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) return zdotc_avx2(n, a, b);
+#endif
+  return zdotc_scalar(n, a, b);
+}
+void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) { zaxmy_avx2(n, d, x, y); return; }
+#endif
+  zaxmy_scalar(n, d, x, y);
+}
+
+double vehl_dyn_znorm(size_t n, const double complex *a)
+{
+  double s = 0;
+  for (size_t i = 0; i < n; i++) s += creal(a[i]) * creal(a[i]) + cimag(a[i]) * cimag(a[i]);
+  return sqrt(s);
+}
+
+/* LU x = P b for four right-hand sides, row-interleaved (r[4 i + c]): dgetrs's algorithm
+   written out; the matrix is streamed once for all four (LAPACK's dtrsm packs it on every call,
+   which costs more than the arithmetic for so few columns) */
+typedef double v4d __attribute__((vector_size(32))); /* the four columns of a row */
+/* four columns of L (U) at a time: one load and store of r[i] per four matrix entries */
+#define LU_SOLVE4(NAME, ATTR)                                                                    \
+  ATTR static void NAME(const double *restrict LU, const lapack_int *restrict ipiv, size_t m,   \
+                        v4d *restrict r)                                                        \
+  {                                                                                              \
+    for (size_t i = 0; i < m; i++) {                                                             \
+      const size_t l = (size_t)ipiv[i] - 1;                                                      \
+      if (l != i) { const v4d t = r[i]; r[i] = r[l]; r[l] = t; }                                 \
+    }                                                                                            \
+    size_t j = 0;                                                                                \
+    for (; j + 4 <= m; j += 4) { /* L: unit lower */                                             \
+      const double *c0 = LU + j * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;                   \
+      r[j + 1] -= c0[j + 1] * r[j];                                                              \
+      r[j + 2] -= c0[j + 2] * r[j] + c1[j + 2] * r[j + 1];                                       \
+      r[j + 3] -= c0[j + 3] * r[j] + c1[j + 3] * r[j + 1] + c2[j + 3] * r[j + 2];                \
+      const v4d x0 = r[j], x1 = r[j + 1], x2 = r[j + 2], x3 = r[j + 3];                          \
+      for (size_t i = j + 4; i < m; i++)                                                         \
+        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
+    }                                                                                            \
+    for (; j < m; j++) {                                                                         \
+      const double *c0 = LU + j * m;                                                             \
+      for (size_t i = j + 1; i < m; i++) r[i] -= c0[i] * r[j];                                   \
+    }                                                                                            \
+    j = m;                                                                                       \
+    for (; j >= 4; j -= 4) { /* U: columns j-4 .. j-1 */                                         \
+      const double *c0 = LU + (j - 4) * m, *c1 = c0 + m, *c2 = c1 + m, *c3 = c2 + m;             \
+      r[j - 1] /= c3[j - 1];                                                                     \
+      r[j - 2] = (r[j - 2] - c3[j - 2] * r[j - 1]) / c2[j - 2];                                  \
+      r[j - 3] = (r[j - 3] - c3[j - 3] * r[j - 1] - c2[j - 3] * r[j - 2]) / c1[j - 3];           \
+      r[j - 4] = (r[j - 4] - c3[j - 4] * r[j - 1] - c2[j - 4] * r[j - 2] -                       \
+                  c1[j - 4] * r[j - 3]) / c0[j - 4];                                             \
+      const v4d x0 = r[j - 4], x1 = r[j - 3], x2 = r[j - 2], x3 = r[j - 1];                      \
+      for (size_t i = 0; i + 4 < j; i++)                                                         \
+        r[i] -= (c0[i] * x0 + c1[i] * x1) + (c2[i] * x2 + c3[i] * x3);                           \
+    }                                                                                            \
+    for (; j-- > 0;) {                                                                           \
+      const double *c0 = LU + j * m;                                                             \
+      r[j] /= c0[j];                                                                             \
+      for (size_t i = 0; i < j; i++) r[i] -= c0[i] * r[j];                                       \
+    }                                                                                            \
+  }
+LU_SOLVE4(lu_solve4_generic, )
+#ifdef DYN_AVX2
+LU_SOLVE4(lu_solve4_avx2, __attribute__((target("avx2"))))
+#endif
+void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) { lu_solve4_avx2(LU, ipiv, m, (v4d *)r); return; }
+#endif
+  lu_solve4_generic(LU, ipiv, m, (v4d *)r);
+}
+
