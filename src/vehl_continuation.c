@@ -72,6 +72,14 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
                             512, 1.7x faster at 1024, 40x at 16384) */
 #define VEHL_STEP_ITER 12
+/* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
+   only starts the next one: it stops at this residual (the largest a state may have to count as
+   one, VEHL_TOL_MAX), not at tol (measured: the paper points, N = 1024: 6 % fewer iterations) */
+#define VEHL_STEP_TOL 1e-6
+/* a continuation step gives up after this many consecutive line searches that cut the step below
+   1/16 (vehl_newton.c): such a step creeps (measured: 9 iterations at alpha 1e-3 .. 4e-6 before
+   the budget ran out, HS, N = 128, 111 -> 220 N/m); the halved step converges in a few */
+#define VEHL_STEP_GIVEUP 2
 /* the smallest load ratio step - 1 before the continuation goes on by arclength: near a fold
    each failed step costs up to 3 VEHL_STEP_ITER iterations, and creeping to within 1e-3 of the
    fold buys nothing the arclength continuation does not do (measured: the sweep step across
@@ -112,22 +120,63 @@ static void report_stop(vehl_workspace *w, int st, const char *where)
               w->stats.steps, w->resid, w->opt.tol, w->par.W);
 }
 
+/* The tangent dx/dln W of the solution curve at the converged state w->x: J t = -dF/dln W with
+   the LU of the last dense Newton step (its active set is the state's) and dF/dln W by a forward
+   difference of the arc residuals (the scaled load rows do not depend on W). 0 when no LU of
+   this state's system is at hand (Krylov steps, JFO unknowns). */
+static int tangent(vehl_workspace *w, double *t)
+{
+  const size_t N = w->N, m = w->last_m;
+  if (w->par.mode != VEHL_MODE_EHL || vehl_ws_jfo(w) || w->pc || m < 3 || m > w->Acap) return 0;
+  const size_t n = m - 2;
+  const double W = w->par.W, a = w->par.load_angle, dl = 1e-6;
+  double *r0 = w->tmp, *b = w->b;
+  for (size_t ii = 0; ii < n; ii++) r0[ii] = w->r[w->idx[ii]];
+  vehl_ws_set_load(w, W * exp(dl), a);
+  vehl_ws_refresh(w);
+  for (size_t ii = 0; ii < n; ii++) b[ii] = -(w->r[w->idx[ii]] - r0[ii]) / dl;
+  b[n] = b[n + 1] = 0;
+  vehl_ws_set_load(w, W, a);
+  vehl_ws_refresh(w);
+  lapack_int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)m, 1, w->A,
+                                        (lapack_int)m, w->ipiv, b, (lapack_int)m);
+  if (info != 0) return 0;
+  memset(t, 0, N * sizeof(double));
+  for (size_t ii = 0; ii < n; ii++) t[w->idx[ii]] = b[ii];
+  t[N] = b[n];
+  t[N + 1] = b[n + 1];
+  for (size_t i = 0; i < N + 2; i++) if (!isfinite(t[i])) return 0;
+  return 1;
+}
+
 /* Load continuation from the current state at load W0 up to W1: geometric steps, adaptive,
-   with a secant predictor in log W (the state is extrapolated from the last two converged
-   loads), halving the log-step on failure. */
+   with a tangent predictor in log W (the state moves along dx/dln W of the last converged state;
+   a secant through the last two converged loads where no dense LU is at hand), halving the
+   log-step on failure. The first step is sqrt(2) (a doubling from the rigid start failed for
+   each paper point), later ones up to 2. Measured (paper points, N = 128): the tangent predictor
+   takes 159 iterations over the four where the secant took 204. */
 static int continuation(vehl_workspace *w, double W0, double W1)
 {
   const size_t N = w->N;
   double *save = malloc((N + 2) * sizeof(double)), *prev = malloc((N + 2) * sizeof(double));
-  if (!save || !prev) { free(save); free(prev); VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM); }
-  double Wc = W0, Wp = 0, rho = 2.0;
+  double *tan = malloc((N + 2) * sizeof(double));
+  if (!save || !prev || !tan) {
+    free(save); free(prev); free(tan);
+    VEHL_ERROR("continuation: out of memory", VEHL_ENOMEM);
+  }
+  double Wc = W0, Wp = 0, rho = M_SQRT2;
+  int have_tan = tangent(w, tan);
   int st = VEHL_SUCCESS;
   const double angle = w->par.load_angle;
   while (Wc < W1 * (1 - 1e-14)) {
     if (w->stats.steps >= w->opt.max_steps) { st = VEHL_EMAXITER; break; }
     memcpy(save, w->x, (N + 2) * sizeof(double));
-    double Wn = fmin(Wc * rho, W1);
-    if (Wp > 0) { /* secant predictor */
+    double Wn = Wc * rho < W1 * (1 - 1e-12) ? Wc * rho : W1; /* no sliver of a last step */
+    if (have_tan) { /* tangent predictor */
+      double s = log(Wn / Wc);
+      for (size_t i = 0; i < N + 2; i++) w->x[i] += s * tan[i];
+      for (size_t i = 0; i < N; i++) if (w->x[i] < 0) w->x[i] = 0;
+    } else if (Wp > 0) { /* secant predictor */
       double s = log(Wn / Wc) / log(Wc / Wp);
       for (size_t i = 0; i < N + 2; i++) w->x[i] += s * (w->x[i] - prev[i]);
       if (!vehl_ws_jfo(w)) /* JFO: x < 0 is a film fraction, kept */
@@ -143,8 +192,13 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     /* an intermediate load only has to be good enough to start the next one: a short Newton
        budget, and a failed step is halved rather than fought for (a step that converges takes
        5-10 iterations; one that does not can burn the whole budget) */
+    const double tol = w->opt.tol;
+    if (Wn < W1) w->opt.tol = fmax(tol, VEHL_STEP_TOL);
+    w->ls_giveup = VEHL_STEP_GIVEUP;
     st = vehl_ws_newton(w, rho < 1.1 ? 3 * VEHL_STEP_ITER : VEHL_STEP_ITER); /* hard steps: more */
     if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    w->opt.tol = tol;
+    w->ls_giveup = 0;
     if (w->opt.verbose)
       fprintf(stderr, " continuation W %.6g -> %.6g: status %d, h_min/c %.3g\n", Wc, Wn, st,
               vehl_ws_hmin(w->h, N));
@@ -153,6 +207,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       Wp = Wc;
       Wc = Wn;
       rho = fmin(rho * rho, 2.0);
+      have_tan = tangent(w, tan);
       continue;
     }
     if (st < 0 && st != VEHL_ESING) break;
@@ -160,6 +215,10 @@ static int continuation(vehl_workspace *w, double W0, double W1)
     memcpy(w->x, save, (N + 2) * sizeof(double));
     vehl_ws_set_load(w, Wc, angle);
     vehl_ws_refresh(w);
+    /* the ratio is halved in log, even when the step was capped at W1 (then the same step is
+       tried again): halving the step actually taken instead creeps up to a fold and may jump
+       it, onto another branch (measured: HS, F = 4e-3, w_J = -0.25, N = 128 lands at chi_B =
+       2.87e-3 instead of the light-load branch's 3.32e-3, tests/test_arclength.c) */
     rho = sqrt(rho);
     if (rho < 1.0 + VEHL_RHO_MIN) {
       if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
@@ -172,6 +231,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       /* the load cannot be raised from here: a turning point of the load curve (the branch
          folds back) or a hard active-set change. Go along the curve by pseudo-arclength
          continuation in W (vehl_arclength.c) to the target load. */
+      vehl_ws_newton(w, w->opt.max_iter); /* the state at Wc to tol (a step stops at VEHL_STEP_TOL) */
       size_t folds = 0;
       double Wend = Wc;
       int sa = vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
@@ -215,6 +275,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
   }
   free(save);
   free(prev);
+  free(tan);
   if (st == VEHL_CONTINUE) st = VEHL_SUCCESS;
   return st;
 }
@@ -265,6 +326,63 @@ static int finer_start(vehl_workspace *w, const vehl_params *par)
   return st;
 }
 
+/* One grid-sequencing attempt: solve on Nc arcs (halve: its levels halve, main chain), start the
+   Newton on w's N arcs from that solution; VEHL_SUCCESS when w holds a valid solution. The
+   coarse levels only start the fine one: they stop at VEHL_STEP_TOL, the fine one at tol. */
+static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int halve)
+{
+  const size_t N = w->N;
+  vehl_params pc = *par;
+  pc.N = Nc;
+  /* the finest level decides where the dense LU at the bottom of the Krylov levels' multigrid
+     preconditioner sits (vehl_krylov.c) */
+  const size_t dense_max = w->dense_max ? w->dense_max
+                           : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
+  vehl_workspace *wc = vehl_workspace_alloc(Nc);
+  if (wc) {
+    wc->seq_inner = 1;
+    wc->seq_halve = halve || w->seq_halve;
+    wc->dense_max = dense_max;
+    wc->no_krylov = w->no_krylov;
+  }
+  vehl_solver_opts oc = w->opt;
+  oc.tol = fmax(oc.tol, VEHL_STEP_TOL);
+  int st = wc ? vehl_solve(wc, &pc, &oc, NULL) : VEHL_ENOMEM;
+  if (st == VEHL_SUCCESS) {
+    for (size_t i = 0; i < N; i++) { /* linear interpolation between the coarse centres */
+      double s = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(s);
+      size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
+      double v = (1 - (s - fl)) * wc->x[j0] + (s - fl) * wc->x[j1];
+      w->x[i] = wc->x[j0] > 0 && wc->x[j1] > 0 ? v : 0.0; /* cavitated next to a cavitated arc */
+    }
+    w->x[N] = wc->x[Nc];
+    w->x[N + 1] = wc->x[Nc + 1];
+    w->stats.iterations += wc->stats.iterations;
+    w->stats.linear_solves += wc->stats.linear_solves;
+    w->stats.steps += wc->stats.steps;
+    /* large grids: Newton-Krylov, preconditioned by the LU of the nearest coarser level that
+       solved densely (kept alive with its chain) */
+    vehl_workspace_free(w->keep);
+    w->keep = NULL;
+    w->pc = NULL;
+    const vehl_workspace *lu = wc->pc ? wc->pc : wc;
+    if (N > dense_max && !w->no_krylov && lu->last_m > 2) {
+      w->keep = wc;
+      w->pc = (vehl_workspace *)lu;
+    }
+    vehl_ws_refresh(w);
+    st = vehl_ws_newton(w, w->opt.max_iter);
+    if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    if (st == VEHL_SUCCESS) {
+      if (!w->keep) vehl_workspace_free(wc);
+      return VEHL_SUCCESS;
+    }
+    if (w->keep) { w->keep = NULL; w->pc = NULL; }
+  }
+  vehl_workspace_free(wc);
+  return st ? st : VEHL_ESTALL;
+}
+
 int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                vehl_result *res)
 {
@@ -285,53 +403,26 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     return vehl_ws_finish(w, st, res, "prescribed-eccentricity solve");
   }
   if (par->mode == VEHL_MODE_DRY) return vehl_ws_solve_dry(w, res);
-  /* grid sequencing: on a fine grid, solve on half the arcs first (recursively, down to
-     VEHL_SEQ_MIN) and start from that solution, each arc's pressure repeated on its two
-     halves; the fine Newton then needs a few iterations instead of a whole continuation
-     (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). Falls back to the
-     continuation below if the fine Newton does not converge. */
+  /* grid sequencing: on a fine grid, solve on a coarser grid first and start from that
+     solution (linear interpolation); the fine Newton then needs a few iterations instead of a
+     whole continuation (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). A grid
+     up to VEHL_NK_MIN arcs starts straight from the coarsest level (VEHL_SEQ_MIN up to twice
+     that), the rest from half their arcs (recursively). If the fine Newton from the coarsest
+     level fails, the chain of halvings is tried (its levels on the sides of a fold resolve it
+     on the coarsest grid that sees it); if that fails too, the continuation below. */
   if (w->N >= 2 * VEHL_SEQ_MIN && !w->no_sequence) {
-    const size_t N = w->N, Nc = (N + 1) / 2; /* any N: the levels need not nest */
-    vehl_params pc = *par;
-    pc.N = Nc;
-    /* the finest level decides where the dense LU at the bottom of the Krylov levels' multigrid
-       preconditioner sits (vehl_krylov.c) */
-    const size_t dense_max = w->dense_max ? w->dense_max
-                             : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
-    vehl_workspace *wc = vehl_workspace_alloc(Nc);
-    if (wc) { wc->seq_inner = 1; wc->dense_max = dense_max; wc->no_krylov = w->no_krylov; }
-    int sc = wc ? vehl_solve(wc, &pc, &w->opt, NULL) : VEHL_ENOMEM;
-    if (sc == VEHL_SUCCESS) {
-      for (size_t i = 0; i < N; i++) { /* linear interpolation between the coarse centres */
-        double s = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(s);
-        size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
-        double v = (1 - (s - fl)) * wc->x[j0] + (s - fl) * wc->x[j1];
-        w->x[i] = wc->x[j0] > 0 && wc->x[j1] > 0 ? v : 0.0; /* cavitated next to a cavitated arc */
-      }
-      w->x[N] = wc->x[Nc];
-      w->x[N + 1] = wc->x[Nc + 1];
-      w->stats.iterations += wc->stats.iterations;
-      w->stats.linear_solves += wc->stats.linear_solves;
-      w->stats.steps += wc->stats.steps;
-      /* large grids: Newton-Krylov, preconditioned by the LU of the nearest coarser level that
-         solved densely (kept alive with its chain) */
-      vehl_workspace_free(w->keep);
-      w->keep = NULL;
-      w->pc = NULL;
-      const vehl_workspace *lu = wc->pc ? wc->pc : wc;
-      if (N > dense_max && !w->no_krylov && lu->last_m > 2) {
-        w->keep = wc;
-        w->pc = (vehl_workspace *)lu;
-      }
-      vehl_ws_refresh(w);
-      st = vehl_ws_newton(w, w->opt.max_iter);
-      if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) {
-        if (!w->keep) vehl_workspace_free(wc);
-        return vehl_ws_finish(w, st, res, "EHL solve");
-      }
-      if (w->keep) { w->keep = NULL; w->pc = NULL; }
+    const size_t N = w->N;
+    size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
+    if (!w->seq_halve && N <= VEHL_NK_MIN)
+      while ((Nc + 1) / 2 >= VEHL_SEQ_MIN) Nc = (Nc + 1) / 2;
+    if (sequenced(w, par, Nc, 0) == VEHL_SUCCESS) return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
+    if (Nc != (N + 1) / 2) {
+      if (w->opt.verbose)
+        fprintf(stderr, " grid sequencing from N = %zu failed: from N = %zu\n", Nc, (N + 1) / 2);
+      Nc = (N + 1) / 2;
+      if (sequenced(w, par, Nc, 1) == VEHL_SUCCESS)
+        return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
     }
-    vehl_workspace_free(wc);
     /* the finest level runs the one continuation; but an inner level up to VEHL_SEQ_CONT_MAX
        arcs runs its own when the Newton from its coarser level fails (the two grids' solutions on
        different sides of a fold): the continuation (and the arclength around folds) then costs a

@@ -131,8 +131,10 @@ solve:;
 
 
 #define VEHL_WATCHDOG 8
+#define VEHL_ALPHA_COLLAPSE (1.0 / 16)
 static void accept_trial(vehl_workspace *w, double alpha)
 {
+  w->ls_collapsed = alpha < VEHL_ALPHA_COLLAPSE ? w->ls_collapsed + 1 : 0;
   double *t = w->x; w->x = w->xt; w->xt = t;
   w->mem[w->imem] = w->merit;
   w->imem = (w->imem + 1) % VEHL_NM_MEMORY;
@@ -238,10 +240,12 @@ int vehl_solver_test(const vehl_workspace *w, double tol)
 int vehl_ws_newton(vehl_workspace *w, size_t max_iter)
 {
   vehl_ws_reset_watch(w);
+  w->ls_collapsed = 0;
   for (size_t it = 0; it < max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
     int st = vehl_solver_iterate(w);
     if (st) return st;
+    if (w->ls_giveup && w->ls_collapsed >= w->ls_giveup) return VEHL_ESTALL;
   }
   return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
 }

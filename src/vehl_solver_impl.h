@@ -70,6 +70,10 @@ struct vehl_workspace {
   /* JFO (vehl_jfo.c): x_i is the universal variable (pt = max(x, 0), theta = 1 + min(x, 0)) */
   double *jp;              /* scratch: the pressure max(x, 0) of a state (film, load rows) */
   int jfo_inner;           /* 1: vehl_solve runs its own path (inside vehl_ws_jfo_solve) */
+  /* cold solves (vehl_continuation.c): a continuation step gives up after ls_giveup consecutive
+     collapsed line searches (step length below VEHL_ALPHA_COLLAPSE; 0: never) */
+  size_t ls_giveup, ls_collapsed;
+  int seq_halve;           /* 1: grid sequencing halves N level by level (no jump to the coarsest) */
 };
 
 /* angle reduced to [0, 2 pi) */
