@@ -338,7 +338,16 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
      preconditioner sits (vehl_krylov.c) */
   const size_t dense_max = w->dense_max ? w->dense_max
                            : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
-  vehl_workspace *wc = vehl_workspace_alloc(Nc);
+  /* the coarse level of the last solve on w, when it fits: no allocation, and its operators are
+     kept by its plan (measured: 0.2-0.3 ms of a 1024-arc solve) */
+  const int reuse = w->spare && w->spare->N == Nc;
+  vehl_workspace *wc = reuse ? w->spare : vehl_workspace_alloc(Nc);
+  if (reuse) {
+    w->spare = NULL;
+    memset(wc->act_prev, 0, Nc * sizeof(int)); /* as allocated: the same iterations */
+    wc->last_m = 0;
+    wc->kn = 0;
+  }
   if (wc) {
     wc->seq_inner = 1;
     wc->seq_halve = halve || w->seq_halve;
@@ -391,6 +400,12 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   if (par && par->mode == VEHL_MODE_EHL && par->cavitation == VEHL_CAV_JFO && !w->jfo_inner &&
       !w->seq_inner)
     return vehl_ws_jfo_solve(w, par, opt, res); /* issue 14: JFO starts from Reynolds */
+  if (w->keep) { /* the last solve's coarse level: the spare for this one's sequencing */
+    vehl_workspace_free(w->spare);
+    w->spare = w->keep;
+    w->keep = NULL;
+    w->pc = NULL;
+  }
   int st = vehl_ws_plan(w, par, opt);
   if (st) return st;
   if (par->prescribe_e) {

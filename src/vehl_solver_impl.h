@@ -74,6 +74,11 @@ struct vehl_workspace {
      collapsed line searches (step length below VEHL_ALPHA_COLLAPSE; 0: never) */
   size_t ls_giveup, ls_collapsed;
   int seq_halve;           /* 1: grid sequencing halves N level by level (no jump to the coarsest) */
+  /* vehl_workspace.c: the parameters the operators were last built for (a plan with the same
+     bodies, speeds and geometry keeps them) */
+  vehl_params ops_par;
+  int ops_ready;
+  struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
 };
 
 /* angle reduced to [0, 2 pi) */
