@@ -3,9 +3,10 @@
 # vehl_continuation.c: the driver — start, load continuation, grid sequencing, warm starts
 
 A cold solve starts where the rigid bearing would run (half-Sommerfeld estimate) and continues in
-load; a fine grid starts from the solution on half the arcs (grid sequencing), whose last dense LU
-preconditions the fine grid's Newton-Krylov steps (vehl_krylov.c); a sweep point starts from its
-neighbour's state (vehl_solve_warm). Every answer passes the validity checks (film, eccentricity)
+load (tangent predictor; an intermediate load is solved to VEHL_STEP_TOL only); a fine grid starts
+from the solution on a coarser grid (grid sequencing: up to 1024 arcs straight from the coarsest
+level, else from half the arcs), whose last dense LU preconditions the fine grid's Newton-Krylov
+steps (vehl_krylov.c); a sweep point starts from its neighbour's state (vehl_solve_warm). Every answer passes the validity checks (film, eccentricity)
 before it is a result (vehl_ws_finish).
 */
 #include "vehl_solver_impl.h"

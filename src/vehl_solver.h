@@ -13,10 +13,11 @@ Unknowns: the pressure on N equal arcs and the journal centre `(e_x, e_y)`. Equa
 The complementarity is written with the min-function and solved by a semismooth (active-set)
 Newton method on the reduced system of the pressurised arcs, with a watchdog / non-monotone line
 search on the residual norm and load continuation from a nearly rigid state (STYLE.md: init /
-iterate / test plus a driver). A fine grid starts from the solution on half the arcs (grid
-sequencing); from N = 1024 on its Newton systems are solved by GMRES with FFT products and a
-multigrid preconditioner over the sequencing levels (the dense LU of N = 512 at the bottom), below
-that by a dense LU. Any N (odd, prime): the levels need not nest. A dry-contact
+iterate / test plus a driver). A fine grid starts from the solution on a coarser grid (grid
+sequencing: up to N = 1024 from the coarsest level, 128 to 255 arcs, beyond that from half the
+arcs); from N = 1024 on its Newton systems are solved by GMRES with FFT products and a multigrid
+preconditioner over the sequencing levels (the dense LU of the coarsest level at the bottom),
+below that by a dense LU. Any N (odd, prime): the levels need not nest. A dry-contact
 mode replaces Reynolds by the gap complementarity (`gap >= 0`, `p >= 0`, `p gap = 0`) with the
 same operators.
 
@@ -142,8 +143,8 @@ int vehl_solve_warm(vehl_workspace *ws, const vehl_params *par, const vehl_solve
 vehl_result *vehl_result_alloc(size_t N);
 void vehl_result_free(vehl_result *r);
 
-/* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on half the
-   arcs. Off: the continuation from the rigid state alone (for comparisons). */
+/* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on a coarser
+   grid (vehl_continuation.c). Off: the continuation from the rigid state alone (for comparisons). */
 void vehl_solver_sequencing(vehl_workspace *ws, int on);
 /* Newton-Krylov on grids N >= 1024 (default on): FFT products, multigrid preconditioner over the
    sequencing levels (vehl_krylov.c). Off: the dense reduced LU on every grid. */
