@@ -52,7 +52,8 @@ int vehl_ws_newton_direction(vehl_workspace *w)
   int st = vehl_ws_ensure_dense(w, m);
   if (st) return st;
   double *A = w->A, *b = w->b;
-  memset(A, 0, m * m * sizeof(double));
+  /* every entry is assigned below but the 2 x 2 block of the load rows and columns */
+  if (!pe) A[n * m + n] = A[n * m + n + 1] = A[(n + 1) * m + n] = A[(n + 1) * m + n + 1] = 0;
   /* delta_A = -x on active arcs: its effect goes to the right-hand side */
   double *dA = w->tmp, *MdA = w->tmp2;
   int any = 0;
@@ -66,30 +67,51 @@ int vehl_ws_newton_direction(vehl_workspace *w)
 
   if (ehl) {
     const double *h = w->h, *x = w->x;
+    /* the rows' stencils first (scratch: the LCP's, free until the next step), then the block
+       column by column: contiguous stores, and the film term f (Dp M_{ip-k} + D0 M_{i-k} +
+       Dm M_{im-k}) read from the doubled column at N + i - 1 - k .. N + i + 1 - k (the same
+       values as the wrapped indices, but the entry i = N - 1, k = 0, which would read past it) */
+    double *Tq = w->lcpw, *Dr = w->lcpw + 3 * n; /* 3 per row: (ip, i, im) */
     for (size_t ii = 0; ii < n; ii++) {
       size_t i = w->idx[ii];
       size_t ip = (i + 1) % N, im = (i + N - 1) % N;
-      double tq[3], Dq[3]; /* dr_i/dp and dr_i/dh at ip, i, im */
+      double *tq = Tq + 3 * ii, *Dq = Dr + 3 * ii; /* dr_i/dp and dr_i/dh at ip, i, im */
       vehl_reynolds_row(&w->rey, h, x, i, tq, Dq);
       const double tp = tq[0], t0 = tq[1], tm = tq[2], Dp = Dq[0], D0 = Dq[1], Dm = Dq[2];
       /* rhs: -r_i - J_i . delta_A */
       double Jd = tp * dA[ip] + t0 * dA[i] + tm * dA[im] + Dp * MdA[ip] + D0 * MdA[i] +
                   Dm * MdA[im];
       b[ii] = -w->r[i] - Jd;
-      for (size_t kk = 0; kk < n; kk++) {
-        size_t k = w->idx[kk];
-        double v = 0;
-        if (soft) {
-          v = f * (Dp * w->Mext[N + ip - k] + D0 * w->Mext[N + i - k] + Dm * w->Mext[N + im - k]);
-        }
-        if (k == ip) v += tp;
-        if (k == i) v += t0;
-        if (k == im) v += tm;
-        A[kk * m + ii] = v;
-      }
       if (pe) continue;
       A[n * m + ii] = -(Dp * w->cs[ip] + D0 * w->cs[i] + Dm * w->cs[im]);
       A[(n + 1) * m + ii] = -(Dp * w->sn[ip] + D0 * w->sn[i] + Dm * w->sn[im]);
+    }
+    const int wrap = n > 0 && w->idx[n - 1] == N - 1; /* the last row's ip is arc 0 */
+    for (size_t kk = 0; kk < n; kk++) {
+      const size_t k = w->idx[kk];
+      double *col = A + kk * m;
+      if (!soft) { memset(col, 0, n * sizeof(double)); continue; }
+      const double *Mk = w->Mext + N - 1 - k; /* Mk[i] = M_{i-1-k}, Mk[i + 2] = M_{i+1-k} */
+      const size_t nn = wrap && k == 0 ? n - 1 : n;
+      for (size_t ii = 0; ii < nn; ii++) {
+        const size_t i = w->idx[ii];
+        const double *Dq = Dr + 3 * ii;
+        col[ii] = f * (Dq[0] * Mk[i + 2] + Dq[1] * Mk[i + 1] + Dq[2] * Mk[i]);
+      }
+      if (nn < n) { /* i = N - 1, k = 0: ip = 0 */
+        const double *Dq = Dr + 3 * (n - 1);
+        col[n - 1] = f * (Dq[0] * w->Mext[N] + Dq[1] * w->Mext[2 * N - 1] +
+                          Dq[2] * w->Mext[2 * N - 2]);
+      }
+    }
+    /* the stencil of dr_i/dp: columns ip, i, im of row i, where pressurised (idx ascending) */
+    for (size_t ii = 0; ii < n; ii++) {
+      const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+      const size_t kp = (ii + 1) % n, km = (ii + n - 1) % n;
+      const double *tq = Tq + 3 * ii;
+      if (w->idx[kp] == ip) A[kp * m + ii] += tq[0];
+      A[ii * m + ii] += tq[1];
+      if (w->idx[km] == im) A[km * m + ii] += tq[2];
     }
   } else {
     for (size_t ii = 0; ii < n; ii++) {
