@@ -62,8 +62,10 @@ size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const d
   size_t sweeps = 0;
   for (; sweeps < 4 * N; sweeps++) {
     /* system in the opened order j = 0..N-1, i = (s + j) % N; j = 0 is the supply (p = 0) */
-    for (size_t j = 0; j < N; j++) {
-      size_t i = (s + j) % N, ip = (i + 1) % N, im = (i + N - 1) % N;
+    /* arc indices stepped, not taken modulo N (three integer divisions an arc cost more than
+       its arithmetic: measured 13 % of a 1024-arc cold solve) */
+    for (size_t j = 0, i = s; j < N; j++, i = i + 1 == N ? 0 : i + 1) {
+      const size_t ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
       if (j == 0 || act[i]) { lo[j] = 0; di[j] = 1; up[j] = 0; rhs[j] = 0; continue; }
       double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
       double cp = aK * hp * hp * hp / dth, cm = aK * hm * hm * hm / dth;
@@ -85,8 +87,8 @@ size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const d
     if (!update) break;
     /* update the set: inactive arcs with p < 0 become active, active arcs with r < 0 inactive */
     int changed = 0;
-    for (size_t j = 1; j < N; j++) {
-      size_t i = (s + j) % N, ip = (i + 1) % N, im = (i + N - 1) % N;
+    for (size_t j = 1, i = s + 1 == N ? 0 : s + 1; j < N; j++, i = i + 1 == N ? 0 : i + 1) {
+      const size_t ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
       double pi = p[j], pp = j + 1 < N ? p[j + 1] : 0.0, pm = p[j - 1];
       if (!act[i]) {
         if (pi < 0) { act[i] = 1; changed = 1; }
