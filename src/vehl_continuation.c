@@ -6,8 +6,8 @@ A cold solve starts where the rigid bearing would run (half-Sommerfeld estimate)
 load (tangent predictor; an intermediate load is solved to VEHL_STEP_TOL only); a fine grid starts
 from the solution on a coarser grid (grid sequencing: up to 1024 arcs straight from the coarsest
 level, else from half the arcs), whose last dense LU preconditions the fine grid's Newton-Krylov
-steps (vehl_krylov.c); a sweep point starts from its neighbour's state (vehl_solve_warm). Every answer passes the validity checks (film, eccentricity)
-before it is a result (vehl_ws_finish).
+steps (vehl_krylov.c); a sweep point starts from its neighbour's state (vehl_solve_warm). Every
+answer passes the validity checks (film, eccentricity) before it is a result (vehl_ws_finish).
 */
 #include "vehl_solver_impl.h"
 #include "vehl_arclength.h"
@@ -232,7 +232,7 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       /* the load cannot be raised from here: a turning point of the load curve (the branch
          folds back) or a hard active-set change. Go along the curve by pseudo-arclength
          continuation in W (vehl_arclength.c) to the target load. */
-      vehl_ws_newton(w, w->opt.max_iter); /* the state at Wc to tol (a step stops at VEHL_STEP_TOL) */
+      vehl_ws_newton(w, w->opt.max_iter); /* the state at Wc to tol (steps: VEHL_STEP_TOL) */
       size_t folds = 0;
       double Wend = Wc;
       int sa = vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
@@ -431,7 +431,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
     if (!w->seq_halve && N <= VEHL_NK_MIN)
       while ((Nc + 1) / 2 >= VEHL_SEQ_MIN) Nc = (Nc + 1) / 2;
-    if (sequenced(w, par, Nc, 0) == VEHL_SUCCESS) return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
+    if (sequenced(w, par, Nc, 0) == VEHL_SUCCESS)
+      return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
     if (Nc != (N + 1) / 2) {
       if (w->opt.verbose)
         fprintf(stderr, " grid sequencing from N = %zu failed: from N = %zu\n", Nc, (N + 1) / 2);

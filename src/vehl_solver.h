@@ -144,7 +144,7 @@ vehl_result *vehl_result_alloc(size_t N);
 void vehl_result_free(vehl_result *r);
 
 /* Grid sequencing in vehl_solve (default on): a fine grid starts from the solution on a coarser
-   grid (vehl_continuation.c). Off: the continuation from the rigid state alone (for comparisons). */
+   grid (vehl_continuation.c). Off: the continuation from the rigid state alone (comparisons). */
 void vehl_solver_sequencing(vehl_workspace *ws, int on);
 /* Newton-Krylov on grids N >= 1024 (default on): FFT products, multigrid preconditioner over the
    sequencing levels (vehl_krylov.c). Off: the dense reduced LU on every grid. */

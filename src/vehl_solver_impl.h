@@ -73,7 +73,7 @@ struct vehl_workspace {
   /* cold solves (vehl_continuation.c): a continuation step gives up after ls_giveup consecutive
      collapsed line searches (step length below VEHL_ALPHA_COLLAPSE; 0: never) */
   size_t ls_giveup, ls_collapsed;
-  int seq_halve;           /* 1: grid sequencing halves N level by level (no jump to the coarsest) */
+  int seq_halve;           /* 1: sequencing halves N level by level (no jump to the coarsest) */
   /* vehl_workspace.c: the parameters the operators were last built for (a plan with the same
      bodies, speeds and geometry keeps them) */
   vehl_params ops_par;
