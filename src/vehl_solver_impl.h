@@ -87,6 +87,11 @@ struct vehl_workspace {
                               applies only if the next warm solve starts from it) */
   vehl_params wprev_par;
   int wprev_ok;
+  /* cold solves (vehl_continuation.c): a continuation step gives up after ls_giveup consecutive
+     collapsed line searches (step length below VEHL_ALPHA_COLLAPSE; 0: never) */
+  size_t ls_giveup, ls_collapsed;
+  int seq_halve;           /* 1: sequencing halves N level by level (no jump to the coarsest) */
+  struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
 };
 
 /* angle reduced to [0, 2 pi) */
