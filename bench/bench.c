@@ -340,15 +340,51 @@ int main(int argc, char **argv)
   }
   /* 3. the operating-point targets: a cold point at N = 1024; a warm sweep point */
   if (strchr(sec, '3')) {
-  printf("\n# operating points, N = 1024 (Newton; median of 7 cold solves): target <= 5 ms\n");
+  printf("\n# cold operating points, N = 1024 (Newton, scaled residual <= 1e-10; target <= 5 ms),\n"
+         "# medians of 7, three ways: 'new point' = each solve at other speeds (w_B, w_J scaled by\n"
+         "# 1 + 1e-6 k: both bodies' operators rebuilt) on one allocated workspace (FFTW plans made);\n"
+         "# 'repeat' = the same point again (the plan keeps the operators); 'fresh' = a new workspace\n"
+         "# each time (allocation and FFTW planning included)\n");
   for (int c = 0; c < 4; c++) {
     outcome a = run(0, paper_point(c, 1024), 7, NULL);
-    printf("cold %-8s: %7.2f ms, %3zu Newton iterations (all levels), status %d\n", cname[c],
-           1e3 * a.time, a.its, a.status);
+    double tn[7], tf[7];
+    size_t itn = 0;
+    int stn = 0;
+    {
+      vehl_workspace *w = vehl_workspace_alloc(1024);
+      vehl_result *r = vehl_result_alloc(1024);
+      vehl_solver_opts so = vehl_solver_opts_default();
+      for (int k = 0; k < 8; k++) {
+        vehl_params p = vehl_params_paper(cpair[c], 2.2e-3, 0.2 * (1 + 1e-6 * k),
+                                          -0.4 * (1 + 1e-6 * k), 1024);
+        double t0 = now();
+        int st = vehl_solve(w, &p, &so, r);
+        if (k) { tn[k - 1] = now() - t0; stn |= st; itn = r->stats.iterations; }
+      }
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+    }
+    for (int k = 0; k < 7; k++) {
+      vehl_params p = paper_point(c, 1024);
+      double t0 = now();
+      vehl_workspace *w = vehl_workspace_alloc(1024);
+      vehl_result *r = vehl_result_alloc(1024);
+      vehl_solver_opts so = vehl_solver_opts_default();
+      stn |= vehl_solve(w, &p, &so, r);
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+      tf[k] = now() - t0;
+    }
+    const double mn = median(tn, 7), mf = median(tf, 7);
+    printf("cold %-8s: new point %6.2f ms, repeat %6.2f ms, fresh %6.2f ms; %3zu Newton iterations "
+           "(all levels), status %d\n", cname[c], 1e3 * mn, 1e3 * a.time, 1e3 * mf, itn,
+           a.status | stn);
     char g[64];
     snprintf(g, sizeof g, "/cold/%s", cname[c]);
-    vehl_io_attr_double(f, g, "time", a.time, "s");
-    vehl_io_attr_double(f, g, "iterations", (double)a.its, "1");
+    vehl_io_attr_double(f, g, "time", mn, "s");
+    vehl_io_attr_double(f, g, "time_repeat", a.time, "s");
+    vehl_io_attr_double(f, g, "time_fresh", mf, "s");
+    vehl_io_attr_double(f, g, "iterations", (double)itn, "1");
   }
   {
     enum { NP = 12, REP = 3 };

@@ -12,8 +12,12 @@ sign and the iteration stalls), carried from one journal position to the next.
 Outer loop: the load balance on the journal centre by Broyden's method (finite-difference initial
 Jacobian, carried across loads and grids, refreshed after a failure; the step halved while the
 load residual does not decrease or the film would close).
-Driver: the Newton solver's start, continuation and grid sequencing (vehl_continuation.c),
-mirrored here so that the methods differ only in how they solve at a given load.
+Driver: the Newton solver's start (vehl_ws_start_eps), its stopping tests (intermediate loads
+and coarse grids to VEHL_STEP_TOL, the answer to tol), its warm-start secant (vehl_ws_predict);
+the load continuation (geometric steps with a secant predictor, clipped to the target) and the
+grid sequencing (a halving chain from N/2, piecewise-constant prolongation) are the strategy the
+Newton solver had before its tangent predictor and its jump from the coarsest level (which need
+the Jacobian this method does not form).
 */
 #include "vehl_solver_impl.h"
 #include "vehl_error.h"
@@ -34,7 +38,7 @@ vehl_baseline_opts vehl_baseline_opts_default(void)
   b.max_iter = 2000;
   b.max_outer = 40;
   b.sequencing = 1;
-  b.tol_step = 0;
+  b.tol_step = VEHL_STEP_TOL; /* as vehl_solve's intermediate loads and coarse levels */
   b.warm = 0;
   return b;
 }
@@ -192,6 +196,17 @@ static int bl_at_load(vehl_workspace *w, const vehl_baseline_opts *o, bl_state *
   return st;
 }
 
+/* the validity gate at the stopping test tol of this load (an intermediate load's tol_step: the
+   gate's residual test uses w->opt.tol, the final one) */
+static int bl_valid(vehl_workspace *w, double tol)
+{
+  const double keep = w->opt.tol;
+  w->opt.tol = fmax(keep, tol);
+  const int st = vehl_ws_validity(w, 0);
+  w->opt.tol = keep;
+  return st;
+}
+
 /* load continuation W0 -> W1 from the state in w->x (converged at W0): vehl_continuation.c's
    strategy (secant predictor in log W, step squared after a success up to 2, square-rooted after
    a failure, every load clipped to the target) */
@@ -201,7 +216,8 @@ static int bl_continuation(vehl_workspace *w, const vehl_baseline_opts *o, bl_st
   const size_t N = w->N;
   double *save = malloc((N + 2) * sizeof(double)), *prev = malloc((N + 2) * sizeof(double));
   if (!save || !prev) { free(save); free(prev); VEHL_ERROR("baseline: out of memory", VEHL_ENOMEM); }
-  double Wc = W0, Wp = 0, rho = 2.0;
+  double Wc = W0, Wp = 0, rho = 2.0; /* the first step: vehl_solve's sqrt(2) was measured slower
+                                        here (paper points, N = 512: 1-19 %) */
   int st = VEHL_SUCCESS;
   const double angle = w->par.load_angle;
   size_t nsteps = 0;
@@ -216,8 +232,9 @@ static int bl_continuation(vehl_workspace *w, const vehl_baseline_opts *o, bl_st
     }
     vehl_ws_set_load(w, Wn, angle);
     for (size_t i = 0; i < N; i++) w->x[i] *= Wold / Wn; /* pt scales with 1/p_s */
-    st = bl_at_load(w, o, b, Wn >= W1 ? tol_final : tol_step);
-    if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    const double tol_n = Wn >= W1 ? tol_final : tol_step;
+    st = bl_at_load(w, o, b, tol_n);
+    if (st == VEHL_SUCCESS) st = bl_valid(w, tol_n);
     if (w->opt.verbose)
       fprintf(stderr, " baseline continuation W %.6g -> %.6g: status %d\n", Wc, Wn, st);
     if (st == VEHL_SUCCESS) {
@@ -318,7 +335,7 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
       w->stats.steps += wc->stats.steps;
       b.reynolds += wc->stats.linear_solves;
       st = bl_at_load(w, o, &b, tol_here);
-      if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+      if (st == VEHL_SUCCESS) st = bl_valid(w, tol_here);
       done = st == VEHL_SUCCESS;
     }
     vehl_workspace_free(wc);

@@ -73,10 +73,6 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
                             512, 1.7x faster at 1024, 40x at 16384) */
 #define VEHL_STEP_ITER 12
-/* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
-   only starts the next one: it stops at this residual (the largest a state may have to count as
-   one, VEHL_TOL_MAX), not at tol (measured: the paper points, N = 1024: 6 % fewer iterations) */
-#define VEHL_STEP_TOL 1e-6
 /* a continuation step gives up after this many consecutive line searches that cut the step below
    1/16 (vehl_newton.c): such a step creeps (measured: 9 iterations at alpha 1e-3 .. 4e-6 before
    the budget ran out, HS, N = 128, 111 -> 220 N/m); the halved step converges in a few */

@@ -94,6 +94,12 @@ struct vehl_workspace {
   struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
 };
 
+/* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
+   only starts the next one: it stops at this residual (the largest a state may have to count as
+   one, VEHL_TOL_MAX), not at tol (measured: the paper points, N = 1024: 6 % fewer iterations).
+   The baseline's default tol_step is the same (vehl_baseline.c: the same stopping tests). */
+#define VEHL_STEP_TOL 1e-6
+
 /* angle reduced to [0, 2 pi) */
 double vehl_wrap_angle(double a);
 
