@@ -35,6 +35,11 @@ static double rel_change(const double a[NQ], const double b[NQ])
   return m;
 }
 
+/* the warm start below takes dense Newton steps: up to here they beat a sequenced solve
+   (measured, fig9 points: N = 512 warm 0.008 s, sequenced 0.016 s; N = 1024 0.027 s against
+   0.020 s; N = 8192 3.1 s against 0.08 s, where vehl_solve's own grid sequencing and
+   Newton-Krylov steps start from the coarser levels anyway) */
+#define VEHL_ADAPT_WARM_MAX 512
 /* solve on N, warm-started from the coarser solution `prev` (N/2) when given */
 static int solve_on(const vehl_params *par, const vehl_solver_opts *opt, size_t N,
                     const vehl_result *prev, vehl_result **out)
@@ -45,7 +50,7 @@ static int solve_on(const vehl_params *par, const vehl_solver_opts *opt, size_t 
   vehl_result *r = vehl_result_alloc(N);
   if (!w || !r) { vehl_workspace_free(w); vehl_result_free(r); VEHL_ERROR("adapt: out of memory", VEHL_ENOMEM); }
   int st = VEHL_CONTINUE;
-  if (prev) {
+  if (prev && N <= VEHL_ADAPT_WARM_MAX) {
     st = vehl_solver_set(w, &p, opt);
     if (st == VEHL_SUCCESS) {
       double *x = vehl_solver_state(w);
