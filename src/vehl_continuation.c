@@ -437,5 +437,6 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
     }
   }
   free(save);
+  if (w->warm_only) return st ? st : VEHL_ESTALL; /* the caller decides on a cold solve */
   return vehl_solve(w, par, opt, res);
 }

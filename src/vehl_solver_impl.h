@@ -45,6 +45,8 @@ struct vehl_workspace {
   int no_sequence;         /* 1: no grid sequencing in vehl_solve (tests, benchmarks) */
   int no_krylov;           /* 1: dense Newton on every grid */
   int seq_inner;           /* 1: a coarse level of grid sequencing */
+  int warm_only;           /* 1: vehl_solve_warm stops (status > 0) where it would solve cold
+                              (a sweep sub-divides the step first, vehl_sweep.c) */
   /* Newton-Krylov (large N): FFT matrix-vector products, preconditioned by a V-cycle over the
      coarser sequencing levels (each keeps its last Newton system; the bottom one its dense LU) */
   struct vehl_workspace *keep; /* the next coarser level, kept for the preconditioner (owned) */

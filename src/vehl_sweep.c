@@ -151,11 +151,34 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
   if (!save) return VEHL_ENOMEM;
   memcpy(save, ws->x, n1 * sizeof(double));
   vehl_params psave = ws->par;
+  vehl_params pm;
+  /* the warm start (Newton, or arclength along the branch when only the load changed) first;
+     where it does not converge, the step is halved before anything is solved cold: a cold
+     solve (a whole load continuation) costs more than the sub-steps, and its solution would be
+     solved again at the end of the sub-steps (measured: Fig. 6, F = 4e-3, |w_J| 0.315 -> 0.25,
+     four cold solves of the same point) */
+  ws->warm_only = 1;
   int st = vehl_solve_warm(ws, pb, opt, r);
+  ws->warm_only = 0;
+  int cold = 0;
+  if (st > 0) {
+    memcpy(ws->x, save, n1 * sizeof(double));
+    int sp = vehl_ws_plan(ws, &psave, opt);
+    if (sp) { free(save); return sp; }
+    vehl_ws_refresh(ws);
+    if (depth < VEHL_SWEEP_DEPTH && interpolate(pa, pb, 0.5, &pm)) {
+      st = VEHL_SUCCESS;
+      goto halve;
+    }
+    st = vehl_solve(ws, pb, opt, r); /* the finest step: a cold solve at pb */
+    cold = 1;
+  }
   if (st) { free(save); return st; }
   state_y(T, ws, T->y);
   *dep = departure(T, tb);
-  vehl_params pm;
+  /* the arclength of the warm start passed a turning point between pa and pb: the branch
+     followed so far ends there, the solution is on another one (a jump, no need to halve) */
+  if (!cold && r->stats.folds > 0 && T->have >= 1) { *jump = 1; free(save); return st; }
   if (*dep <= VEHL_SWEEP_DEPARTURE || T->have < 2) { free(save); return st; }
   if (depth >= VEHL_SWEEP_DEPTH || !interpolate(pa, pb, 0.5, &pm)) {
     /* the finest step still departs from the predictor. A jump to another branch is a change
@@ -170,6 +193,7 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
   memcpy(ws->x, save, n1 * sizeof(double));
   st = vehl_ws_plan(ws, &psave, opt);
   if (!st) { vehl_ws_refresh(ws); ws->planned = 1; }
+halve:;
   const double tm = 0.5 * (ta + tb);
   out->refined++;
   if (!st) st = advance(ws, T, pa, &pm, ta, tm, depth + 1, opt, r, out, jump, dep);
@@ -227,6 +251,9 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
       T.have = 0;
       if (st == 0) state_y(&T, ws, T.y);
     }
+    /* after a jump the secant through the previous points spans two branches: the predictor
+       starts afresh on the new one */
+    if (jump) T.have = 0;
     if (st == 0) push(&T, x[i]);
     else T.have = 0;
     if (jump) {
