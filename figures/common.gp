@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # figures/common.gp: what every figure script shares (loaded after `data`, `out`, `h5cols` are set).
-#   attr(g, name)     one attribute of group g in `data`, as a string (h5cols --attr)
+#   attr(g, name)     one attribute of group g in `data`, as a string (what h5cols --attr prints)
+#   h5src(g, d)       the columns d (dataset names) of group g, as a plot's data source
+#   h5load(h5pre(g, d) . h5pre(...) ...)   a statement (eval it) reading those sources in one run
 #   conv_supply(g)    the supply (inlet) convention and cavitation model of group g, for the
 #                     footnote (MODEL.md s. 7; JFO groups: conv_groove)
 #   conv_n1(g)        the n = 1 log-term convention of group g
@@ -9,7 +11,24 @@
 #   footnote(s)       a small line at the bottom of the page stating the conventions (font fnfont;
 #                     eval it after choosing the terminal)
 # Okabe-Ito colour-blind-safe colours: okabe(k), k = 1..8
-attr(g, name) = system(sprintf("%s --attr %s %s %s 2>/dev/null", h5cols, data, g, name))
+# Reading `data`: each h5cols run starts HDF5 (measured: ~600 runs for the nine figures, one per
+# attribute and per plotted curve, twice for pdf and png, the most of `make figures` once the
+# solves were fast). So one run (h5cols --gp) holds every attribute, as the variables H5A<key>
+# (key: '_' -> "_0", '/' -> "_1", ' ' -> "_2"), and one per script (h5load) its curves, as the
+# datablocks $H5D<k> of the sources H5S[k]; attr() and h5src() run h5cols themselves for
+# anything those did not hold.
+h5c(ch) = ch eq "_" ? "_0" : ch eq "/" ? "_1" : ch eq " " ? "_2" : ch
+h5key(s) = strlen(s) == 0 ? "" : h5c(s[1:1]) . h5key(s[2:])
+if (exists("data")) { load sprintf("< %s --gp %s", h5cols, data) }
+attr(g, name) = exists("H5A" . h5key(g . "/" . name)) ? value("H5A" . h5key(g . "/" . name)) : \
+  system(sprintf("%s --attr %s %s %s 2>/dev/null", h5cols, data, g, name))
+h5pre(g, d) = sprintf(" -- %s %s", g, d)
+h5load(spec) = sprintf("load '< %s --blocks %s%s'", h5cols, data, spec)
+array H5S[1]
+H5S[1] = '' # no source yet (h5load declares the array anew)
+h5find(s, i) = i > |H5S| ? 0 : H5S[i] eq s ? i : h5find(s, i + 1)
+h5src(g, d) = h5find(g . " " . d, 1) ? sprintf("$H5D%d", h5find(g . " " . d, 1)) : \
+  sprintf("< %s %s %s %s", h5cols, data, g, d)
 conv_supply(g) = (attr(g, "cavitation") eq "jfo") ? conv_groove(g) : \
   (attr(g, "theta_supply") eq "nan" || attr(g, "theta_supply") eq "") ? \
   "supply p = 0 opposite the load ({/Symbol q} = 90 deg), Reynolds cavitation" : \

@@ -5,6 +5,9 @@
 load "figures/common.gp"
 c  = real(attr("/rey_top", "c"))
 E0 = real(attr("/", "E0"))
+spec = ""
+do for [k=1:2] { spec = spec . h5pre("/rey_".word("top max", k), "theta p h") . h5pre("/jfo_".word("top max", k), "theta p h film_fraction") }
+eval h5load(spec)
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 7.2in,3.8in font ",8" } else { set terminal pngcairo size 1300,700 font ",11" }
   set output sprintf("%s.%s.tmp", out, fmt)
@@ -12,8 +15,8 @@ do for [fmt in "pdf png"] {
   do for [k=1:2] {
     s = word("top max", k)
     gr = "/rey_".s; gj = "/jfo_".s
-    srcr = sprintf("< %s %s %s theta p h", h5cols, data, gr)
-    srcj = sprintf("< %s %s %s theta p h film_fraction", h5cols, data, gj)
+    srcr = h5src(gr, "theta p h")
+    srcj = h5src(gj, "theta p h film_fraction")
     set title sprintf("supply %s: Reynolds at %.1f deg, JFO groove at %.1f deg\n{/*0.75 %s}\n{/*0.75 %s}", \
       (k == 1 ? "opposite the load" : "at the maximum film"), real(attr(gr, "theta_supply"))*180/pi, \
       real(attr(gj, "theta_supply"))*180/pi, conv_supply(gr), conv_supply(gj))

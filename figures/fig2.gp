@@ -4,8 +4,9 @@
 load "figures/common.gp"
 c  = real(attr("/ring", "c"))
 E0 = real(attr("/", "E0"))
-ring = sprintf("< %s %s /ring theta h p", h5cols, data)
-half = sprintf("< %s %s /halfplane theta h p", h5cols, data)
+eval h5load(h5pre("/ring", "theta h p") . h5pre("/halfplane", "theta h p"))
+ring = h5src("/ring", "theta h p")
+half = h5src("/halfplane", "theta h p")
 set xlabel "{/Symbol q} [deg]"
 set ylabel "h/c" textcolor rgb okabe[6]
 set y2label "p/E_0" textcolor rgb okabe[7]

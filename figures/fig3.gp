@@ -8,6 +8,9 @@ R  = real(attr("/HS", "R_B"))
 E0 = real(attr("/", "E0"))
 K = 50.0
 cases = "HS SH SS"
+spec = ""
+do for [k=1:3] { spec = spec . h5pre("/".word(cases, k), "theta p h uB uJ") }
+eval h5load(spec)
 fnote = conv_supply("/HS") . "; " . conv_n1("/HS")
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 6.4in,8.4in font ",8" } else { set terminal pngcairo size 1100,1400 font ",11" }
@@ -16,7 +19,7 @@ do for [fmt in "pdf png"] {
   set multiplot layout 3,2 title "Fig. 3: F = 2.2e-3, w_B = 0.2, w_J = -0.4 (H = -4.5e-9)\n{/*0.8 " . fnote . "}"
   do for [k=1:3] {
     g = word(cases, k)
-    src = sprintf("< %s %s /%s theta p h uB uJ", h5cols, data, g)
+    src = h5src("/".g, "theta p h uB uJ")
     pm = real(attr("/".g, "p_max"))
     fx = real(attr("/".g, "Fp_x")); fy = real(attr("/".g, "Fp_y"))
     ex = real(attr("/".g, "ex")); ey = real(attr("/".g, "ey"))

@@ -5,7 +5,8 @@ g = "/SS"
 at(n) = real(attr(g, n))
 R = at("R_B"); c = at("c"); K = at("K"); ex = at("ex"); ey = at("ey")
 RJ = R - c
-src = sprintf("< %s %s %s theta uB uJ", h5cols, data, g)
+eval h5load(h5pre(g, "theta uB uJ"))
+src = h5src(g, "theta uB uJ")
 bLE = at("bearing_LE"); bTE = at("bearing_TE"); jLE = at("journal_LE"); jTE = at("journal_TE")
 set size ratio -1
 set xrange [-1.05:1.05]; set yrange [-1.2:-0.35]

@@ -6,7 +6,10 @@ load "figures/common.gp"
 n  = int(real(attr("/", "ncurves")))
 E0 = real(attr("/", "E0"))
 c  = real(attr("/curve0", "c"))
-src(k) = sprintf("< %s %s /curve%d theta h p", h5cols, data, k)
+spec = ""
+do for [k=0:n-1] { spec = spec . h5pre(sprintf("/curve%d", k), "theta h p") }
+eval h5load(spec)
+src(k) = h5src(sprintf("/curve%d", k), "theta h p")
 wj(k) = real(attr(sprintf("/curve%d", k), "abs_wJ"))
 set palette defined (0 "#440154", 0.25 "#3b528b", 0.5 "#21918c", 0.75 "#5ec962", 1 "#fde725")
 unset colorbox

@@ -5,7 +5,10 @@
 # The sweep groups carry no convention attributes: fig6.c uses the solver defaults (supply opposite
 # the load, the paper's n = 1 term) and chi_J from T_J, the torque about the journal centre.
 load "figures/common.gp"
-src(k) = sprintf("< %s %s /F%d x status eps chi_J chi_B chi_vB chi_vB_no_n1", h5cols, data, k)
+src(k) = h5src(sprintf("/F%d", k), "x status eps chi_J chi_B chi_vB chi_vB_no_n1")
+spec = ""
+do for [k=0:2] { spec = spec . h5pre(sprintf("/F%d", k), "x status eps chi_J chi_B chi_vB chi_vB_no_n1") }
+eval h5load(spec)
 Fv(k) = real(attr(sprintf("/F%d", k), "F"))
 ok(s, v) = (s == 0 ? v : 1/0)
 stopped(s) = (s != 0 ? 0 : 1/0)

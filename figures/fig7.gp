@@ -4,11 +4,16 @@
 # the middle branch (the load decreases along the path); the folds as circles; the upward (red) and
 # downward (blue) load sweeps as points, their jumps at the folds as arrows (the hysteresis loop).
 # Last panel: the fold locus in the (F, |w_J|) plane (one trace per speed).
-tr = sprintf("< %s %s /trace F h_min_c p_max_E0 chi_B reachable is_fold", h5cols, data)
-up = sprintf("< %s %s /up F h_min_c p_max_E0 chi_B status", h5cols, data)
-dn = sprintf("< %s %s /down F h_min_c p_max_E0 chi_B status", h5cols, data)
-jp = sprintf("< %s %s /jumps F_from F_to h_min_c_from h_min_c_to p_max_E0_from p_max_E0_to chi_B_from chi_B_to", h5cols, data)
-lc = sprintf("< %s %s /locus abs_wJ F_fold_upper F_fold_lower", h5cols, data)
+load "figures/common.gp"
+eval h5load(h5pre("/trace", "F h_min_c p_max_E0 chi_B reachable is_fold") . \
+  h5pre("/up", "F h_min_c p_max_E0 chi_B status") . h5pre("/down", "F h_min_c p_max_E0 chi_B status") . \
+  h5pre("/jumps", "F_from F_to h_min_c_from h_min_c_to p_max_E0_from p_max_E0_to chi_B_from chi_B_to") . \
+  h5pre("/locus", "abs_wJ F_fold_upper F_fold_lower"))
+tr = h5src("/trace", "F h_min_c p_max_E0 chi_B reachable is_fold")
+up = h5src("/up", "F h_min_c p_max_E0 chi_B status")
+dn = h5src("/down", "F h_min_c p_max_E0 chi_B status")
+jp = h5src("/jumps", "F_from F_to h_min_c_from h_min_c_to p_max_E0_from p_max_E0_to chi_B_from chi_B_to")
+lc = h5src("/locus", "abs_wJ F_fold_upper F_fold_lower")
 r(a, v) = (a == 1 ? v : 1/0)
 u(a, b, v) = (a == 0 || b == 1 ? v : 1/0)
 f(a, v) = (a == 1 ? v : 1/0)

@@ -7,8 +7,11 @@
 load "figures/common.gp"
 soft = "HS SH SS"
 col(g) = (g eq "HH") ? okabe[1] : (g eq "HS") ? okabe[6] : (g eq "SH") ? okabe[7] : okabe[4]
-src(g, q) = sprintf("< %s %s /%s/dynamics ratio %s_nd", h5cols, data, g, q)
+src(g, q) = h5src(sprintf("/%s/dynamics", g), sprintf("ratio %s_nd", q))
 names = "kxx kxy kyx kyy cxx cxy cyx cyy"
+spec = ""
+do for [i=1:4] { do for [j=1:8] { spec = spec . h5pre(sprintf("/%s/dynamics", word("HH HS SH SS", i)), sprintf("ratio %s_nd", word(names, j))) } }
+eval h5load(spec)
 fnote = conv_supply("/HS") . "; " . conv_n1("/HS") . "; cavitation boundary held (MODEL.md s. 8); " . \
   "K, C even in {/Symbol W} (real system); N = " . attr("/HS", "N")
 do for [fmt in "pdf png"] {

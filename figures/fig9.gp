@@ -8,11 +8,14 @@ c  = real(attr("/profile1", "c"))
 E0 = real(attr("/", "E0"))
 np = int(real(attr("/", "profiles")))
 tt = real(attr("/", "table_thickness"))
-prof(k) = sprintf("< %s %s /profile%d theta p h", h5cols, data, k)
+spec = h5pre("/sweep", "x status h_min p_max chi_B chi_vB chi_vB_no_n1")
+do for [k=1:np] { spec = spec . h5pre(sprintf("/profile%d", k), "theta p h") }
+eval h5load(spec)
+prof(k) = h5src(sprintf("/profile%d", k), "theta p h")
 tr(k) = real(attr(sprintf("/profile%d", k), "t_over_R_B"))
 plab(k) = tr(k) == 0 ? "holed space (paper)" : sprintf("t/R_B = %g", tr(k))
 pcol(k) = tr(k) == 0 ? "black" : okabe[1 + k]
-sw = sprintf("< %s %s /sweep x status h_min p_max chi_B chi_vB chi_vB_no_n1", h5cols, data)
+sw = h5src("/sweep", "x status h_min p_max chi_B chi_vB chi_vB_no_n1")
 ok(s, v) = (s == 0 ? v : 1/0)
 hh = real(attr("/table_HS_holed", "h_min"))/c; ph = real(attr("/table_HS_holed", "p_max"))/E0
 ch = real(attr("/table_HS_holed", "chi_B")); cvh = real(attr("/table_HS_holed", "chi_vB"))

@@ -211,3 +211,56 @@ char **vehl_h5_groups(vehl_h5 *f, const char *obj, size_t *n)
   *n = k;
   return list;
 }
+
+typedef struct { char **list; size_t n, cap; } namelist;
+
+static int add_name(namelist *l, const char *nm)
+{
+  if (l->n == l->cap) {
+    size_t c = l->cap ? 2 * l->cap : 16;
+    char **t = realloc(l->list, c * sizeof *t);
+    if (!t) return -1;
+    l->list = t;
+    l->cap = c;
+  }
+  if (!(l->list[l->n] = strdup(nm))) return -1;
+  l->n++;
+  return 0;
+}
+
+static herr_t attr_name(hid_t loc, const char *nm, const H5A_info_t *info, void *data)
+{
+  (void)loc; (void)info;
+  return add_name(data, nm) ? -1 : 0;
+}
+
+char **vehl_h5_names(vehl_h5 *f, const char *obj, size_t *n)
+{
+  *n = 0;
+  hid_t o = f && obj && link_exists(f->id, obj) ? H5Oopen(f->id, obj, H5P_DEFAULT) : -1;
+  if (o < 0) {
+    vehl_errorf(__FILE__, __LINE__, VEHL_EIO, "%s: no object %s", f ? f->path : "?", obj ? obj : "");
+    return NULL;
+  }
+  namelist l = {NULL, 0, 0};
+  hsize_t idx = 0;
+  int ok = H5Aiterate2(o, H5_INDEX_NAME, H5_ITER_INC, &idx, attr_name, &l) >= 0;
+  H5Oclose(o);
+  hid_t g = ok ? H5Gopen2(f->id, obj, H5P_DEFAULT) : -1; /* links: a group only */
+  H5G_info_t info;
+  if (g >= 0 && H5Gget_info(g, &info) >= 0)
+    for (hsize_t i = 0; ok && i < info.nlinks; i++) {
+      char nm[256];
+      if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nm, sizeof nm, H5P_DEFAULT) >= 0)
+        ok = add_name(&l, nm) == 0;
+    }
+  if (g >= 0) H5Gclose(g);
+  if (!ok) {
+    vehl_h5_free_list(l.list, l.n);
+    vehl_error("HDF5 reader: out of memory or unreadable names", __FILE__, __LINE__, VEHL_EIO);
+    return NULL;
+  }
+  if (!l.list) l.list = calloc(1, sizeof *l.list);
+  *n = l.n;
+  return l.list;
+}

@@ -29,5 +29,8 @@ char *vehl_h5_string(vehl_h5 *f, const char *obj, const char *name);
    malloc'd strings (free with vehl_h5_free_list), their number in *n. */
 char **vehl_h5_groups(vehl_h5 *f, const char *obj, size_t *n);
 void vehl_h5_free_list(char **list, size_t n);
+/* The names under `obj` (a group or dataset): its attributes, then (a group) its links, each in
+   name order: a malloc'd list as vehl_h5_groups (names only, not paths). */
+char **vehl_h5_names(vehl_h5 *f, const char *obj, size_t *n);
 
 #endif
