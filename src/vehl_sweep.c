@@ -137,6 +137,35 @@ static int interpolate(const vehl_params *a, const vehl_params *b, double u, veh
   return 1;
 }
 
+/* The warm start of a step from ta to tb: the secant through the last two states (the tracker's,
+   the last one the workspace's own, at ta), when there are two and the step is at most twice the
+   last (measured: Fig. 6, 596 -> 452 Newton iterations of the warm solves, 8 -> 2 failed warm
+   starts). Returns 1 when the workspace holds the predicted state, 0 when it kept its own (no
+   prediction, or a predicted film that closes). EHL with the load given, Reynolds cavitation. */
+static int predict(vehl_workspace *ws, const tracker *T, double tb)
+{
+  if (T->have < 2 || T->t1 == T->t0 || ws->par.mode != VEHL_MODE_EHL || ws->par.prescribe_e ||
+      vehl_ws_jfo(ws))
+    return 0;
+  const double a = (tb - T->t1) / (T->t1 - T->t0), s = T->Wref / ws->par.W;
+  if (!(fabs(a) <= 2)) return 0;
+  double *keep = malloc(T->n1 * sizeof(double));
+  if (!keep) return 0;
+  memcpy(keep, ws->x, T->n1 * sizeof(double));
+  for (size_t i = 0; i < T->n1; i++) {
+    double y = T->y1[i] + a * (T->y1[i] - T->y0[i]);
+    ws->x[i] = i < T->N ? fmax(y * s, 0.0) : y;
+  }
+  vehl_ws_refresh(ws);
+  const int ok = vehl_ws_hmin(ws->h, T->N) > 0 && isfinite(ws->resid);
+  if (!ok) {
+    memcpy(ws->x, keep, T->n1 * sizeof(double));
+    vehl_ws_refresh(ws);
+  }
+  free(keep);
+  return ok;
+}
+
 #define VEHL_SWEEP_DEPARTURE 0.5
 #define VEHL_SWEEP_DEPTH 5
 #define VEHL_SWEEP_JUMP 8.0 /* slope ratio of a jump at the finest sub-step */
@@ -157,6 +186,12 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
      solve (a whole load continuation) costs more than the sub-steps, and its solution would be
      solved again at the end of the sub-steps (measured: Fig. 6, F = 4e-3, |w_J| 0.315 -> 0.25,
      four cold solves of the same point) */
+  /* a load step starts from pa's own state, a solution: vehl_solve_warm goes along the branch
+     by arclength from it where Newton fails, and so reports the folds between pa and pb (a
+     predicted start would let Newton cross a fold unseen) */
+  vehl_params q = *pb;
+  q.W = pa->W;
+  if (memcmp(&q, pa, sizeof q) != 0) predict(ws, T, tb);
   ws->warm_only = 1;
   int st = vehl_solve_warm(ws, pb, opt, r);
   ws->warm_only = 0;
