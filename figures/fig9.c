@@ -29,16 +29,51 @@ Usage: fig9 fig9.ini OUT.h5 [N]
 #define MAXT 8
 #define MAXS 64
 
+/* The solves so far: a case asked again (the sweep's first thickness is a profile's, the table's
+   HS rows are the holed-space and t_tab profiles) is the same deterministic solve, so its result
+   is taken from here (measured: 3 of 21 solves, t/R_B = 0.005 the dearest). */
+#define MAXC (MAXT + MAXS + 8)
+static struct { vehl_params par; vehl_result *r; vehl_adapt_info info; int st; } cache[MAXC];
+static size_t ncache;
+
+/* vehl_solve_target, or the result of the same case solved before; the result belongs to the
+   cache (freed by cache_free) */
+static int solve_cached(const vehl_params *par, const vehl_solver_opts *opt, size_t Nfix,
+                        double target, vehl_result **r, vehl_adapt_info *info)
+{
+  for (size_t k = 0; k < ncache; k++)
+    if (memcmp(&cache[k].par, par, sizeof *par) == 0) {
+      *r = cache[k].r;
+      *info = cache[k].info;
+      return cache[k].st;
+    }
+  *r = NULL;
+  if (ncache == MAXC) { fprintf(stderr, "fig9: more than %d solves\n", MAXC); return VEHL_ENOMEM; }
+  int st = vehl_solve_target(par, opt, Nfix, target, r, info);
+  cache[ncache].par = *par;
+  cache[ncache].r = *r;
+  cache[ncache].info = *info;
+  cache[ncache].st = st;
+  ncache++;
+  return st;
+}
+
+static void cache_free(void)
+{
+  for (size_t k = 0; k < ncache; k++) vehl_result_free(cache[k].r);
+  ncache = 0;
+}
+
 /* solve par (its bearing a liner of thickness tR R_B, 0: holed space) to the target; write the
    solution into group g with the grid's provenance */
 static int solve_write(vehl_file *f, const char *g, vehl_params par, double tR, size_t Nfix,
-                       double target, const vehl_solver_opts *opt, vehl_result **out)
+                       double target, const vehl_solver_opts *opt, const vehl_result **out)
 {
   par.liner_thickness = tR * par.R_B;
   if (Nfix) par.N = Nfix;
   vehl_result *r = NULL;
   vehl_adapt_info info;
-  int st = vehl_solve_target(&par, opt, Nfix, target, &r, &info);
+  int st = solve_cached(&par, opt, Nfix, target, &r, &info);
   if (st) {
     fprintf(stderr, "fig9 %s (t/R_B = %g): %s (status %d)\n", g, tR, vehl_last_error(), st);
     return st;
@@ -52,7 +87,6 @@ static int solve_write(vehl_file *f, const char *g, vehl_params par, double tR, 
     vehl_io_attr_double(f, g, "N_chosen", (double)info.N, "1");
   }
   if (out) *out = r;
-  else vehl_result_free(r);
   return st;
 }
 
@@ -106,13 +140,12 @@ int main(int argc, char **argv)
   /* profiles */
   for (size_t k = 0; k < nth && !st; k++) {
     snprintf(g, sizeof g, "/profile%zu", k + 1);
-    vehl_result *r = NULL;
+    const vehl_result *r = NULL;
     st = solve_write(f, g, base, th[k], Nfix, TARGET, &opt, &r);
     if (st) break;
     printf("fig9 profile t/R_B = %-6g: h_min/c = %.5f p_max/E0 = %.5e chi_B = %.5e chi_vB = %.4e "
            "eps = %.4f N = %zu\n", th[k], r->h_min / base.c, r->p_max / E0, r->chi_B, r->chi_vB,
            r->eps, r->N);
-    vehl_result_free(r);
   }
   if (!st) st = vehl_io_attr_double(f, "/", "profiles", (double)nth, "1");
   /* sweep in t/R_B, log-spaced; a point that stops is stored with its status and NaN values */
@@ -125,11 +158,10 @@ int main(int argc, char **argv)
     par.liner_thickness = x[i] * par.R_B;
     vehl_result *r = NULL;
     vehl_adapt_info info;
-    sts[i] = vehl_solve_target(&par, &opt, Nfix, TARGET, &r, &info);
+    sts[i] = solve_cached(&par, &opt, Nfix, TARGET, &r, &info);
     if (sts[i] == 0) {
       hm[i] = r->h_min; pm[i] = r->p_max; cb[i] = r->chi_B; cv[i] = r->chi_vB;
       cv1[i] = r->chi_vB_no_n1; ep[i] = r->eps; Ns[i] = (double)info.N;
-      vehl_result_free(r);
     } else {
       hm[i] = pm[i] = cb[i] = cv[i] = cv1[i] = ep[i] = Ns[i] = NAN;
     }
@@ -156,7 +188,7 @@ int main(int argc, char **argv)
       vehl_params par = base;
       if (!strcmp(pname[k], "SS")) par.journal = par.bearing;
       snprintf(g, sizeof g, "/table_%s_%s", pname[k], liner ? "liner" : "holed");
-      vehl_result *r = NULL;
+      const vehl_result *r = NULL;
       st = solve_write(f, g, par, liner ? t_tab : 0, Nfix, TARGET, &opt, &r);
       if (st) break;
       char lab[32];
@@ -165,11 +197,11 @@ int main(int argc, char **argv)
              pname[k], lab, r->eps, r->attitude * 180 / M_PI, r->h_min / base.c, r->p_max / E0,
              r->theta_p_max * 180 / M_PI, r->chi_B, r->chi_J, r->chi_vB, r->chi_vB_no_n1, r->chi_vJ,
              r->N);
-      vehl_result_free(r);
     }
   if (!st) st = vehl_io_attr_double(f, "/", "table_thickness", t_tab, "1");
   if (!st) st = vehl_io_attr_double(f, "/", "E0", E0, "Pa");
   if (st) fprintf(stderr, "fig9: %s (status %d)\n", vehl_last_error(), st);
   int cs = vehl_io_close(f, st == 0);
+  cache_free();
   return st || cs ? 1 : 0;
 }
