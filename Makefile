@@ -79,7 +79,11 @@ figures/fig1.pdf figures/fig1.png: figures/fig1.gp figures/common.gp
 	gnuplot -e "out='figures/fig1'" $<
 
 data: $(FIGS:%=data/%.h5)
-figures: figures/fig1.pdf $(FIGS:%=figures/%.pdf)
+# under -j2 the longest solves start first (measured cpu: fig6 ~4 s, fig7 ~1.5 s, fig9 ~1 s, fig5
+# ~0.8 s, the others < 0.6 s), so that the short ones fill the other core meanwhile
+FIGS_FIRST = $(filter $(FIGS),fig6 fig7 fig9 fig5 fig8)
+FIGS_REST = $(filter-out $(FIGS_FIRST),$(FIGS))
+figures: $(FIGS_FIRST:%=figures/%.pdf) figures/fig1.pdf $(FIGS_REST:%=figures/%.pdf)
 
 $(B)/%.o: src/%.c $(wildcard src/*.h) | $(B)/.dir
 	$(CC) $(CFLAGS) -fPIC -c $< -o $@
