@@ -64,6 +64,7 @@ typedef struct {
   double mu, muk, tmuk, tmun, cmu;
   size_t its;         /* corrector iterations of the last call */
   size_t total_its;
+  int pass_folds;     /* 1: a fold is counted and passed, not located (vehl_arclength_reach_load) */
 } arc;
 
 static int arc_init(arc *A, vehl_workspace *w, const vehl_params *base, vehl_sweep_setter *set,
@@ -390,7 +391,12 @@ static int trace(arc *A, double to, double floor_, const vehl_arclength_opts *o,
     if ((st = arc_load(A, A->y, A->mu))) break;
     memcpy(act_n, w->act, A->N * sizeof(int));
     s += step;
-    if (!last && tmun * A->tmuk < 0 && tr->nfold < VEHL_TRACE_MAX_FOLDS) {
+    if (!last && tmun * A->tmuk < 0 && A->pass_folds) {
+      /* the load continuation passes the fold: only its count is reported (w->stats.folds);
+         the point after it is the accepted one either way */
+      tr->nfold++;
+      branch++;
+    } else if (!last && tmun * A->tmuk < 0 && tr->nfold < VEHL_TRACE_MAX_FOLDS) {
       /* a turning point between k and k + 1: locate it, record it, then the new point */
       double *ysave = malloc(A->n1 * sizeof(double)), musave = A->mu;
       size_t its = A->its;
@@ -553,7 +559,7 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
   o.quiet = !w->opt.verbose;
   o.verbose = w->opt.verbose;
   o.max_points = 2000;
-  o.fold_rtol = 1e-6; /* the folds are passed, not reported: located loosely */
+  /* the folds are passed, not located (pass_folds below) */
   vehl_trace *tr = vehl_trace_alloc(w->N, o.max_points);
   vehl_result *res = vehl_result_alloc(w->N);
   arc A;
@@ -565,6 +571,7 @@ int vehl_arclength_reach_load(vehl_workspace *w, double W0, double W1, size_t *f
     A.pref = w->ps;
     memcpy(A.y, w->x, A.n1 * sizeof(double));
     A.mu = W0 / W1;
+    A.pass_folds = 1;
     w->pc = NULL;
     /* how far the curve may go back on its way around folds: to 5 % of the start going up,
        to 20 times it going down */
