@@ -2,6 +2,10 @@
 /*
 # vehl_sweep.c: sweeps in speed or load, warm-started point to point, with branch tracking
 
+Warm starts: a step in a speed (any non-load parameter) starts from the secant predictor below,
+a load step from the last solution (vehl_solve_warm may then go along the branch by arclength,
+and a fold it passes is a jump); a step whose warm start fails is halved before anything is
+solved cold (vehl_workspace.warm_only), the cold solve only at the finest sub-step.
 Branch tracking: the state y = (p / p_ref, e / c) of each converged point is compared with the
 secant predictor through the two previous states (weighted norm of vehl_arclength.h); when the
 departure exceeds half the step, the interval is bisected (parameters interpolated linearly in

@@ -2,7 +2,10 @@
 /*
 # vehl_sweep: parameter sweeps with continuation
 
-Each point is warm-started from its neighbour (vehl_solve_warm). A point whose solve stops
+Each point is warm-started from its neighbour (vehl_solve_warm): a step in a speed starts from
+the secant through the last two states, a load step from the last state itself (its warm
+arclength then reports any fold it passes: a jump). A step whose warm start does not converge
+is halved (down to 1/32) before the point is solved cold at the finest sub-step. A point whose solve stops
 (film collapse near zero entrainment, no convergence) is recorded with its status and NaN
 results, and the sweep carries on from the last good state. Every reported quantity of the
 table of vehl_quantity.h is stored per point (`q[VEHL_Q_EPS][i]` ...), and so is every point's
