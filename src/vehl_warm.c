@@ -297,6 +297,17 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
   /* a solution by the fallbacks below may be on another branch: no secant through it */
   w->wprev_ok = 0;
   free(start);
+  if (st == VEHL_SUCCESS || st == VEHL_ESING) st = VEHL_ESTALL; /* not a result; a singular
+                                                                  step is a failed warm start */
+  {
+    vehl_params q = *par;
+    q.W = Wprev;
+    const int arc = par->mode == VEHL_MODE_EHL && !par->prescribe_e && w->N <= VEHL_ARC_WARM_MAX &&
+                    memcmp(&q, &prev, sizeof q) == 0;
+    /* a sweep halves the step rather than solve cold (vehl_sweep.c): it gets the status, the
+       kept levels untouched (no re-plan) unless the arclength below applies */
+    if (w->warm_only && !arc) { free(save); return st; }
+  }
   if (memcmp(&w->par, par, sizeof *par) != 0) { /* the fallbacks below start from the plan of par */
     st = vehl_ws_plan(w, par, opt);
     if (st) { free(save); return st; }
@@ -329,5 +340,6 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
     }
   }
   free(save);
+  if (w->warm_only) return st; /* the caller decides on a cold solve */
   return vehl_solve(w, par, opt, res);
 }
