@@ -15,12 +15,13 @@ J v costs one FFT product with the film compliance (O(N log N)) and the 3-point 
    J v costs one FFT product with the film compliance (O(N log N)) and the 3-point stencils. The
    preconditioner is a multigrid V-cycle over the grid-sequencing levels (each level keeps its last
    Newton system: the 3-point stencils and the FFT operator of a Krylov level, the LU of the dense
-   level at the bottom): restrict the residual to the next coarser level (a coarse arc's flux
-   balance is the sum of the balances of the fine arcs whose centres it holds), correct there
-   (recursively), prolong piecewise-constantly, then smooth with the banded part of the reduced
-   Jacobian (the 3-point stencils plus the near-diagonal of the compliance, whose kernel is
-   log-singular: the part a coarse grid cannot see), solved exactly (LAPACK dgbtrs). The levels
-   need not nest: arc i of N maps to the coarse arc floor((i + 1/2) Nc / N), so any N works. */
+   level at the bottom): smooth with the banded part of the reduced Jacobian (the 3-point
+   stencils plus the near-diagonal of the compliance, whose kernel is log-singular: the part a
+   coarse grid cannot see), solved exactly (LAPACK dgbtrf storage), then restrict the residual to
+   the next coarser level (full weighting, the transpose of linear interpolation), correct there
+   (recursively) and interpolate linearly. The levels need not nest: fine arc i sits at the
+   coarse position (i + 1/2) Nc / N - 1/2, so any N works. GMRES runs on the rows scaled as the
+   Newton residual (below). */
 #define KRYLOV_M 40
 #define KRYLOV_RESTARTS 8
 #define KRYLOV_BW 3 /* half-bandwidth of the smoother */
@@ -48,8 +49,20 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
   y[n + 1] = 0.5 * w->dth * ly;
 }
 
-/* the coarse arc holding the centre of fine arc i */
-static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * Nc) / (2 * N); }
+/* Transfer between level w and its coarser level: linear interpolation between the coarse arc
+   centres (fine arc i lies between the coarse arcs j0 and j1 = j0 + 1 mod Nc, weight t1 on j1;
+   a cavitated coarse arc contributes 0, the pressure correction's value there), the restriction
+   its transpose (full weighting of the fine arcs' flux balances). Piecewise-constant transfer
+   leaves a residual of first order in the coarse spacing at every jump, which the smoother then
+   amplifies (measured: the preconditioned operator's norm grew tenfold per level, and GMRES's
+   recursive residual drifted from the true one by up to 1e-1 at N = 2^19). */
+static void lin_weights(size_t i, size_t N, size_t Nc, size_t *j0, size_t *j1, double *t1)
+{
+  double s = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(s);
+  *j0 = (size_t)((long)fl + (long)Nc) % Nc;
+  *j1 = (*j0 + 1) % Nc;
+  *t1 = s - fl;
+}
 
 /* a level below w that can correct: a Krylov level with its system, or a dense level's LU */
 static int level_krylov(const vehl_workspace *c) { return c->pc && c->kc && c->kB && c->kn > 0; }
@@ -75,8 +88,10 @@ static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, doubl
   }
 }
 
-/* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2 */
-static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
+static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t);
+
+/* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows) */
+static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double *u)
 {
   vehl_workspace *c = w->keep;
   const size_t N = w->N, Nc = c->N, mc = level_m(c), nc = mc - 2;
@@ -84,25 +99,62 @@ static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, doub
   double *rc = kry ? c->kx : c->b, *uc = kry ? c->kw : c->b;
   memset(rc, 0, mc * sizeof(double));
   for (size_t kk = 0; kk < n; kk++) {
-    long p = w->cpos[coarse_arc(w->idx[kk], N, Nc)];
-    if (p >= 0) rc[p] += v[kk];
+    size_t j0, j1;
+    double t1;
+    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
+    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
+    if (p0 >= 0) rc[p0] += (1 - t1) * r[kk];
+    if (p1 >= 0) rc[p1] += t1 * r[kk];
   }
-  rc[nc] = v[n];
-  rc[nc + 1] = v[n + 1];
+  rc[nc] = r[n];
+  rc[nc + 1] = r[n + 1];
   if (kry) vcycle(c, nc, rc, uc, c->kt);
   else LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc,
                            c->ipiv, rc, (lapack_int)mc);
   for (size_t kk = 0; kk < n; kk++) {
-    long p = w->cpos[coarse_arc(w->idx[kk], N, Nc)];
-    u[kk] = p >= 0 ? uc[p] : 0.0;
+    size_t j0, j1;
+    double t1;
+    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
+    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
+    u[kk] += (p0 >= 0 ? (1 - t1) * uc[p0] : 0.0) + (p1 >= 0 ? t1 * uc[p1] : 0.0);
   }
-  u[n] = uc[nc];
-  u[n + 1] = uc[nc + 1];
-  /* smoothing: u += B^{-1} (v - J u), B the banded part */
+  u[n] += uc[nc];
+  u[n + 1] += uc[nc + 1];
+}
+
+/* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2. Smoothing
+   first, u = B^{-1} v (B the banded part), then the coarse-grid correction of its residual
+   v - J u. (The other order, coarse correction then u += B^{-1} (v - J u), hands the smoother
+   the coarse grid's error in the smooth modes, where the banded part is far weaker than J, whose
+   compliance term is long-range: measured, that amplified a random vector by ~1e14 at N = 2^18
+   and cost GMRES its digits; smoothing first, the coarse grid removes what B^{-1} gets wrong.) */
+static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
+{
+  memcpy(u, v, n * sizeof(double));
+  band_solve(w->kB, w->kBpiv, n, u);
+  u[n] = u[n + 1] = 0;
   kry_matvec(w, n, u, t);
-  for (size_t ii = 0; ii < n; ii++) t[ii] = v[ii] - t[ii];
-  band_solve(w->kB, w->kBpiv, n, t);
-  for (size_t ii = 0; ii < n; ii++) u[ii] += t[ii];
+  for (size_t ii = 0; ii < n + 2; ii++) t[ii] = v[ii] - t[ii];
+  coarse_correct(w, n, t, u);
+}
+
+/* GMRES runs on the row-scaled system D J x = D b, D = 1/d_i on the pressure rows (the scale of
+   the Newton residual phi = r/d) and 1 on the load rows, so that its 2-norm test weighs the rows
+   as the Newton stopping test does (unscaled, the pressure rows' fluxes, large on thick films,
+   hide the load rows). The preconditioner of D J is M^{-1} D^{-1}. */
+static void scaled_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
+{
+  kry_matvec(w, n, x, y);
+  for (size_t ii = 0; ii < n; ii++) y[ii] /= w->d[w->idx[ii]];
+}
+static void scaled_precond(vehl_workspace *w, size_t n, const double *v, double *u)
+{
+  const size_t m = n + 2;
+  double *vs = w->kV + (size_t)(KRYLOV_M + 3) * m, *t = w->kV + (size_t)(KRYLOV_M + 2) * m;
+  for (size_t ii = 0; ii < n; ii++) vs[ii] = v[ii] * w->d[w->idx[ii]];
+  vs[n] = v[n];
+  vs[n + 1] = v[n + 1];
+  vcycle(w, n, vs, u, t);
 }
 
 /* the banded part of the reduced Jacobian (rows and columns in the order of idx), factorised */
@@ -140,7 +192,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     w->kc = malloc(9 * N * sizeof(double));
     w->kz = malloc(N * sizeof(double));
     w->kMz = malloc((N + 2) * sizeof(double));
-    w->kV = malloc((size_t)(KRYLOV_M + 3) * (N + 2) * sizeof(double));
+    w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
     w->cpos = malloc(N * sizeof(long));
     w->kx = malloc((N + 2) * sizeof(double));
     w->kw = malloc((N + 2) * sizeof(double));
@@ -176,6 +228,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     if (w->act[i]) { bx -= 0.5 * dth * w->cs[i] * dA[i]; by -= 0.5 * dth * w->sn[i] * dA[i]; }
   b[n] = bx;
   b[n + 1] = by;
+  for (size_t ii = 0; ii < n; ii++) b[ii] /= w->d[w->idx[ii]];
   w->kn = 0;
   if (band_factor(w, n)) return VEHL_EFAILED;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
@@ -190,7 +243,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (int rs = 0; rs < KRYLOV_RESTARTS && bn > 0; rs++) {
     /* r = b - J xs */
     double *V0 = w->kV;
-    kry_matvec(w, n, xs, wv);
+    scaled_matvec(w, n, xs, wv);
     double beta = 0;
     for (size_t i = 0; i < m; i++) { V0[i] = b[i] - wv[i]; beta += V0[i] * V0[i]; }
     beta = sqrt(beta);
@@ -201,8 +254,8 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     int j = 0;
     for (; j < KRYLOV_M; j++) {
       double *Vj = w->kV + (size_t)j * m, *Vn = w->kV + (size_t)(j + 1) * m;
-      vcycle(w, n, Vj, zt, w->kV + (size_t)(KRYLOV_M + 2) * m);
-      kry_matvec(w, n, zt, Vn);
+      scaled_precond(w, n, Vj, zt);
+      scaled_matvec(w, n, zt, Vn);
       w->krylov_its++;
       for (int i = 0; i <= j; i++) {
         const double *Vi = w->kV + (size_t)i * m;
@@ -242,7 +295,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
       const double *Vi = w->kV + (size_t)i * m;
       for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
     }
-    vcycle(w, n, wv, zt, w->kV + (size_t)(KRYLOV_M + 2) * m);
+    scaled_precond(w, n, wv, zt);
     for (size_t q = 0; q < m; q++) xs[q] += zt[q];
     if (st == VEHL_SUCCESS) break;
   }
