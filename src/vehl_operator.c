@@ -170,14 +170,42 @@ typedef struct {
   size_t N;
   double Ro;
   double Omega; /* perturbation frequency [rad/s] (vehl_operator_eigenvalues_shift); 0: steady */
+  /* the material's compliance, prepared by ctx_prepare: Jhat_n = Jinf + sum_t Cf_t / (1 + i x_t),
+     x_t = (n omega + Omega) tau_t (vehl_material_compliance_shift, in real arithmetic: the alias
+     sums evaluate it ~100 times per mode, and the complex division and the history factor's
+     expm1 per call were a third of a cold solve at N = 2^20) */
+  double Jinf, Cf[VEHL_MAX_PRONY];
+  size_t nt;
 } kernel_ctx;
+
+static kernel_ctx ctx_make(vehl_kernel kernel, const vehl_material *m, double R, double omega,
+                           double Lref, size_t N, double Ro, double Omega)
+{
+  kernel_ctx k = {kernel, m, R, omega, Lref, m->nu, N, Ro, Omega, 0.0, {0}, 0};
+  k.Jinf = m->kind == VEHL_RIGID ? 0.0 : 1.0 / m->E_inf;
+  k.nt = m->kind == VEHL_VISCOELASTIC ? m->nterms : 0;
+  for (size_t t = 0; t < k.nt; t++) {
+    double f = 1.0; /* paper Eq. 6/12: history cut after one revolution */
+    if (m->history == VEHL_HISTORY_TRUNCATED && omega != 0)
+      f = -expm1(-2 * M_PI / (fabs(omega) * m->tau[t]));
+    k.Cf[t] = m->C[t] * f;
+  }
+  return k;
+}
 
 /* gt_n = g_n Jhat_n [1/Pa] */
 static double complex gt(const kernel_ctx *k, long n)
 {
   const double g = k->kernel == VEHL_KERNEL_LINER ? vehl_liner_g(n, k->nu, k->R, k->Ro)
                                                   : vehl_kernel_g(k->kernel, n, k->nu, k->R, k->Lref);
-  return g * vehl_material_compliance_shift(k->m, n, k->omega, k->Omega);
+  double re = k->Jinf, im = 0;
+  const double w = (double)n * k->omega + k->Omega;
+  for (size_t t = 0; t < k->nt; t++) { /* Cf / (1 + i x) = Cf (1 - i x) / (1 + x^2) */
+    const double x = w * k->m->tau[t], c = k->Cf[t] / (1 + x * x);
+    re += c;
+    im -= c * x;
+  }
+  return g * re + I * (g * im);
 }
 
 static double sinc(double x) { return x == 0 ? 1.0 : sin(x) / x; }
@@ -312,7 +340,7 @@ static int build(vehl_operator *op, vehl_kernel kernel, const vehl_material *m, 
     memset(op->col, 0, N * sizeof *op->col);
     return VEHL_SUCCESS;
   }
-  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, Ro, 0.0};
+  kernel_ctx k = ctx_make(kernel, m, radius, omega, ref_length, N, Ro, 0.0);
   for (size_t j = 0; j < M; j++) {
     long mm = (long)j;
     double complex lam = gt(&k, mm) * sinc(M_PI * (double)mm / (double)N);
@@ -442,7 +470,7 @@ int vehl_operator_apply_fdiff(vehl_operator *op, const double *p, double *u, dou
 static void build_edge(vehl_operator *op)
 {
   const size_t N = op->N, M = N / 2 + 1;
-  kernel_ctx k = {op->kernel, &op->mat, op->R, op->omega, op->Lref, op->mat.nu, N, op->Ro, 0.0};
+  kernel_ctx k = ctx_make(op->kernel, &op->mat, op->R, op->omega, op->Lref, N, op->Ro, 0.0);
   for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
   op->lambda_edge[0] = 0;
   if (N % 2 == 0) op->lambda_edge[N / 2] = creal(op->lambda_edge[N / 2]);
@@ -478,7 +506,7 @@ static int eigenvalues_shift(vehl_kernel kernel, const vehl_material *m, double 
     memset(lambda, 0, N * sizeof *lambda);
     return VEHL_SUCCESS;
   }
-  kernel_ctx k = {kernel, m, radius, omega, ref_length, m->nu, N, Ro, Omega};
+  kernel_ctx k = ctx_make(kernel, m, radius, omega, ref_length, N, Ro, Omega);
   for (size_t j = 0; j < N; j++) {
     /* mode j for j <= N/2, j - N above: each with its own aliases (no Hermitian symmetry) */
     long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
