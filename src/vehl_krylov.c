@@ -239,6 +239,8 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (size_t i = 0; i < m; i++) bn += b[i] * b[i];
   bn = sqrt(bn);
   const double rtol = 1e-10;
+  const size_t its0 = w->krylov_its;
+  double gres = bn;
   int st = VEHL_EMAXITER;
   for (int rs = 0; rs < KRYLOV_RESTARTS && bn > 0; rs++) {
     /* r = b - J xs */
@@ -247,6 +249,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     double beta = 0;
     for (size_t i = 0; i < m; i++) { V0[i] = b[i] - wv[i]; beta += V0[i] * V0[i]; }
     beta = sqrt(beta);
+    gres = beta;
     if (beta <= rtol * bn) { st = VEHL_SUCCESS; break; }
     for (size_t i = 0; i < m; i++) V0[i] /= beta;
     memset(g, 0, sizeof g);
@@ -281,6 +284,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
       H[(j + 1) * KRYLOV_M + j] = 0;
       g[j + 1] = -sn[j] * g[j];
       g[j] = cs[j] * g[j];
+      gres = fabs(g[j + 1]);
       if (fabs(g[j + 1]) <= rtol * bn) { j++; st = VEHL_SUCCESS; break; }
     }
     /* y = H^{-1} g, xs += M^{-1} (V y) */
@@ -305,9 +309,11 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = xs[ii];
   w->dx[N] = xs[n];
   w->dx[N + 1] = xs[n + 1];
-  if (w->opt.verbose)
-    fprintf(stderr, "  krylov: %zu GMRES iterations so far, %s\n", w->krylov_its,
+  if (w->opt.verbose) { /* the GMRES residual is the recursive one, relative to |D b| */
+    fprintf(stderr, "  krylov (N = %zu): %zu GMRES iterations (%zu on this grid), |D r|/|D b| = %.1e, %s\n",
+            N, w->krylov_its - its0, w->krylov_its, gres / (bn > 0 ? bn : 1),
             st == VEHL_SUCCESS ? "converged" : "not converged: dense fallback");
+  }
   return st;
 }
 

@@ -177,8 +177,9 @@ static void accept_trial(vehl_workspace *w, double alpha)
     w->set_resets++;
   }
   if (w->opt.verbose)
-    fprintf(stderr, "  newton %zu: |F| = %.3e alpha = %g active = %zu%s\n", w->stats.iterations,
-            w->resid, alpha, w->stats.active, w->lcp_predict ? "" : " (plain active set)");
+    fprintf(stderr, "  newton %zu (N = %zu): |F| = %.3e alpha = %g active = %zu%s\n",
+            w->stats.iterations, w->N, w->resid, alpha, w->stats.active,
+            w->lcp_predict ? "" : " (plain active set)");
 }
 
 /* Globalisation. Semismooth Newton on the min-function converges fast with full steps, but a

@@ -63,6 +63,7 @@ int vehl_args_parse(vehl_args *a, int argc, char **argv)
     if (!strcmp(s, "-h") || !strcmp(s, "--help")) { a->help = 1; return 0; }
     if (!strcmp(s, "-V") || !strcmp(s, "--version")) { a->version = 1; return 0; }
     if (!strcmp(s, "-q") || !strcmp(s, "--quiet")) { a->quiet = 1; continue; }
+    if (!strcmp(s, "-v") || !strcmp(s, "--verbose")) { a->verbose = 1; continue; }
     if (!strcmp(s, "--check")) { a->check_only = 1; continue; }
     if (!strcmp(s, "--resume")) { a->resume = 1; continue; }
     if (!strncmp(s, "--max-paths=", 12)) {

@@ -18,6 +18,7 @@ typedef struct {
   const char *output;     /* -o FILE, or NULL */
   const char *coefficients; /* --coefficients FILE.csv (dynamic coefficients), or NULL */
   int quiet, check_only;  /* -q, --check */
+  int verbose;            /* -v, --verbose: the solver's progress (level, Newton, GMRES) */
   int help, version;      /* -h / --help, -V / --version: parsing stopped there */
   int resume;             /* --resume: a [study] from its checkpoint */
   long max_paths;         /* --max-paths=P: a [study] stops after P paths (0: no limit) */

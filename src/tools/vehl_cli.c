@@ -48,6 +48,8 @@ static void usage(FILE *out)
           "                      as CSV, the ROSS layout frequency,kxx,kxy,kyx,kyy,\n"
           "                      cxx,cxy,cyx,cyy (SI per unit length)\n"
           "  -q, --quiet         no progress lines on stderr\n"
+          "  -v, --verbose       the solver's progress on stderr: a line per grid level\n"
+          "                      and Newton iteration (N, residual, GMRES iterations)\n"
           "      --check         validate the configuration, print it and exit\n"
           "      --resume        a [study]: resume from FILE.ckpt (finished paths kept)\n"
           "      --max-paths=P   a [study]: solve at most P paths now (exit 4; then --resume)\n"
@@ -472,6 +474,7 @@ int main(int argc, char **argv)
     stopped = accuracy_solve(&run, f, &io);
   } else if (!run.n) {
     vehl_clear_error();
+    run.opt.verbose = args.verbose;
     int st = vehl_solve(ws, &run.par, &run.opt, res);
     if (st) {
       fprintf(stderr, "vehl: solve stopped: %s (status %d) after %zu iterations, residual %.3g%s%s\n",
