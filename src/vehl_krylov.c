@@ -186,22 +186,29 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
 {
   const size_t N = w->N, m = n + 2;
   const double f = w->ps / w->par.c, dth = w->dth;
-  const vehl_workspace *c = w->keep;
+  vehl_workspace *c = w->keep;
   if (!c || level_m(c) < 3) return VEHL_EFAILED;
   if (!w->kc) {
     w->kc = malloc(9 * N * sizeof(double));
     w->kz = malloc(N * sizeof(double));
     w->kMz = malloc((N + 2) * sizeof(double));
-    w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
     w->cpos = malloc(N * sizeof(long));
     w->kx = malloc((N + 2) * sizeof(double));
     w->kw = malloc((N + 2) * sizeof(double));
     w->kt = malloc((N + 2) * sizeof(double));
     w->kB = malloc((3 * KRYLOV_BW + 1) * N * sizeof(double));
     w->kBpiv = malloc(N * sizeof(lapack_int));
-    if (!w->kc || !w->kz || !w->kMz || !w->kV || !w->cpos || !w->kx || !w->kw || !w->kt ||
-        !w->kB || !w->kBpiv)
+    if (!w->kc || !w->kz || !w->kMz || !w->cpos || !w->kx || !w->kw || !w->kt || !w->kB ||
+        !w->kBpiv)
       VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
+  }
+  /* the Arnoldi basis (KRYLOV_M + 4 vectors, the largest piece): a coarser level's is free once
+     this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
+     the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 1.16 GB before) */
+  if (c->kV) { free(c->kV); c->kV = NULL; }
+  if (!w->kV) {
+    w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
+    if (!w->kV) VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
   /* position of each coarse arc in the coarse system */
   for (size_t j = 0; j < c->N; j++) w->cpos[j] = -1;
