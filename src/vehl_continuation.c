@@ -380,7 +380,11 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
       w->pc = (vehl_workspace *)lu;
     }
     vehl_ws_refresh(w);
+    const size_t it0 = w->stats.iterations;
     st = vehl_ws_newton(w, w->opt.max_iter);
+    if (w->opt.verbose) fprintf(stderr, " level N = %zu (from N = %zu): status %d, %zu Newton "
+                                "iterations, |F| = %.3e\n", N, Nc, st, w->stats.iterations - it0,
+                                w->resid);
     if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
     if (st == VEHL_SUCCESS) {
       if (!w->keep) vehl_workspace_free(wc);

@@ -317,8 +317,9 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   w->dx[N] = xs[n];
   w->dx[N + 1] = xs[n + 1];
   if (w->opt.verbose) { /* the GMRES residual is the recursive one, relative to |D b| */
-    fprintf(stderr, "  krylov (N = %zu): %zu GMRES iterations (%zu on this grid), |D r|/|D b| = %.1e, %s\n",
-            N, w->krylov_its - its0, w->krylov_its, gres / (bn > 0 ? bn : 1),
+    fprintf(stderr, "  krylov (N = %zu): %zu GMRES iterations (%zu on this grid), "
+            "|D r|/|D b| = %.1e, %s\n", N, w->krylov_its - its0, w->krylov_its,
+            gres / (bn > 0 ? bn : 1),
             st == VEHL_SUCCESS ? "converged" : "not converged: dense fallback");
   }
   return st;
