@@ -67,6 +67,15 @@ static void lin_weights(size_t i, size_t N, size_t Nc, size_t *j0, size_t *j1, d
 /* a level below w that can correct: a Krylov level with its system, or a dense level's LU */
 static int level_krylov(const vehl_workspace *c) { return c->pc && c->kc && c->kB && c->kn > 0; }
 static size_t level_m(const vehl_workspace *c) { return level_krylov(c) ? c->kn + 2 : c->last_m; }
+/* the coarser level that corrects for w: its kept level, or the next one down the chain when
+   that one has no Newton system (a sequencing level whose interpolated start already met its
+   loose tolerance takes no Newton step, so it has neither stencils nor an LU); NULL: none */
+static vehl_workspace *coarse_of(const vehl_workspace *w)
+{
+  vehl_workspace *c = w->keep;
+  while (c && !level_krylov(c) && c->last_m < 3) c = c->keep;
+  return c;
+}
 
 /* solve with the band LU of dgbtrf (LAPACK storage, kl = ku = KRYLOV_BW): dgbtrs's algorithm
    written out (the BLAS calls of dgbtrs on vectors of length 3 cost more than the arithmetic) */
@@ -93,7 +102,7 @@ static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, doub
 /* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows) */
 static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double *u)
 {
-  vehl_workspace *c = w->keep;
+  vehl_workspace *c = coarse_of(w);
   const size_t N = w->N, Nc = c->N, mc = level_m(c), nc = mc - 2;
   const int kry = level_krylov(c);
   double *rc = kry ? c->kx : c->b, *uc = kry ? c->kw : c->b;
@@ -186,7 +195,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
 {
   const size_t N = w->N, m = n + 2;
   const double f = w->ps / w->par.c, dth = w->dth;
-  vehl_workspace *c = w->keep;
+  vehl_workspace *c = coarse_of(w);
   if (!c || level_m(c) < 3) return VEHL_EFAILED;
   if (!w->kc) {
     w->kc = malloc(9 * N * sizeof(double));
@@ -205,7 +214,8 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   /* the Arnoldi basis (KRYLOV_M + 4 vectors, the largest piece): a coarser level's is free once
      this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
      the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 1.16 GB before) */
-  if (c->kV) { free(c->kV); c->kV = NULL; }
+  for (vehl_workspace *k = w->keep; k && k != c->keep; k = k->keep)
+    if (k->kV) { free(k->kV); k->kV = NULL; }
   if (!w->kV) {
     w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
     if (!w->kV) VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
