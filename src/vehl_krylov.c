@@ -213,7 +213,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   }
   /* the Arnoldi basis (KRYLOV_M + 4 vectors, the largest piece): a coarser level's is free once
      this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
-     the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 1.16 GB before) */
+     the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 0.92 GB) */
   for (vehl_workspace *k = w->keep; k && k != c->keep; k = k->keep)
     if (k->kV) { free(k->kV); k->kV = NULL; }
   if (!w->kV) {
