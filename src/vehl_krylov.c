@@ -255,7 +255,13 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   double bn = 0;
   for (size_t i = 0; i < m; i++) bn += b[i] * b[i];
   bn = sqrt(bn);
-  const double rtol = 1e-10;
+  /* inexact Newton (forcing term eta = |F|, Eisenstat-Walker's superlinear choice, kept in
+     [1e-10, 1e-2], and at least 0.1 tol / |F|: the step that can end the iteration needs only
+     that much): far from the solution the quadratic term dominates the step's error anyway, and
+     the last step needs a linear residual of a tenth of the tolerance, not 1e-10 relative. The
+     stopping test is the true residual's (vehl_solver_test), so the answer is unchanged. */
+  const double rf = w->resid > 0 ? w->resid : 1.0;
+  const double rtol = fmax(1e-10, fmin(1e-2, fmax(rf, 0.1 * w->opt.tol / rf)));
   const size_t its0 = w->krylov_its;
   double gres = bn;
   int st = VEHL_EMAXITER;
