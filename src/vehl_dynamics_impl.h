@@ -21,7 +21,7 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
    also the Omega-derivative solve. lam: the eigenvalues at Omega (vehl_dyn_film_eigenvalues),
    dlam their derivative (or NULL); s, ds the squeeze factor and its derivative. *its counts the
    GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
-int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, size_t *its);
 

@@ -117,6 +117,7 @@ static int lu_setup(kry *k, const vehl_workspace *L)
 {
   const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
   k->L = L; k->n0 = n0; k->m0 = m0;
+  free(k->lpos); free(k->Y); free(k->rr);
   k->lpos = malloc(k->n * sizeof *k->lpos);
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
@@ -161,9 +162,10 @@ static int band_setup(kry *k)
 {
   const size_t N = k->N, n = k->n, ld = 3 * DYN_BW + 1;
   const double f = k->w->ps / k->w->par.c;
-  k->AB = calloc(ld * n, sizeof *k->AB);
-  k->bpiv = malloc(n * sizeof *k->bpiv);
+  if (!k->AB) k->AB = malloc(ld * n * sizeof *k->AB);
+  if (!k->bpiv) k->bpiv = malloc(n * sizeof *k->bpiv);
   if (!k->AB || !k->bpiv) return VEHL_ENOMEM;
+  memset(k->AB, 0, ld * n * sizeof *k->AB);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
     const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
@@ -221,6 +223,7 @@ static int agg_setup(kry *k)
   const size_t N = k->N, n = k->n, nc = k->nc = (n + DYN_AGG - 1) / DYN_AGG;
   const double f = k->w->ps / k->w->par.c;
   const double complex *col = k->col;
+  free(k->Ac); free(k->rc); free(k->pivc);
   k->Ac = malloc(nc * nc * sizeof *k->Ac);
   k->rc = malloc(nc * sizeof *k->rc);
   k->pivc = malloc(nc * sizeof *k->pivc);
@@ -479,12 +482,23 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t 
   k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
   k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
   if (!k->fw || !k->bw) return VEHL_EFAILED;
-  for (size_t ii = 0; ii < n; ii++)
-    vehl_reynolds_row(&w->rey, w->h, w->x, idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
   return VEHL_SUCCESS;
 }
 
-/* the preconditioner for the operator at (lam1 = lam2, s) */
+/* the steady state's part (rows, the level's LU and its rank-2 correction): once per state */
+static int kry_setup_state(kry *k)
+{
+  const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < k->N ? w->pc : w;
+  for (size_t ii = 0; ii < k->n; ii++)
+    vehl_reynolds_row(&w->rey, w->h, w->x, k->idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
+  k->pc = PC_AGG;
+  if (!lu_usable(L)) return VEHL_SUCCESS;
+  const int st = lu_setup(k, L);
+  if (!st) k->pc = L == w ? PC_LU : PC_TWOGRID;
+  return st == VEHL_ENOMEM ? st : VEHL_SUCCESS;
+}
+
+/* the preconditioner for the operator at (lam1 = lam2, s): per frequency */
 static int kry_setup(kry *k)
 {
   const size_t N = k->N, n = k->n;
@@ -496,24 +510,107 @@ static int kry_setup(kry *k)
     k->diag[ii] = 1 / (r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
                                    r[5] * k->col[N - 1]));
   }
-  const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
-  int st = VEHL_EFAILED;
-  if (lu_usable(L)) {
-    k->pc = L == w ? PC_LU : PC_TWOGRID;
-    st = lu_setup(k, L);
-    if (!st && k->pc == PC_TWOGRID) st = band_setup(k);
-  }
+  int st = k->pc == PC_AGG ? VEHL_EFAILED : VEHL_SUCCESS;
+  if (!st && k->pc == PC_TWOGRID) st = band_setup(k);
   if (st == VEHL_ENOMEM) return st;
   if (st) { k->pc = PC_AGG; st = agg_setup(k); }
   return st;
 }
 
-int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+/* ------------------------------------------ the per-steady-state setup kept in the workspace */
+/* Plans, scratch, the stencil rows and the level LU's single-precision copy with its rank-2
+   correction depend on the steady state only: they are kept in w->dyn and reused while the
+   fingerprint (the state, its film, the pressurised set, the level and its LU's pivots and
+   diagonal) is unchanged. Any change rebuilds them. */
+struct vehl_dyn_cache {
+  kry k;
+  size_t N, n, *idx;
+  unsigned long long key;
+  int ok;
+};
+
+static unsigned long long mix(unsigned long long h, const void *p, size_t bytes)
+{
+  const unsigned char *b = p;
+  for (size_t t = 0; t + 8 <= bytes; t += 8) {
+    unsigned long long v;
+    memcpy(&v, b + t, 8);
+    h = (h ^ v) * 0x100000001b3ULL;
+    h ^= h >> 29;
+  }
+  for (size_t t = bytes / 8 * 8; t < bytes; t++) h = (h ^ b[t]) * 0x100000001b3ULL;
+  return h;
+}
+
+static unsigned long long fingerprint(const vehl_workspace *w, const size_t *idx, size_t n)
+{
+  const size_t N = w->N;
+  unsigned long long h = 0xcbf29ce484222325ULL;
+  h = mix(h, idx, n * sizeof *idx);
+  h = mix(h, w->x, (N + 2) * sizeof *w->x);
+  h = mix(h, w->h, N * sizeof *w->h);
+  const double sc[4] = {w->ps, w->ubar, w->par.c, (double)w->par.cavitation};
+  h = mix(h, sc, sizeof sc);
+  const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
+  const void *ptr[3] = {(const void *)L, (const void *)L->A, (const void *)w->pc};
+  h = mix(h, ptr, sizeof ptr);
+  const size_t sz[3] = {L->N, L->last_m, L->stats.active};
+  h = mix(h, sz, sizeof sz);
+  if (lu_usable(L)) {
+    const size_t m0 = L->last_m;
+    h = mix(h, L->ipiv, m0 * sizeof *L->ipiv);
+    h = mix(h, L->idx, (L->N - L->stats.active) * sizeof *L->idx);
+    for (size_t i = 0; i < m0; i++) h = mix(h, L->A + i * (m0 + 1), sizeof *L->A);
+    h = mix(h, L->A + m0 * (m0 - 1), m0 * sizeof *L->A); /* the last column (load rows) */
+    if (L != w) h = mix(h, L->x, (L->N + 2) * sizeof *L->x);
+  }
+  return h;
+}
+
+void vehl_dyn_cache_free(struct vehl_dyn_cache *c)
+{
+  if (!c) return;
+  kry_free(&c->k);
+  free(c->idx);
+  free(c);
+}
+
+/* the workspace's kept setup for (idx, n), rebuilt if the state changed */
+static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
+{
+  struct vehl_dyn_cache *c = w->dyn;
+  if (c && (c->N != w->N || c->n != n)) { vehl_dyn_cache_free(c); c = w->dyn = NULL; }
+  if (!c) {
+    c = w->dyn = calloc(1, sizeof *c);
+    if (!c) return VEHL_ENOMEM;
+    c->N = w->N; c->n = n;
+    c->idx = malloc((n ? n : 1) * sizeof *c->idx);
+    int st = c->idx ? kry_alloc(&c->k, w, c->idx, n) : VEHL_ENOMEM;
+    if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
+  }
+  const unsigned long long key = fingerprint(w, idx, n);
+  c->k.w = w;
+  if (!c->ok || key != c->key) {
+    memcpy(c->idx, idx, n * sizeof *idx);
+    c->ok = 0;
+    int st = kry_setup_state(&c->k);
+    if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
+    c->key = key;
+    c->ok = 1;
+  }
+  *out = &c->k;
+  return VEHL_SUCCESS;
+}
+
+int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, size_t *its)
 {
-  kry k;
-  int st = kry_alloc(&k, w, idx, n);
+  kry *kp = NULL;
+  int st = cache_get(w, idx, n, &kp);
+  if (st) return st;
+  kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
+  const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
   const size_t N = w->N;
   for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
   if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
@@ -541,6 +638,7 @@ int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double
   }
   if (!st) memcpy(B, X, 2 * n * sizeof *X);
   free(X);
-  kry_free(&k);
+  *kp = k; /* band, aggregate allocations */
+  kp->pc = pc_state;
   return st;
 }

@@ -87,7 +87,9 @@ struct vehl_workspace {
                               applies only if the next warm solve starts from it) */
   vehl_params wprev_par;
   int wprev_ok;
+  struct vehl_dyn_cache *dyn; /* vehl_dynamics_krylov.c: the GMRES setup of this steady state */
 };
+void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
 
 /* angle reduced to [0, 2 pi) */
 double vehl_wrap_angle(double a);

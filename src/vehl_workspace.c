@@ -94,6 +94,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->kx); free(w->kw); free(w->kt); free(w->jp); free(w->kB); free(w->kBpiv);
   free(w->wprev); free(w->wlast);
   vehl_workspace_free(w->keep);
+  vehl_dyn_cache_free(w->dyn);
   free(w);
 }
 
