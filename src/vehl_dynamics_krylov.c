@@ -54,6 +54,7 @@ typedef struct {
   double complex s;                  /* squeeze factor of the diagonal */
   int tq;                            /* include the pressure stencil (0: the Omega-derivative) */
   double *row;                       /* per row: tq[3], Dq[3] */
+  size_t *nb;                        /* per row: the arcs i + 1, i - 1 */
   double complex *z, *zh, *t, *M1, *M2, *col, *diag, *V, *Zv, *u, *wv;
   fftw_plan fw, bw;
   int pc;
@@ -85,12 +86,14 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
     fftw_execute_dft(k->bw, k->t, k->M2);
     M2 = k->M2;
   }
+  const double complex sf = k->s * f;
+  const double complex *M1 = k->M1, *z = k->z;
   for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
     const double *r = k->row + 6 * ii;
-    double complex v = f * (r[3] * k->M1[ip] + r[4] * k->M1[i] + r[5] * k->M1[im]) +
-                       k->s * f * M2[i];
-    if (k->tq) v += r[0] * k->z[ip] + r[1] * k->z[i] + r[2] * k->z[im];
+    double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
+                       vehl_dyn_cmul(sf, M2[i]);
+    if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
     y[ii] = v;
   }
 }
@@ -458,7 +461,7 @@ static void kry_free(kry *k)
   if (k->bw) fftw_destroy_plan(k->bw);
   fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
   fftw_free(k->col);
-  free(k->row); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
+  free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
   free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv);
   free(k->Ac); free(k->rc); free(k->pivc);
 }
@@ -471,13 +474,14 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t 
   k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
   k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N); k->col = fftw_alloc_complex(N);
   k->row = malloc(6 * n * sizeof *k->row);
+  k->nb = malloc(2 * n * sizeof *k->nb);
   k->diag = malloc(n * sizeof *k->diag);
   k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
   k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
   k->wv = malloc(2 * n * sizeof *k->wv);
-  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->diag || !k->V ||
-      !k->Zv || !k->u || !k->wv)
+  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->nb ||
+      !k->diag || !k->V || !k->Zv || !k->u || !k->wv)
     return VEHL_ENOMEM;
   k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
   k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
@@ -489,8 +493,12 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t 
 static int kry_setup_state(kry *k)
 {
   const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < k->N ? w->pc : w;
-  for (size_t ii = 0; ii < k->n; ii++)
-    vehl_reynolds_row(&w->rey, w->h, w->x, k->idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
+  for (size_t ii = 0; ii < k->n; ii++) {
+    const size_t i = k->idx[ii];
+    vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
+    k->nb[2 * ii] = (i + 1) % k->N;
+    k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
+  }
   k->pc = PC_AGG;
   if (!lu_usable(L)) return VEHL_SUCCESS;
   const int st = lu_setup(k, L);
