@@ -125,12 +125,21 @@ static int check_state(const vehl_workspace *w, double Omega)
   return VEHL_SUCCESS;
 }
 
+/* a frequency sweep's last GMRES responses (vehl_dynamics_coefficients): the start of the next
+   frequency's solve, extrapolated linearly from the last two (n: their pressurised arcs) */
+typedef struct {
+  double complex *X[2]; /* 2 N each: the responses at Om[0] (the last), Om[1] */
+  double complex *mem;  /* their storage */
+  double Om[2];
+  size_t n, have;
+} sweep;
+
 #define DYN_KRYLOV_MIN 512 /* N from which GMRES (vehl_dynamics_krylov.c) replaces the dense LU */
 
 /* The response at Omega; with dZ != NULL also dZ/dOmega by the same LU (one more pair of
    back-substitutions: A dX = dB - dA X). */
 static int respond(vehl_workspace *w, double Omega, double complex Z[4], double complex dZ[4],
-                   double complex *dp, size_t *its)
+                   double complex *dp, size_t *its, sweep *sw)
 {
   int st = check_state(w, Omega);
   if (st) return st;
@@ -174,8 +183,30 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       B[3 * nn + ii] = ds * w->sn[i];
     }
     size_t kits = 0;
-    if (!sk) sk = vehl_dyn_krylov(w, idx, n, s, ds, col + N, dlam, B, dZ ? B + 2 * nn : NULL, &kits);
+    double complex *X0 = NULL;
+    if (sw && sw->n != n) sw->have = 0; /* another pressurised set: no start */
+    if (!sk && sw && sw->have) {
+      X0 = col + 3 * N; /* 2 N (free after the derivative's eigenvalues) */
+      const double t = sw->have > 1 ? (Omega - sw->Om[0]) / (sw->Om[0] - sw->Om[1]) : 0;
+      for (size_t i = 0; i < 2 * n; i++)
+        X0[i] = sw->X[0][i] + (t != 0 ? t * (sw->X[0][i] - sw->X[1][i]) : 0);
+    }
+    if (!sk) sk = vehl_dyn_krylov(w, idx, n, s, ds, col + N, dlam, B, dZ ? B + 2 * nn : NULL, X0,
+                                  &kits);
     if (its) *its = kits;
+    if (sw) {
+      if (!sk) { /* the responses at Omega become the last */
+        double complex *t = sw->X[1];
+        sw->X[1] = sw->X[0];
+        sw->X[0] = t;
+        memcpy(t, B, 2 * n * sizeof *t);
+        sw->Om[1] = sw->Om[0];
+        sw->Om[0] = Omega;
+        sw->have = sw->n == n && sw->have ? 2 : 1;
+        if (sw->have == 2 && !(sw->Om[0] != sw->Om[1])) sw->have = 1;
+        sw->n = n;
+      } else sw->have = 0;
+    }
     if (!sk) {
       impedance_of(w, idx, n, B, Z);
       if (dZ) impedance_of(w, idx, n, B + 2 * nn, dZ);
@@ -239,38 +270,46 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
 int vehl_dynamics_impedance(vehl_workspace *w, double Omega, double complex Z[4])
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
-  return respond(w, Omega, Z, NULL, NULL, NULL);
+  return respond(w, Omega, Z, NULL, NULL, NULL, NULL);
 }
 
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its)
 {
   if (!w || !Z || !its) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
   *its = 0;
-  return respond(w, Omega, Z, NULL, NULL, its);
+  return respond(w, Omega, Z, NULL, NULL, its, NULL);
 }
 
 int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
                            double complex *dp)
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
-  return respond(w, Omega, Z, NULL, dp, NULL);
+  return respond(w, Omega, Z, NULL, dp, NULL, NULL);
 }
 
 int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
                                vehl_coefficients *out)
 {
   if (!w || (!Omega && n) || (!out && n)) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  /* GMRES grids: each frequency's solve starts from the responses extrapolated from the last two
+     (the same tolerance on the true residual decides) */
+  sweep sw = {{NULL, NULL}, NULL, {0, 0}, 0, 0};
+  if (n > 1 && w->N >= DYN_KRYLOV_MIN) {
+    sw.X[0] = sw.mem = malloc(4 * w->N * sizeof *sw.mem);
+    sw.X[1] = sw.mem ? sw.mem + 2 * w->N : NULL;
+  }
   for (size_t k = 0; k < n; k++) {
     /* C(0) = d Im Z / d Omega at 0 (Z = K + i Omega C, K even in Omega): from the same LU */
     double complex Z[4], dZ[4];
-    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL, NULL);
-    if (st) return st;
+    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL, NULL, sw.X[0] ? &sw : NULL);
+    if (st) { free(sw.mem); return st; }
     out[k].Omega = Omega[k];
     for (int j = 0; j < 4; j++) {
       out[k].K[j] = creal(Z[j]);
       out[k].C[j] = Omega[k] != 0 ? cimag(Z[j]) / Omega[k] : cimag(dZ[j]);
     }
   }
+  free(sw.mem);
   return VEHL_SUCCESS;
 }
 

@@ -359,13 +359,14 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
    for both). The two solves share their Krylov space: the directions in which A_0 and A(Omega)
    differ are found once (two separate solves took 24 iterations at N = 512, the block 14-17).
    0 or VEHL_EMAXITER (the true residuals decide). */
-static int kry_block(kry *k, const double complex *B, double complex *X, int nb, size_t *its)
+static int kry_block(kry *k, const double complex *B, double complex *X, int nb, int warm,
+                     size_t *its)
 {
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
   double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
   double cs[2 * DYN_M], bn[2], rn[2];
   double complex *R = k->V; /* the residuals become the first basis vectors */
-  memset(X, 0, (size_t)nb * n * sizeof *X);
+  if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
     residuals(k, B, X, nb, R, rn);
@@ -390,7 +391,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     if (q < nb) { /* one residual in the span of the other (or zero): solve them one at a time */
       if (nb == 1) return VEHL_SUCCESS;
       for (int c = 0; c < 2; c++) {
-        int st = kry_block(k, B + c * n, X + c * n, 1, its);
+        int st = kry_block(k, B + c * n, X + c * n, 1, 1, its);
         if (st) return st;
       }
       return VEHL_SUCCESS;
@@ -612,7 +613,8 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
 
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
-                    double complex *B, double complex *dB, size_t *its)
+                    double complex *B, double complex *dB, const double complex *X0,
+                    size_t *its)
 {
   kry *kp = NULL;
   int st = cache_get(w, idx, n, &kp);
@@ -628,7 +630,8 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   if (!st) st = kry_setup(&k);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
-  if (!st) st = kry_block(&k, B, X, 2, its);
+  if (!st && X0) memcpy(X, X0, 2 * n * sizeof *X);
+  if (!st) st = kry_block(&k, B, X, 2, X0 != NULL, its);
   if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
     double complex *y = malloc(n * sizeof *y);
     k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;
@@ -641,7 +644,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
     free(y);
     double complex *D = st ? NULL : malloc(2 * n * sizeof *D);
     if (!st && !D) st = VEHL_ENOMEM;
-    if (!st) { memcpy(D, dB, 2 * n * sizeof *D); st = kry_block(&k, D, dB, 2, its); }
+    if (!st) { memcpy(D, dB, 2 * n * sizeof *D); st = kry_block(&k, D, dB, 2, 0, its); }
     free(D);
   }
   if (!st) memcpy(B, X, 2 * n * sizeof *X);
