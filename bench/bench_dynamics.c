@@ -9,9 +9,16 @@
    two-grid preconditioner at N = 1024; taken at the converged state with e_x nudged by 1e-4 c, a
    state mid-iteration; it leaves that state's LU in the workspace, from which the dynamics'
    GMRES is then preconditioned at N = 512: a conservative stand-in for the LU the solve leaves),
-   one frequency (vehl_dynamics_impedance at Omega = omega_J; "its": its GMRES iterations, both
-   right-hand sides together) and the pair K(0), C(0) (vehl_dynamics_coefficients at Omega = 0:
-   the solve plus the derivative solve).
+   then, at the restored state, one frequency (vehl_dynamics_impedance at Omega = omega_J; "its":
+   its GMRES iterations, both right-hand sides together) twice: "1st" with the workspace's kept
+   dynamics setup dropped (FFTW plans, scratch, stencil rows, the level LU's rank-2 correction:
+   what the first frequency about a steady state pays), "next" with it kept (any later frequency
+   about the same state: the kept setup holds nothing that depends on the frequency, and
+   vehl_dynamics_impedance starts GMRES from zero); "setup" = 1st - next, the one-off cost per
+   steady state. "sweep" is the cost per frequency of vehl_dynamics_coefficients over 11
+   frequencies 0.5 ... 1.5 omega_J (each solve starting from the last two frequencies'
+   responses), and K,C(0) the pair at Omega = 0 (the solve plus the derivative solve); ratios
+   are against the Newton step.
 2. The cavitation boundary: K(0), computed with the boundary held, against central finite
    differences of steady solutions (prescribed eccentricity) at de/c = 1e-7 ... 1e-2, which move
    the boundary: the number of arcs whose state (pressurised or cavitated) differs between the +de
@@ -74,8 +81,9 @@ int main(int argc, char **argv)
   const char *pn[3] = {"HS", "SH", "SS"};
   printf("# bench_dynamics, revision %s: one frequency vs one steady Newton step (best of %d)\n",
          vehl_revision(), REPEAT);
-  printf("%-4s %5s %5s | %10s %10s | %10s %6s %4s | %10s %6s\n", "case", "N", "arcs", "solve s",
-         "newton s", "1 freq s", "ratio", "its", "K,C(0) s", "ratio");
+  printf("%-4s %5s %5s | %8s %8s | %8s %5s | %8s %5s %3s | %8s %5s | %8s %5s | %8s %5s\n",
+         "case", "N", "arcs", "solve s", "newton s", "1st s", "ratio", "next s", "ratio", "its",
+         "setup s", "ratio", "sweep s", "ratio", "K,C(0) s", "ratio");
   for (size_t N = 512; N <= 1024; N *= 2)
     for (int q = 0; q < 3; q++) {
       vehl_params p = vehl_params_paper(pair[q], 2.2e-3, 0.2, -0.4, N);
@@ -86,8 +94,12 @@ int main(int argc, char **argv)
       int st = vehl_solve(w, &p, &o, r);
       const double tsolve = now() - t0;
       if (st) { printf("%s N = %zu: steady solve failed (%d)\n", pn[q], N, st); continue; }
-      double tn = INFINITY, td = INFINITY, t0c = INFINITY;
-      size_t its = 0;
+      double tn = INFINITY, td = INFINITY, t1 = INFINITY, t0c = INFINITY, tsw = INFINITY;
+      size_t its = 0, its1 = 0;
+      enum { NSW = 11 };
+      double Osw[NSW];
+      vehl_coefficients csw[NSW];
+      for (int j = 0; j < NSW; j++) Osw[j] = (0.5 + 0.1 * j) * p.omega_J;
       double *xs = malloc((N + 2) * sizeof(double));
       memcpy(xs, w->x, (N + 2) * sizeof(double));
       const double Om = p.omega_J, zero = 0;
@@ -101,16 +113,26 @@ int main(int argc, char **argv)
         vehl_ws_refresh(w);
         double complex Z[4];
         vehl_coefficients c;
+        vehl_dyn_cache_free(w->dyn); /* the first frequency about this state */
+        w->dyn = NULL;
         t0 = now();
-        int sd = vehl_dyn_impedance_its(w, Om, Z, &its);
+        int sd = vehl_dyn_impedance_its(w, Om, Z, &its1);
+        t1 = fmin(t1, now() - t0);
+        t0 = now();
+        sd |= vehl_dyn_impedance_its(w, Om, Z, &its);
         td = fmin(td, now() - t0);
+        t0 = now();
+        sd |= vehl_dynamics_coefficients(w, Osw, NSW, csw);
+        tsw = fmin(tsw, (now() - t0) / NSW);
         t0 = now();
         sd |= vehl_dynamics_coefficients(w, &zero, 1, &c);
         t0c = fmin(t0c, now() - t0);
+        if (its1 != its) printf("  (1st and next: %zu and %zu iterations)\n", its1, its);
         if (sn || sd) printf("  (status: newton %d, dynamics %d)\n", sn, sd);
       }
-      printf("%-4s %5zu %5zu | %10.4f %10.5f | %10.5f %6.2f %4zu | %10.5f %6.2f\n", pn[q], N,
-             N - w->stats.active, tsolve, tn, td, td / tn, its, t0c, t0c / tn);
+      printf("%-4s %5zu %5zu | %8.4f %8.5f | %8.5f %5.2f | %8.5f %5.2f %3zu | %8.5f %5.2f | "
+             "%8.5f %5.2f | %8.5f %5.2f\n", pn[q], N, N - w->stats.active, tsolve, tn, t1, t1 / tn,
+             td, td / tn, its, t1 - td, (t1 - td) / tn, tsw, tsw / tn, t0c, t0c / tn);
       free(xs);
       vehl_result_free(r);
       vehl_workspace_free(w);

@@ -29,6 +29,14 @@ Which factorisation:
 The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
 active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
 changes only the iterations, never the answer: the true residual decides.
+What depends on the steady state only (FFTW plans, scratch, the stencil rows, the level LU's
+rank-2 correction) is kept in the workspace (w->dyn) and rebuilt when a fingerprint of the state
+changes; per frequency: the eigenvalues, the compliance column, the diagonal, the band LU.
+Tried and not kept (N = 1024, Fig. 3 point): a single-precision copy of the level LU (1-3 more
+iterations, slower); an additive smoother without its FFT product (32-37 iterations); an exact
+complex coarse solve at the frequency (a dense LU of the 512 level per frequency, as a bound on
+any frequency-aware coarse correction): 13 iterations instead of 19-20, so such a correction
+could save at most a third of the iterations.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
