@@ -33,6 +33,13 @@ double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double co
 void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
 double vehl_dyn_znorm(size_t n, const double complex *a);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
+/* complex Givens rotation zeroing b against a ([c, s; -conj(s), c]) and its application */
+void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s);
+void vehl_dyn_rotate(double c, double complex s, double complex *a, double complex *b);
+/* the fingerprint of the state the kept GMRES setup belongs to (L: the preconditioner's level,
+   lu: its LU is used) */
+unsigned long long vehl_dyn_fingerprint(const vehl_workspace *w, const vehl_workspace *L, int lu,
+                                        const size_t *idx, size_t n);
 /* a complex product without the C99 Annex G inf/nan recovery (a library call otherwise) */
 static inline double complex vehl_dyn_cmul(double complex a, double complex b)
 {

@@ -32,11 +32,7 @@ changes only the iterations, never the answer: the true residual decides.
 What depends on the steady state only (FFTW plans, scratch, the stencil rows, the level LU's
 rank-2 correction) is kept in the workspace (w->dyn) and rebuilt when a fingerprint of the state
 changes; per frequency: the eigenvalues, the compliance column, the diagonal, the band LU.
-Tried and not kept (N = 1024, Fig. 3 point): a single-precision copy of the level LU (1-3 more
-iterations, slower); an additive smoother without its FFT product (32-37 iterations); an exact
-complex coarse solve at the frequency (a dense LU of the 512 level per frequency, as a bound on
-any frequency-aware coarse correction): 13 iterations instead of 19-20, so such a correction
-could save at most a third of the iterations.
+Tried and not kept: paper/MODEL.md s. 8 (its cost paragraph).
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
@@ -334,20 +330,6 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
   }
 }
 
-/* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
-static void givens(double complex a, double complex b, double *c, double complex *s)
-{
-  const double r = sqrt(creal(a * conj(a)) + creal(b * conj(b))), aa = cabs(a);
-  *c = r > 0 ? aa / r : 1;
-  *s = r > 0 ? (aa > 0 ? a / aa : 1) * conj(b) / r : 0;
-}
-static void rotate(double c, double complex s, double complex *a, double complex *b)
-{
-  const double complex t = c * *a + s * *b;
-  *b = -conj(s) * *a + c * *b;
-  *a = t;
-}
-
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
 static void residuals(kry *k, const double complex *B, const double complex *X, int nb,
                       double complex *R, double *rn)
@@ -429,14 +411,16 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
           const size_t rI = l + (size_t)b - 1;
-          rotate(cs[l * 2 + (size_t)(nb - b)], sn[l * 2 + (size_t)(nb - b)], &h[rI], &h[rI + 1]);
+          const size_t t = l * 2 + (size_t)(nb - b);
+          vehl_dyn_rotate(cs[t], sn[t], &h[rI], &h[rI + 1]);
         }
       for (int b = nb; b >= 1; b--) {
         const size_t rI = j + (size_t)b - 1, r = j * 2 + (size_t)(nb - b);
-        givens(h[rI], h[rI + 1], &cs[r], &sn[r]);
-        rotate(cs[r], sn[r], &h[rI], &h[rI + 1]);
+        vehl_dyn_givens(h[rI], h[rI + 1], &cs[r], &sn[r]);
+        vehl_dyn_rotate(cs[r], sn[r], &h[rI], &h[rI + 1]);
         h[rI + 1] = 0;
-        for (int c = 0; c < nb; c++) rotate(cs[r], sn[r], &G[c * ld + rI], &G[c * ld + rI + 1]);
+        for (int c = 0; c < nb; c++)
+          vehl_dyn_rotate(cs[r], sn[r], &G[c * ld + rI], &G[c * ld + rI + 1]);
       }
       done = 1;
       for (int c = 0; c < nb; c++) {
@@ -534,62 +518,16 @@ static int kry_setup(kry *k)
   return st;
 }
 
-/* ------------------------------------------ the per-steady-state setup kept in the workspace */
-/* Plans, scratch, the stencil rows and the level LU's single-precision copy with its rank-2
-   correction depend on the steady state only: they are kept in w->dyn and reused while the
-   fingerprint (the state, its film, the pressurised set, the level and its LU's pivots and
-   diagonal) is unchanged. Any change rebuilds them. */
+/* the per-steady-state setup kept in the workspace, reused while the fingerprint is unchanged */
 struct vehl_dyn_cache {
   kry k;
   size_t N, n, *idx;
-  unsigned long long key;
-  int ok;
+  unsigned long long key; int ok; /* the fingerprint of the state kept; ok: the setup is built */
 };
-
-static unsigned long long mix(unsigned long long h, const void *p, size_t bytes)
-{
-  const unsigned char *b = p;
-  for (size_t t = 0; t + 8 <= bytes; t += 8) {
-    unsigned long long v;
-    memcpy(&v, b + t, 8);
-    h = (h ^ v) * 0x100000001b3ULL;
-    h ^= h >> 29;
-  }
-  for (size_t t = bytes / 8 * 8; t < bytes; t++) h = (h ^ b[t]) * 0x100000001b3ULL;
-  return h;
-}
-
-static unsigned long long fingerprint(const vehl_workspace *w, const size_t *idx, size_t n)
-{
-  const size_t N = w->N;
-  unsigned long long h = 0xcbf29ce484222325ULL;
-  h = mix(h, idx, n * sizeof *idx);
-  h = mix(h, w->x, (N + 2) * sizeof *w->x);
-  h = mix(h, w->h, N * sizeof *w->h);
-  const double sc[4] = {w->ps, w->ubar, w->par.c, (double)w->par.cavitation};
-  h = mix(h, sc, sizeof sc);
-  const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
-  const void *ptr[3] = {(const void *)L, (const void *)L->A, (const void *)w->pc};
-  h = mix(h, ptr, sizeof ptr);
-  const size_t sz[3] = {L->N, L->last_m, L->stats.active};
-  h = mix(h, sz, sizeof sz);
-  if (lu_usable(L)) {
-    const size_t m0 = L->last_m;
-    h = mix(h, L->ipiv, m0 * sizeof *L->ipiv);
-    h = mix(h, L->idx, (L->N - L->stats.active) * sizeof *L->idx);
-    for (size_t i = 0; i < m0; i++) h = mix(h, L->A + i * (m0 + 1), sizeof *L->A);
-    h = mix(h, L->A + m0 * (m0 - 1), m0 * sizeof *L->A); /* the last column (load rows) */
-    if (L != w) h = mix(h, L->x, (L->N + 2) * sizeof *L->x);
-  }
-  return h;
-}
 
 void vehl_dyn_cache_free(struct vehl_dyn_cache *c)
 {
-  if (!c) return;
-  kry_free(&c->k);
-  free(c->idx);
-  free(c);
+  if (c) { kry_free(&c->k); free(c->idx); free(c); }
 }
 
 /* the workspace's kept setup for (idx, n), rebuilt if the state changed */
@@ -597,24 +535,22 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
 {
   struct vehl_dyn_cache *c = w->dyn;
   if (c && (c->N != w->N || c->n != n)) { vehl_dyn_cache_free(c); c = w->dyn = NULL; }
-  if (!c) {
-    c = w->dyn = calloc(1, sizeof *c);
-    if (!c) return VEHL_ENOMEM;
+  int st = VEHL_SUCCESS;
+  if (!c && (c = w->dyn = calloc(1, sizeof *c))) {
     c->N = w->N; c->n = n;
     c->idx = malloc((n ? n : 1) * sizeof *c->idx);
-    int st = c->idx ? kry_alloc(&c->k, w, c->idx, n) : VEHL_ENOMEM;
-    if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
+    st = c->idx ? kry_alloc(&c->k, w, c->idx, n) : VEHL_ENOMEM;
   }
-  const unsigned long long key = fingerprint(w, idx, n);
+  if (!c) return VEHL_ENOMEM;
+  const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < w->N ? w->pc : w;
+  const unsigned long long key = vehl_dyn_fingerprint(w, L, lu_usable(L), idx, n);
   c->k.w = w;
-  if (!c->ok || key != c->key) {
+  if (!st && (!c->ok || key != c->key)) {
     memcpy(c->idx, idx, n * sizeof *idx);
     c->ok = 0;
-    int st = kry_setup_state(&c->k);
-    if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
-    c->key = key;
-    c->ok = 1;
+    if (!(st = kry_setup_state(&c->k))) { c->key = key; c->ok = 1; }
   }
+  if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
   *out = &c->k;
   return VEHL_SUCCESS;
 }

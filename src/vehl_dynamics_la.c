@@ -10,6 +10,7 @@ columns.
 */
 #include "vehl_dynamics_impl.h"
 #include <math.h>
+#include <string.h>
 
 /* sum_t conj(a_t) b_t and y -= d x, scalar (the reference) */
 static double complex zdotc_scalar(size_t n, const double complex *a, const double complex *b)
@@ -143,5 +144,61 @@ void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, doub
   if (__builtin_cpu_supports("avx2")) { lu_solve4_avx2(LU, ipiv, m, (v4d *)r); return; }
 #endif
   lu_solve4_generic(LU, ipiv, m, (v4d *)r);
+}
+
+/* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
+void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s)
+{
+  const double r = sqrt(creal(a * conj(a)) + creal(b * conj(b))), aa = cabs(a);
+  *c = r > 0 ? aa / r : 1;
+  *s = r > 0 ? (aa > 0 ? a / aa : 1) * conj(b) / r : 0;
+}
+void vehl_dyn_rotate(double c, double complex s, double complex *a, double complex *b)
+{
+  const double complex t = c * *a + s * *b;
+  *b = -conj(s) * *a + c * *b;
+  *a = t;
+}
+
+/* a fingerprint of what the kept GMRES setup depends on (vehl_dynamics_krylov.c): the state, its
+   film, the pressurised set, the level L and, if its LU is used (lu), the LU's pivots, diagonal
+   and last column and L's state */
+static unsigned long long mix(unsigned long long h, const void *p, size_t bytes)
+{
+  const unsigned char *b = p;
+  for (size_t t = 0; t + 8 <= bytes; t += 8) {
+    unsigned long long v;
+    memcpy(&v, b + t, 8);
+    h = (h ^ v) * 0x100000001b3ULL;
+    h ^= h >> 29;
+  }
+  for (size_t t = bytes / 8 * 8; t < bytes; t++) h = (h ^ b[t]) * 0x100000001b3ULL;
+  return h;
+}
+
+unsigned long long vehl_dyn_fingerprint(const vehl_workspace *w, const vehl_workspace *L, int lu,
+                                        const size_t *idx, size_t n)
+{
+  const size_t N = w->N;
+  unsigned long long h = 0xcbf29ce484222325ULL;
+  h = mix(h, idx, n * sizeof *idx);
+  h = mix(h, w->x, (N + 2) * sizeof *w->x);
+  h = mix(h, w->h, N * sizeof *w->h);
+  const double sc[7] = {w->ps, w->ubar, w->par.c, (double)w->par.cavitation, w->rey.K,
+                        w->rey.sg, (double)w->rey.supply};
+  h = mix(h, sc, sizeof sc);
+  const void *ptr[3] = {(const void *)L, (const void *)L->A, (const void *)w->pc};
+  h = mix(h, ptr, sizeof ptr);
+  const size_t sz[3] = {L->N, L->last_m, L->stats.active};
+  h = mix(h, sz, sizeof sz);
+  if (lu) {
+    const size_t m0 = L->last_m;
+    h = mix(h, L->ipiv, m0 * sizeof *L->ipiv);
+    h = mix(h, L->idx, (L->N - L->stats.active) * sizeof *L->idx);
+    for (size_t i = 0; i < m0; i++) h = mix(h, L->A + i * (m0 + 1), sizeof *L->A);
+    h = mix(h, L->A + m0 * (m0 - 1), m0 * sizeof *L->A); /* the last column (load rows) */
+    if (L != w) h = mix(h, L->x, (L->N + 2) * sizeof *L->x);
+  }
+  return h;
 }
 
