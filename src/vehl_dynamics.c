@@ -148,16 +148,17 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
   size_t *idx = malloc(N * sizeof *idx);
   if (!idx) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   const size_t n = pressurised(w, idx), nn = n ? n : 1;
-  double complex *col = malloc(5 * N * sizeof *col), *A = malloc(nn * nn * sizeof *A);
+  /* fine grids: GMRES (falls back to the dense LU if it does not converge); the dense matrix A
+     only when it is needed (a 6 MB allocation at N = 1024 that GMRES never touches) */
+  const int kry = N >= DYN_KRYLOV_MIN && n >= 16 && !w->no_krylov;
+  double complex *col = malloc(5 * N * sizeof *col), *A = kry ? NULL : malloc(nn * nn * sizeof *A);
   double complex *B = malloc(4 * nn * sizeof *B);
   lapack_int *piv = malloc(nn * sizeof *piv);
-  if (!col || !A || !B || !piv) {
+  if (!col || (!kry && !A) || !B || !piv) {
     free(idx); free(col); free(A); free(B); free(piv);
     VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
-  /* fine grids: GMRES (falls back to the dense LU if it does not converge); it needs the
-     eigenvalues only (col + N), the dense solve the column */
-  const int kry = N >= DYN_KRYLOV_MIN && n >= 16 && !w->no_krylov;
+  /* GMRES needs the eigenvalues only (col + N), the dense solve the column */
   st = kry ? vehl_dyn_film_eigenvalues(P, N, Omega, col + N, col)
            : film_column(P, N, Omega, col, col + N);
   const double complex s = I * Omega * P->R_B * w->dth / fabs(w->ubar);
@@ -219,6 +220,10 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       return VEHL_SUCCESS;
     }
     st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
+    if (!st && !(A = malloc(nn * nn * sizeof *A))) {
+      free(idx); free(col); free(B); free(piv);
+      VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+    }
   }
   if (!st) assemble(w, idx, n, col, NULL, s, 0, A, B);
   lapack_int info = 0;
