@@ -11,8 +11,9 @@
    GMRES is then preconditioned at N = 512: a conservative stand-in for the LU the solve leaves),
    then, at the restored state, one frequency (vehl_dynamics_impedance at Omega = omega_J; "its":
    its GMRES iterations, both right-hand sides together) twice: "1st" with the workspace's kept
-   dynamics setup dropped (FFTW plans, scratch, stencil rows, the level LU's rank-2 correction:
-   what the first frequency about a steady state pays), "next" with it kept (any later frequency
+   dynamics setup marked stale (the stencil rows, the level LU's rank-2 correction: what the
+   first frequency about a new steady state pays; the plans and scratch, allocated once per
+   workspace by its first frequency, are kept), "next" with it kept (any later frequency
    about the same state: the kept setup holds nothing that depends on the frequency, and
    vehl_dynamics_impedance starts GMRES from zero); "setup" = 1st - next, the one-off cost per
    steady state. "sweep" is the cost per frequency of vehl_dynamics_coefficients over 11
@@ -113,8 +114,7 @@ int main(int argc, char **argv)
         vehl_ws_refresh(w);
         double complex Z[4];
         vehl_coefficients c;
-        vehl_dyn_cache_free(w->dyn); /* the first frequency about this state */
-        w->dyn = NULL;
+        vehl_dyn_cache_forget(w); /* the first frequency about this state */
         t0 = now();
         int sd = vehl_dyn_impedance_its(w, Om, Z, &its1);
         t1 = fmin(t1, now() - t0);

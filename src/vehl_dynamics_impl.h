@@ -46,6 +46,9 @@ static inline double complex vehl_dyn_cmul(double complex a, double complex b)
   return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
 }
 
+/* the kept GMRES setup is rebuilt at the next frequency (its memory is kept; the benchmark) */
+void vehl_dyn_cache_forget(vehl_workspace *w);
+
 /* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);
 

@@ -29,10 +29,9 @@ Which factorisation:
 The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
 active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
 changes only the iterations, never the answer: the true residual decides.
-What depends on the steady state only (FFTW plans, scratch, the stencil rows, the level LU's
-rank-2 correction) is kept in the workspace (w->dyn) and rebuilt when a fingerprint of the state
-changes; per frequency: the eigenvalues, the compliance column, the diagonal, the band LU.
-Tried and not kept: paper/MODEL.md s. 8 (its cost paragraph).
+Kept in the workspace (w->dyn): plans and scratch (per workspace), the stencil rows and the level
+LU's rank-2 correction (rebuilt when a fingerprint of the steady state changes); per frequency:
+the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
@@ -169,8 +168,8 @@ static int band_setup(kry *k)
 {
   const size_t N = k->N, n = k->n, ld = 3 * DYN_BW + 1;
   const double f = k->w->ps / k->w->par.c;
-  if (!k->AB) k->AB = malloc(ld * n * sizeof *k->AB);
-  if (!k->bpiv) k->bpiv = malloc(n * sizeof *k->bpiv);
+  if (!k->AB) k->AB = malloc(ld * N * sizeof *k->AB); /* for any n <= N */
+  if (!k->bpiv) k->bpiv = malloc(N * sizeof *k->bpiv);
   if (!k->AB || !k->bpiv) return VEHL_ENOMEM;
   memset(k->AB, 0, ld * n * sizeof *k->AB);
   for (size_t ii = 0; ii < n; ii++) {
@@ -459,11 +458,12 @@ static void kry_free(kry *k)
   free(k->Ac); free(k->rc); free(k->pivc);
 }
 
-static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t n)
+/* scratch for up to n = N pressurised arcs (a new state with another n reuses it) */
+static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
 {
   memset(k, 0, sizeof *k);
-  const size_t N = w->N;
-  k->w = w; k->idx = idx; k->n = n; k->N = N;
+  const size_t N = w->N, n = N;
+  k->w = w; k->idx = idx; k->N = N;
   k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
   k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N); k->col = fftw_alloc_complex(N);
   k->row = malloc(6 * n * sizeof *k->row);
@@ -489,13 +489,11 @@ static int kry_setup_state(kry *k)
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
     vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
-    k->nb[2 * ii] = (i + 1) % k->N;
-    k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
+    k->nb[2 * ii] = (i + 1) % k->N, k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
   }
-  k->pc = PC_AGG;
-  if (!lu_usable(L)) return VEHL_SUCCESS;
+  if (!lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
   const int st = lu_setup(k, L);
-  if (!st) k->pc = L == w ? PC_LU : PC_TWOGRID;
+  k->pc = st ? PC_AGG : L == w ? PC_LU : PC_TWOGRID;
   return st == VEHL_ENOMEM ? st : VEHL_SUCCESS;
 }
 
@@ -529,24 +527,26 @@ void vehl_dyn_cache_free(struct vehl_dyn_cache *c)
 {
   if (c) { kry_free(&c->k); free(c->idx); free(c); }
 }
+void vehl_dyn_cache_forget(vehl_workspace *w) { if (w->dyn) w->dyn->ok = 0; }
 
 /* the workspace's kept setup for (idx, n), rebuilt if the state changed */
 static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
 {
   struct vehl_dyn_cache *c = w->dyn;
-  if (c && (c->N != w->N || c->n != n)) { vehl_dyn_cache_free(c); c = w->dyn = NULL; }
+  if (c && c->N != w->N) { vehl_dyn_cache_free(c); c = w->dyn = NULL; }
   int st = VEHL_SUCCESS;
   if (!c && (c = w->dyn = calloc(1, sizeof *c))) {
-    c->N = w->N; c->n = n;
-    c->idx = malloc((n ? n : 1) * sizeof *c->idx);
-    st = c->idx ? kry_alloc(&c->k, w, c->idx, n) : VEHL_ENOMEM;
+    c->N = w->N;
+    c->idx = malloc(w->N * sizeof *c->idx);
+    st = c->idx ? kry_alloc(&c->k, w, c->idx) : VEHL_ENOMEM;
   }
   if (!c) return VEHL_ENOMEM;
   const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < w->N ? w->pc : w;
   const unsigned long long key = vehl_dyn_fingerprint(w, L, lu_usable(L), idx, n);
   c->k.w = w;
-  if (!st && (!c->ok || key != c->key)) {
+  if (!st && (!c->ok || key != c->key || c->n != n)) {
     memcpy(c->idx, idx, n * sizeof *idx);
+    c->n = c->k.n = n;
     c->ok = 0;
     if (!(st = kry_setup_state(&c->k))) { c->key = key; c->ok = 1; }
   }

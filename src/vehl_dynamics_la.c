@@ -189,7 +189,7 @@ unsigned long long vehl_dyn_fingerprint(const vehl_workspace *w, const vehl_work
   h = mix(h, sc, sizeof sc);
   const void *ptr[3] = {(const void *)L, (const void *)L->A, (const void *)w->pc};
   h = mix(h, ptr, sizeof ptr);
-  const size_t sz[3] = {L->N, L->last_m, L->stats.active};
+  const size_t sz[4] = {L->N, L->last_m, L->stats.active, n};
   h = mix(h, sz, sizeof sz);
   if (lu) {
     const size_t m0 = L->last_m;
