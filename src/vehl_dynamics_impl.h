@@ -19,11 +19,13 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
 /* The perturbed systems on the pressurised arcs idx (n) by GMRES: B (n x 2) holds the right-hand
    sides on entry, the scaled pressure responses on return; with dB (n x 2, dB/dOmega on entry)
    also the Omega-derivative solve. lam: the eigenvalues at Omega (vehl_dyn_film_eigenvalues),
-   dlam their derivative (or NULL); s, ds the squeeze factor and its derivative. *its counts the
+   dlam their derivative (or NULL); s, ds the squeeze factor and its derivative; X0 (n x 2) a
+   start for the solve (a nearby frequency's responses) or NULL (zero). *its counts the
    GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
-int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
-                    double complex *B, double complex *dB, size_t *its);
+                    double complex *B, double complex *dB, const double complex *X0,
+                    size_t *its);
 
 /* vehl_dynamics_la.c: sum_t conj(a_t) b_t; y -= d x; the 2-norm; LU x = P b (dgetrf's factors,
    m x m) for four right-hand sides stored row by row, r[4 i + c], r 32-byte aligned */
@@ -31,11 +33,21 @@ double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double co
 void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
 double vehl_dyn_znorm(size_t n, const double complex *a);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
+/* complex Givens rotation zeroing b against a ([c, s; -conj(s), c]) and its application */
+void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s);
+void vehl_dyn_rotate(double c, double complex s, double complex *a, double complex *b);
+/* the fingerprint of the state the kept GMRES setup belongs to (L: the preconditioner's level,
+   lu: its LU is used) */
+unsigned long long vehl_dyn_fingerprint(const vehl_workspace *w, const vehl_workspace *L, int lu,
+                                        const size_t *idx, size_t n);
 /* a complex product without the C99 Annex G inf/nan recovery (a library call otherwise) */
 static inline double complex vehl_dyn_cmul(double complex a, double complex b)
 {
   return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
 }
+
+/* the kept GMRES setup is rebuilt at the next frequency (its memory is kept; the benchmark) */
+void vehl_dyn_cache_forget(vehl_workspace *w);
 
 /* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);

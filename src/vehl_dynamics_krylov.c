@@ -29,6 +29,9 @@ Which factorisation:
 The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
 active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
 changes only the iterations, never the answer: the true residual decides.
+Kept in the workspace (w->dyn): plans and scratch (per workspace), the stencil rows and the level
+LU's rank-2 correction (rebuilt when a fingerprint of the steady state changes); per frequency:
+the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
@@ -54,6 +57,7 @@ typedef struct {
   double complex s;                  /* squeeze factor of the diagonal */
   int tq;                            /* include the pressure stencil (0: the Omega-derivative) */
   double *row;                       /* per row: tq[3], Dq[3] */
+  size_t *nb;                        /* per row: the arcs i + 1, i - 1 */
   double complex *z, *zh, *t, *M1, *M2, *col, *diag, *V, *Zv, *u, *wv;
   fftw_plan fw, bw;
   int pc;
@@ -85,12 +89,14 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
     fftw_execute_dft(k->bw, k->t, k->M2);
     M2 = k->M2;
   }
+  const double complex sf = k->s * f;
+  const double complex *M1 = k->M1, *z = k->z;
   for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
     const double *r = k->row + 6 * ii;
-    double complex v = f * (r[3] * k->M1[ip] + r[4] * k->M1[i] + r[5] * k->M1[im]) +
-                       k->s * f * M2[i];
-    if (k->tq) v += r[0] * k->z[ip] + r[1] * k->z[i] + r[2] * k->z[im];
+    double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
+                       vehl_dyn_cmul(sf, M2[i]);
+    if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
     y[ii] = v;
   }
 }
@@ -117,6 +123,7 @@ static int lu_setup(kry *k, const vehl_workspace *L)
 {
   const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
   k->L = L; k->n0 = n0; k->m0 = m0;
+  free(k->lpos); free(k->Y); free(k->rr);
   k->lpos = malloc(k->n * sizeof *k->lpos);
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
@@ -161,9 +168,10 @@ static int band_setup(kry *k)
 {
   const size_t N = k->N, n = k->n, ld = 3 * DYN_BW + 1;
   const double f = k->w->ps / k->w->par.c;
-  k->AB = calloc(ld * n, sizeof *k->AB);
-  k->bpiv = malloc(n * sizeof *k->bpiv);
+  if (!k->AB) k->AB = malloc(ld * N * sizeof *k->AB); /* for any n <= N */
+  if (!k->bpiv) k->bpiv = malloc(N * sizeof *k->bpiv);
   if (!k->AB || !k->bpiv) return VEHL_ENOMEM;
+  memset(k->AB, 0, ld * n * sizeof *k->AB);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
     const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
@@ -221,6 +229,7 @@ static int agg_setup(kry *k)
   const size_t N = k->N, n = k->n, nc = k->nc = (n + DYN_AGG - 1) / DYN_AGG;
   const double f = k->w->ps / k->w->par.c;
   const double complex *col = k->col;
+  free(k->Ac); free(k->rc); free(k->pivc);
   k->Ac = malloc(nc * nc * sizeof *k->Ac);
   k->rc = malloc(nc * sizeof *k->rc);
   k->pivc = malloc(nc * sizeof *k->pivc);
@@ -320,20 +329,6 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
   }
 }
 
-/* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
-static void givens(double complex a, double complex b, double *c, double complex *s)
-{
-  const double r = sqrt(creal(a * conj(a)) + creal(b * conj(b))), aa = cabs(a);
-  *c = r > 0 ? aa / r : 1;
-  *s = r > 0 ? (aa > 0 ? a / aa : 1) * conj(b) / r : 0;
-}
-static void rotate(double c, double complex s, double complex *a, double complex *b)
-{
-  const double complex t = c * *a + s * *b;
-  *b = -conj(s) * *a + c * *b;
-  *a = t;
-}
-
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
 static void residuals(kry *k, const double complex *B, const double complex *X, int nb,
                       double complex *R, double *rn)
@@ -353,13 +348,14 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
    for both). The two solves share their Krylov space: the directions in which A_0 and A(Omega)
    differ are found once (two separate solves took 24 iterations at N = 512, the block 14-17).
    0 or VEHL_EMAXITER (the true residuals decide). */
-static int kry_block(kry *k, const double complex *B, double complex *X, int nb, size_t *its)
+static int kry_block(kry *k, const double complex *B, double complex *X, int nb, int warm,
+                     size_t *its)
 {
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
   double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
   double cs[2 * DYN_M], bn[2], rn[2];
   double complex *R = k->V; /* the residuals become the first basis vectors */
-  memset(X, 0, (size_t)nb * n * sizeof *X);
+  if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
     residuals(k, B, X, nb, R, rn);
@@ -384,7 +380,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     if (q < nb) { /* one residual in the span of the other (or zero): solve them one at a time */
       if (nb == 1) return VEHL_SUCCESS;
       for (int c = 0; c < 2; c++) {
-        int st = kry_block(k, B + c * n, X + c * n, 1, its);
+        int st = kry_block(k, B + c * n, X + c * n, 1, 1, its);
         if (st) return st;
       }
       return VEHL_SUCCESS;
@@ -414,14 +410,16 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
           const size_t rI = l + (size_t)b - 1;
-          rotate(cs[l * 2 + (size_t)(nb - b)], sn[l * 2 + (size_t)(nb - b)], &h[rI], &h[rI + 1]);
+          const size_t t = l * 2 + (size_t)(nb - b);
+          vehl_dyn_rotate(cs[t], sn[t], &h[rI], &h[rI + 1]);
         }
       for (int b = nb; b >= 1; b--) {
         const size_t rI = j + (size_t)b - 1, r = j * 2 + (size_t)(nb - b);
-        givens(h[rI], h[rI + 1], &cs[r], &sn[r]);
-        rotate(cs[r], sn[r], &h[rI], &h[rI + 1]);
+        vehl_dyn_givens(h[rI], h[rI + 1], &cs[r], &sn[r]);
+        vehl_dyn_rotate(cs[r], sn[r], &h[rI], &h[rI + 1]);
         h[rI + 1] = 0;
-        for (int c = 0; c < nb; c++) rotate(cs[r], sn[r], &G[c * ld + rI], &G[c * ld + rI + 1]);
+        for (int c = 0; c < nb; c++)
+          vehl_dyn_rotate(cs[r], sn[r], &G[c * ld + rI], &G[c * ld + rI + 1]);
       }
       done = 1;
       for (int c = 0; c < nb; c++) {
@@ -455,36 +453,51 @@ static void kry_free(kry *k)
   if (k->bw) fftw_destroy_plan(k->bw);
   fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
   fftw_free(k->col);
-  free(k->row); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
+  free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
   free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv);
   free(k->Ac); free(k->rc); free(k->pivc);
 }
 
-static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx, size_t n)
+/* scratch for up to n = N pressurised arcs (a new state with another n reuses it) */
+static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
 {
   memset(k, 0, sizeof *k);
-  const size_t N = w->N;
-  k->w = w; k->idx = idx; k->n = n; k->N = N;
+  const size_t N = w->N, n = N;
+  k->w = w; k->idx = idx; k->N = N;
   k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
   k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N); k->col = fftw_alloc_complex(N);
   k->row = malloc(6 * n * sizeof *k->row);
+  k->nb = malloc(2 * n * sizeof *k->nb);
   k->diag = malloc(n * sizeof *k->diag);
   k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
   k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
   k->wv = malloc(2 * n * sizeof *k->wv);
-  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->diag || !k->V ||
-      !k->Zv || !k->u || !k->wv)
+  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->nb ||
+      !k->diag || !k->V || !k->Zv || !k->u || !k->wv)
     return VEHL_ENOMEM;
   k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
   k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
   if (!k->fw || !k->bw) return VEHL_EFAILED;
-  for (size_t ii = 0; ii < n; ii++)
-    vehl_reynolds_row(&w->rey, w->h, w->x, idx[ii], k->row + 6 * ii, k->row + 6 * ii + 3);
   return VEHL_SUCCESS;
 }
 
-/* the preconditioner for the operator at (lam1 = lam2, s) */
+/* the steady state's part (rows, the level's LU and its rank-2 correction): once per state */
+static int kry_setup_state(kry *k)
+{
+  const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < k->N ? w->pc : w;
+  for (size_t ii = 0; ii < k->n; ii++) {
+    const size_t i = k->idx[ii];
+    vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
+    k->nb[2 * ii] = (i + 1) % k->N, k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
+  }
+  if (!lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
+  const int st = lu_setup(k, L);
+  k->pc = st ? PC_AGG : L == w ? PC_LU : PC_TWOGRID;
+  return st == VEHL_ENOMEM ? st : VEHL_SUCCESS;
+}
+
+/* the preconditioner for the operator at (lam1 = lam2, s): per frequency */
 static int kry_setup(kry *k)
 {
   const size_t N = k->N, n = k->n;
@@ -496,24 +509,62 @@ static int kry_setup(kry *k)
     k->diag[ii] = 1 / (r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
                                    r[5] * k->col[N - 1]));
   }
-  const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
-  int st = VEHL_EFAILED;
-  if (lu_usable(L)) {
-    k->pc = L == w ? PC_LU : PC_TWOGRID;
-    st = lu_setup(k, L);
-    if (!st && k->pc == PC_TWOGRID) st = band_setup(k);
-  }
+  int st = k->pc == PC_AGG ? VEHL_EFAILED : VEHL_SUCCESS;
+  if (!st && k->pc == PC_TWOGRID) st = band_setup(k);
   if (st == VEHL_ENOMEM) return st;
   if (st) { k->pc = PC_AGG; st = agg_setup(k); }
   return st;
 }
 
-int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double complex s,
-                    double complex ds, double complex *lam, double complex *dlam,
-                    double complex *B, double complex *dB, size_t *its)
-{
+/* the per-steady-state setup kept in the workspace, reused while the fingerprint is unchanged */
+struct vehl_dyn_cache {
   kry k;
-  int st = kry_alloc(&k, w, idx, n);
+  size_t N, n, *idx;
+  unsigned long long key; int ok; /* the fingerprint of the state kept; ok: the setup is built */
+};
+
+void vehl_dyn_cache_free(struct vehl_dyn_cache *c)
+{
+  if (c) { kry_free(&c->k); free(c->idx); free(c); }
+}
+void vehl_dyn_cache_forget(vehl_workspace *w) { if (w->dyn) w->dyn->ok = 0; }
+
+/* the workspace's kept setup for (idx, n), rebuilt if the state changed */
+static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
+{
+  struct vehl_dyn_cache *c = w->dyn;
+  if (c && c->N != w->N) { vehl_dyn_cache_free(c); c = w->dyn = NULL; }
+  int st = VEHL_SUCCESS;
+  if (!c && (c = w->dyn = calloc(1, sizeof *c))) {
+    c->N = w->N;
+    c->idx = malloc(w->N * sizeof *c->idx);
+    st = c->idx ? kry_alloc(&c->k, w, c->idx) : VEHL_ENOMEM;
+  }
+  if (!c) return VEHL_ENOMEM;
+  const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < w->N ? w->pc : w;
+  const unsigned long long key = vehl_dyn_fingerprint(w, L, lu_usable(L), idx, n);
+  c->k.w = w;
+  if (!st && (!c->ok || key != c->key || c->n != n)) {
+    memcpy(c->idx, idx, n * sizeof *idx);
+    c->n = c->k.n = n;
+    c->ok = 0;
+    if (!(st = kry_setup_state(&c->k))) { c->key = key; c->ok = 1; }
+  }
+  if (st) { vehl_dyn_cache_free(c); w->dyn = NULL; return st; }
+  *out = &c->k;
+  return VEHL_SUCCESS;
+}
+
+int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
+                    double complex ds, double complex *lam, double complex *dlam,
+                    double complex *B, double complex *dB, const double complex *X0,
+                    size_t *its)
+{
+  kry *kp = NULL;
+  int st = cache_get(w, idx, n, &kp);
+  if (st) return st;
+  kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
+  const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
   const size_t N = w->N;
   for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
   if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
@@ -523,7 +574,8 @@ int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double
   if (!st) st = kry_setup(&k);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
-  if (!st) st = kry_block(&k, B, X, 2, its);
+  if (!st && X0) memcpy(X, X0, 2 * n * sizeof *X);
+  if (!st) st = kry_block(&k, B, X, 2, X0 != NULL, its);
   if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
     double complex *y = malloc(n * sizeof *y);
     k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;
@@ -536,11 +588,12 @@ int vehl_dyn_krylov(const vehl_workspace *w, const size_t *idx, size_t n, double
     free(y);
     double complex *D = st ? NULL : malloc(2 * n * sizeof *D);
     if (!st && !D) st = VEHL_ENOMEM;
-    if (!st) { memcpy(D, dB, 2 * n * sizeof *D); st = kry_block(&k, D, dB, 2, its); }
+    if (!st) { memcpy(D, dB, 2 * n * sizeof *D); st = kry_block(&k, D, dB, 2, 0, its); }
     free(D);
   }
   if (!st) memcpy(B, X, 2 * n * sizeof *X);
   free(X);
-  kry_free(&k);
+  *kp = k; /* band, aggregate allocations */
+  kp->pc = pc_state;
   return st;
 }

@@ -94,7 +94,9 @@ struct vehl_workspace {
   size_t ls_giveup, ls_collapsed;
   int seq_halve;           /* 1: sequencing halves N level by level (no jump to the coarsest) */
   struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
+  struct vehl_dyn_cache *dyn; /* vehl_dynamics_krylov.c: the GMRES setup of this steady state */
 };
+void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
 
 /* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
    only starts the next one: it stops at this residual (the largest a state may have to count as

@@ -95,6 +95,7 @@ void vehl_workspace_free(vehl_workspace *w)
   free(w->wprev); free(w->wlast);
   vehl_workspace_free(w->keep);
   vehl_workspace_free(w->spare);
+  vehl_dyn_cache_free(w->dyn);
   free(w);
 }
 
