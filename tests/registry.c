@@ -8,6 +8,7 @@ void test_ve(void);
 void test_methods(void);
 void test_operator(void);
 void test_dynamics(void);
+void test_dyncache(void);
 void test_reynolds(void);
 void test_jfo(void);
 void test_liner(void);
@@ -35,6 +36,7 @@ const test_entry vehl_tests[] = {
   {"ve", test_ve},
   {"methods", test_methods},
   {"dynamics", test_dynamics},
+  {"dyncache", test_dyncache},
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"io", test_io},
