@@ -283,8 +283,10 @@ int main(int argc, char **argv)
   if (!f) { fprintf(stderr, "bench: %s\n", vehl_last_error()); return 1; }
   printf("# bench, revision %s: Newton (vehl_solve) vs the paper's method (vehl_baseline_solve)\n",
          vehl_revision());
-  printf("# both: the same N, start (rigid state, eps 0.8), load continuation, grid sequencing from\n"
-         "# N = 128 and stopping test (scaled residual <= 1e-10); the paper's method: dense Eq. 12-13\n"
+  printf("# both: the same N, start (rigid state, eps 0.8), final stopping test (scaled residual <=\n"
+         "# 1e-10) and sweep predictor; each its best continuation and sequencing from N = 128 and\n"
+         "# intermediate tolerance (Newton: tangent predictor, 128 -> N up to 1024, 1e-6; the paper's\n"
+         "# method: secant predictor, halving chain, 1e-8), README. The paper's method: dense Eq. 12-13\n"
          "# matrices, Irons-Tuck factor in [1e-3, 1], damped Broyden load balance. error = max relative\n"
          "# error of eps, h_min, p_max, chi_B, chi_J against the Richardson limit (Newton, N = 2048,\n"
          "# 4096, 8192); |dp| = max |p_paper - p_newton| / max p; medians of 5 (Newton), 3 (paper)\n");
@@ -457,7 +459,8 @@ int main(int argc, char **argv)
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     size_t n = 0, nf = 0;
     printf("\n# Newton cost against N (Fig. 3 HS, cold, grid sequencing from N = 128, Newton-Krylov with\n"
-           "# the multigrid preconditioner from N = 1024; medians of 3 up to N = 16384, then one run):\n"
+           "# the multigrid preconditioner from N = 1024, inexact Newton; medians of 3 up to N = 16384,\n"
+           "# then one run):\n"
            "# a power of two, an odd N (2^k + 1) and the largest prime below 2^k side by side (to 2^17); the dense\n"
            "# reduced Newton up to N = 4096; peak memory: the resident peak of the power-of-two solve's own\n"
            "# process (each row runs in a child); bytes per unknown = peak / N\n");

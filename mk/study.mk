@@ -24,7 +24,7 @@ convergence: $(B)/study/convergence
 	$(call readme-splice,convergence,data/convergence.md,)
 
 # benchmark: the paper's method against Newton, side by side, and cost against N
-BENCH_NMAX ?= 524288
+BENCH_NMAX ?= 1048576
 bench: $(B)/study/bench figures/workprecision.gp $(B)/h5cols
 	$< data/bench.h5 $(BENCH_NMAX) | tee data/bench.txt.tmp && mv data/bench.txt.tmp data/bench.txt
 	gnuplot -e "data='data/bench.h5'; out='figures/workprecision'; h5cols='$(B)/h5cols'" figures/workprecision.gp

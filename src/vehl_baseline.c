@@ -12,8 +12,9 @@ sign and the iteration stalls), carried from one journal position to the next.
 Outer loop: the load balance on the journal centre by Broyden's method (finite-difference initial
 Jacobian, carried across loads and grids, refreshed after a failure; the step halved while the
 load residual does not decrease or the film would close).
-Driver: the Newton solver's start (vehl_ws_start_eps), its stopping tests (intermediate loads
-and coarse grids to VEHL_STEP_TOL, the answer to tol), its warm-start secant (vehl_ws_predict);
+Driver: the Newton solver's start (vehl_ws_start_eps), its final stopping test (tol; intermediate
+loads and coarse grids to tol_step, this method's best, 1e-8), its warm-start secant
+(vehl_ws_predict);
 the load continuation (geometric steps with a secant predictor, clipped to the target) and the
 grid sequencing (a halving chain from N/2, piecewise-constant prolongation) are the strategy the
 Newton solver had before its tangent predictor and its jump from the coarsest level (which need
@@ -38,7 +39,11 @@ vehl_baseline_opts vehl_baseline_opts_default(void)
   b.max_iter = 2000;
   b.max_outer = 40;
   b.sequencing = 1;
-  b.tol_step = VEHL_STEP_TOL; /* as vehl_solve's intermediate loads and coarse levels */
+  /* intermediate loads and coarse grids: Newton's VEHL_STEP_TOL (1e-6) was measured 9 times
+     slower for this method at Fig. 2, N = 1024 (4.9 s against 0.54 s: the fine grid's fixed
+     point from a looser coarse start); 1e-8 is its best at the four paper points (within 10 %
+     of 1e-6 at HS, SH, SS, faster than the final tol everywhere) */
+  b.tol_step = 1e-8;
   b.warm = 0;
   return b;
 }

@@ -30,7 +30,8 @@ typedef struct {
   size_t max_outer;  /* load-balance (Broyden) iterations per load step */
   int sequencing;    /* 1: grid sequencing as vehl_solve (N >= 256, even: start from N/2) */
   double tol_step;   /* stopping test of intermediate loads and coarse grids (scaled residual);
-                        default 1e-6, as vehl_solve's; 0: the final tolerance */
+                        default 1e-8 (measured best for this method;
+                        vehl_solve's own is 1e-6); 0: the final tolerance */
   int warm;          /* 1: start from the workspace's current state (same N), e.g. a sweep;
                         falls back to the cold start if that fails */
 } vehl_baseline_opts;

@@ -101,7 +101,7 @@ void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
 /* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
    only starts the next one: it stops at this residual (the largest a state may have to count as
    one, VEHL_TOL_MAX), not at tol (measured: the paper points, N = 1024: 6 % fewer iterations).
-   The baseline's default tol_step is the same (vehl_baseline.c: the same stopping tests). */
+   The baseline's default tol_step is its own best, 1e-8 (vehl_baseline.c). */
 #define VEHL_STEP_TOL 1e-6
 
 /* angle reduced to [0, 2 pi) */
