@@ -22,6 +22,7 @@ one after the other.
 #include <math.h>
 #include <pthread.h>
 #include <stdint.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -274,6 +275,11 @@ static void run_faults(void)
   char o[300], t[320], cmd[2048];
   snprintf(o, sizeof o, "%s/sig.h5", dir);
   snprintf(t, sizeof t, "%s.tmp*", o);
+  /* a runner started in the background of a script (`nohup make check &`) inherits SIGINT and
+     SIGQUIT ignored, and so would the program under test (an ignored signal stays ignored, as
+     it should: tested below with SIGHUP); these checks ask about catchable signals, so the
+     runner restores their default action for its children, and its own afterwards */
+  void (*old_int)(int) = signal(SIGINT, SIG_DFL), (*old_quit)(int) = signal(SIGQUIT, SIG_DFL);
   /* signals while the temporary file exists: it is removed, the signal is the exit status */
   static const char *sigs[] = {"QUIT", "USR1", "USR2", "ALRM", "TERM", "INT"};
   static const int num[] = {3, 10, 12, 14, 15, 2};
@@ -297,6 +303,8 @@ static void run_faults(void)
     check_true(lab, strstr(out, "tmp-seen") && strstr(out, want) && !exists(o) && !exists(t),
                "%s; file %d tmp %d", oneline(out), exists(o), exists(t));
   }
+  signal(SIGINT, old_int);
+  signal(SIGQUIT, old_quit);
   /* nohup: an ignored SIGHUP stays ignored, the run completes and writes its file */
   remove(o);
   snprintf(cmd, sizeof cmd,
