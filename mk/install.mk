@@ -50,7 +50,7 @@ $(B)/prefix.%: | $(B)/.dir
 	rm -f $(B)/prefix.* && touch $@
 
 # public headers only: vehl_solver_impl.h is the solver's private workspace
-HEADERS = $(filter-out src/vehl_solver_impl.h,$(wildcard src/*.h))
+HEADERS = $(filter-out src/%_impl.h,$(wildcard src/*.h))
 # the installed files, relative to $(DESTDIR)$(PREFIX): install and uninstall share this list
 INSTALLED = bin/vehl lib/libvehl.a lib/$(notdir $(SHLIB)) lib/$(SONAME) lib/libvehl.so \
   lib/pkgconfig/vehl.pc share/man/man1/vehl.1 $(HEADERS:src/%=include/vehl/%)

@@ -61,30 +61,6 @@ static void pad_update(struct vehl_operator *op)
   for (size_t j = 0; j < L / 2 + 1; j++) op->lam_pad[j] = ((double complex *)op->pc)[j] / (double)L;
 }
 
-double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length)
-{
-  const double kappa = 3 - 4 * nu;
-  const long an = labs(n);
-  switch (kernel) {
-  case VEHL_KERNEL_HALFPLANE:
-    return an == 0 ? 0.0 : 2 * (1 - nu * nu) / (double)an;
-  case VEHL_KERNEL_BEARING:
-    if (an == 0) return 1 + nu; /* Lame: hole under internal pressure */
-    if (an == 1)                /* paper Eq. 8, n = 1 (Kelvin log term, rigid translation) */
-      return (1 + nu) * (0.25 - kappa * (2 * log(radius / ref_length) + 1) / (2 * (kappa + 1)));
-    return 0.5 * (1 + nu) * (kappa / (an - 1.0) + 1.0 / (an + 1.0));
-  case VEHL_KERNEL_JOURNAL:
-    if (an == 0) return -(1 + nu) * (1 - 2 * nu); /* Lame: disk under external pressure */
-    if (an == 1) /* minus the n = 1 term of paper Eq. 10 with A' = -A */
-      return -(1 + nu) * ((1 - (kappa * kappa + 1) * log(radius / ref_length)) / (2 * (kappa + 1))
-                          - 0.5 + 0.25 * kappa);
-    return -0.5 * (1 + nu) * (kappa / (an + 1.0) + 1.0 / (an - 1.0));
-  case VEHL_KERNEL_LINER:
-    return NAN;
-  }
-  return 0.0;
-}
-
 vehl_operator *vehl_operator_alloc(size_t N)
 {
   if (N < 8) {
@@ -467,11 +443,89 @@ int vehl_operator_apply_fdiff(vehl_operator *op, const double *p, double *u, dou
   return VEHL_SUCCESS;
 }
 
+/* The edge eigenvalues fast (2 x ALIAS_E alias terms a mode were a third of a cold solve at N =
+   1024 with viscoelastic bodies). edge_eig(m) = edge_term(m) + s2 V(m), V(m) = sum_{q != 0}
+   gt(m + qN) 2i / ((m + qN) pi/N) with its tail estimate, s2 = sin^2(m pi/N). V is analytic in a
+   real m on [0, N/2]: its nearest singularities (q = -1: the pole of g at |n| = 1, of 1/n at 0)
+   sit at m = N - 1 and N, so a Chebyshev interpolant of EDGE_NODES points is exact to round-off.
+   Checked at three modes between nodes and g against vehl_kernel_g: a miss -> edge_eig. */
+#define EDGE_NODES 33
+#define EDGE_MIN 256
+/* gt at a real n, |n| >= 2, the rational kernels (NAN for others) */
+static double complex gt_real(const kernel_ctx *k, double n)
+{
+  const double g = vehl_kernel_g_real(k->kernel, n, k->nu);
+  double re = k->Jinf, im = 0;
+  const double w = n * k->omega + k->Omega;
+  for (size_t t = 0; t < k->nt; t++) {
+    const double x = w * k->m->tau[t], c = k->Cf[t] / (1 + x * x);
+    re += c;
+    im -= c * x;
+  }
+  return g * re + I * (g * im);
+}
+static double complex edge_v(const kernel_ctx *k, double m)
+{
+  const double N = (double)k->N;
+  double complex acc = 0, F = 0;
+  for (long q = 1; q <= ALIAS_E; q++) {
+    const double np = m + (double)q * N, nm = m - (double)q * N;
+    F = gt_real(k, np) * 2.0 * I / (M_PI * np / N) + gt_real(k, nm) * 2.0 * I / (M_PI * nm / N);
+    acc += F;
+  }
+  const double Q = ALIAS_E;
+  return acc + F * Q * Q * Q / (2 * (Q + 0.5) * (Q + 0.5));
+}
+static double complex cheb_eval(const double complex *a, int K, double t) /* Clenshaw */
+{
+  double complex b1 = 0, b2 = 0, b0;
+  for (int j = K - 1; j >= 1; j--) { b0 = a[j] + 2 * t * b1 - b2; b2 = b1; b1 = b0; }
+  return a[0] + t * b1 - b2;
+}
+/* 1 if the fast path filled op->lambda_edge */
+static int build_edge_fast(vehl_operator *op, const kernel_ctx *k)
+{
+  const size_t N = op->N, M = N / 2 + 1;
+  if (N < EDGE_MIN || k->kernel == VEHL_KERNEL_LINER) return 0;
+  const long nt[2] = {(long)N + 3, -(long)N - 5};
+  for (int t = 0; t < 2; t++) {
+    const double complex a = gt_real(k, (double)nt[t]), b = gt(k, nt[t]);
+    if (!(cabs(a - b) <= 1e-13 * cabs(b))) return 0;
+  }
+  enum { K = EDGE_NODES };
+  const double hw = 0.25 * (double)N, ctr = hw; /* [0, N/2] */
+  double complex V[K], a[K];
+  double vmax = 0;
+  for (int j = 0; j < K; j++) {
+    V[j] = edge_v(k, ctr + hw * cos(M_PI * j / (K - 1)));
+    vmax = fmax(vmax, cabs(V[j]));
+  }
+  for (int j = 0; j < K; j++) { /* Chebyshev coefficients (DCT-I of the node values) */
+    double complex s = 0.5 * (V[0] + ((j & 1) ? -V[K - 1] : V[K - 1]));
+    for (int i = 1; i < K - 1; i++) s += V[i] * cos(M_PI * j * i / (K - 1));
+    a[j] = s * 2.0 / (K - 1);
+  }
+  a[0] *= 0.5;
+  a[K - 1] *= 0.5;
+  const int chk[3] = {3, K / 2, K - 5};
+  for (int t = 0; t < 3; t++) {
+    const double mm = round(ctr + hw * cos(M_PI * (chk[t] + 0.5) / (K - 1)));
+    if (!(cabs(cheb_eval(a, K, (mm - ctr) / hw) - edge_v(k, mm)) <= 1e-13 * vmax)) return 0;
+  }
+  for (size_t j = 0; j < M; j++) {
+    const double sm = sin(M_PI * (double)j / (double)N), s2 = sm * sm;
+    op->lambda_edge[j] =
+        op->R * (edge_term(k, (long)j, s2) + s2 * cheb_eval(a, K, ((double)j - ctr) / hw));
+  }
+  return 1;
+}
+
 static void build_edge(vehl_operator *op)
 {
   const size_t N = op->N, M = N / 2 + 1;
   kernel_ctx k = ctx_make(op->kernel, &op->mat, op->R, op->omega, op->Lref, N, op->Ro, 0.0);
-  for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
+  if (!build_edge_fast(op, &k))
+    for (size_t j = 0; j < M; j++) op->lambda_edge[j] = op->R * edge_eig(&k, (long)j);
   op->lambda_edge[0] = 0;
   if (N % 2 == 0) op->lambda_edge[N / 2] = creal(op->lambda_edge[N / 2]);
   op->edge_ready = 1;

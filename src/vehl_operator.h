@@ -39,6 +39,8 @@ typedef enum {
    reproduces the paper's Eqs. 8 and 10 (lengths in metres). VEHL_KERNEL_LINER has a second
    radius instead of a reference length: NAN here, use vehl_liner_g. */
 double vehl_kernel_g(vehl_kernel kernel, long n, double nu, double radius, double ref_length);
+/* g_n at a real n, |n| >= 2 (the rational kernels; NAN for the liner): vehl_kernel.c */
+double vehl_kernel_g_real(vehl_kernel kernel, double n, double nu);
 
 /* Dimensionless Fourier compliance g_n [-] of a liner bonded in a rigid housing (issue 15,
    vehl_liner.c): the annulus R_B <= r <= R_o [m], u = 0 at r = R_o, pressure without shear on

@@ -9,6 +9,7 @@ void test_methods(void);
 void test_operator(void);
 void test_dynamics(void);
 void test_dyncache(void);
+void test_edgefast(void);
 void test_reynolds(void);
 void test_jfo(void);
 void test_liner(void);
@@ -37,6 +38,7 @@ const test_entry vehl_tests[] = {
   {"methods", test_methods},
   {"dynamics", test_dynamics},
   {"dyncache", test_dyncache},
+  {"edgefast", test_edgefast},
   {"digitised", test_digitised},
   {"regression", test_regression},
   {"io", test_io},
