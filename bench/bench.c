@@ -389,9 +389,9 @@ int main(int argc, char **argv)
     vehl_io_attr_double(f, g, "iterations", (double)itn, "1");
   }
   {
-    enum { NP = 12, REP = 3 };
+    enum { NP = 12, REP = 5 };
     const size_t N = 1024;
-    double wJ[NP], tw[REP], tp[NP];
+    double wJ[NP], tw[REP], tp[REP * (NP - 1)];
     int fails = 0;
     for (int k = 0; k < NP; k++) wJ[k] = -0.25 * pow(40.0, k / (NP - 1.0));
     for (int rep = 0; rep < REP; rep++) {
@@ -403,18 +403,18 @@ int main(int argc, char **argv)
         vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, wJ[k], N);
         double t1 = now();
         fails += (k ? vehl_solve_warm(w, &p, &o, r) : vehl_solve(w, &p, &o, r)) != 0;
-        if (rep == 0) tp[k] = now() - t1;
+        if (k) tp[rep * (NP - 1) + k - 1] = now() - t1;
       }
       tw[rep] = now() - t0;
       vehl_result_free(r);
       vehl_workspace_free(w);
     }
-    double warm[NP - 1];
-    for (int k = 1; k < NP; k++) warm[k - 1] = tp[k];
-    double tot = median(tw, REP), mw = median(warm, NP - 1);
+    double tot = median(tw, REP), mw = median(tp, REP * (NP - 1)); /* every warm point of every
+                                                                      repeat */
     printf("warm sweep (examples/hs-sweep.ini: HS, F = 2.2e-3, w_J -0.25 .. -10, 12 points, N = 1024):"
            "\n  %.1f ms the sweep (median of %d), %.2f ms a point on average, median warm point %.2f ms"
-           " (target <= 2 ms), %d failed\n", 1e3 * tot, REP, 1e3 * tot / NP, 1e3 * mw, fails);
+           " (of all %d, target <= 2 ms), %d failed\n", 1e3 * tot, REP, 1e3 * tot / NP, 1e3 * mw,
+           REP * (NP - 1), fails);
     vehl_io_attr_double(f, "/warm_sweep", "time", tot, "s");
     vehl_io_attr_double(f, "/warm_sweep", "median_warm_point", mw, "s");
   }
