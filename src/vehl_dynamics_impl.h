@@ -10,6 +10,14 @@ eigenvalues at a frequency), vehl_dynamics_krylov.c (the GMRES solves on fine gr
 #include "vehl_solver_impl.h"
 #include "vehl_operator.h"
 #include <complex.h>
+/* C11's CMPLX: glibc defines it for GCC only; clang (the fuzzing build) gets the builtin */
+#ifndef CMPLX
+#if defined(__clang__)
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#else
+#define CMPLX(x, y) ((double complex)((double)(x) + I * (double)(y)))
+#endif
+#endif
 
 /* The film compliance's eigenvalues at Omega, lambda = lambda^B - lambda^J [m/Pa] (unnormalised,
    the order of vehl_operator_eigenvalues_shift); tmp: N of scratch. */
