@@ -72,7 +72,6 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
                             512, 1.7x faster at 1024, 40x at 16384) */
-#define VEHL_STEP_ITER 12
 /* a continuation step gives up after this many consecutive line searches that cut the step below
    1/16 (vehl_newton.c): such a step creeps (measured: 9 iterations at alpha 1e-3 .. 4e-6 before
    the budget ran out, HS, N = 128, 111 -> 220 N/m); the halved step converges in a few */

@@ -26,6 +26,7 @@ lambda^B - lambda^J): at most 1.7e-15 relative per mode for N = 512 ... 2048 and
 interval: the check sends those to the direct sums); about 10 times faster at N = 512.
 */
 #include "vehl_dynamics_impl.h"
+#include "vehl_cheb_impl.h"
 #include "vehl_error.h"
 #include <math.h>
 #include <stdlib.h>
@@ -119,17 +120,6 @@ static int eig_setup(eig_ctx *c, vehl_kernel kernel, const vehl_material *m, dou
   return 1;
 }
 
-/* Clenshaw: sum'_j a_j T_j(t) */
-static double complex cheb_eval(const double complex *a, int K, double t)
-{
-  double complex b1 = 0, b2 = 0;
-  for (int j = K - 1; j >= 1; j--) {
-    const double complex b0 = a[j] + 2 * t * b1 - b2;
-    b2 = b1;
-    b1 = b0;
-  }
-  return a[0] + t * b1 - b2;
-}
 
 /* the eigenvalues of one body (as vehl_operator_eigenvalues_shift: lambda[j], mode j for
    j <= N/2, j - N above) */
@@ -165,7 +155,7 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
   const int chk[3] = {3, K / 2, K - 5};
   for (int t = 0; t < 3 && interp; t++) {
     const double mm = round(ctr + hw * cos(M_PI * (chk[t] + 0.5) / (K - 1)));
-    interp = cabs(cheb_eval(a, K, (mm - ctr) / hw) - alias_u(&c, mm)) <= 1e-14 * umax;
+    interp = cabs(vehl_cheb_eval(a, K, (mm - ctr) / hw) - alias_u(&c, mm)) <= 1e-14 * umax;
   }
   for (size_t j = 0; j < N; j++) {
     const long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
@@ -173,7 +163,7 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
     double complex l = labs(mm) >= 2 ? gt_fast(&c, (double)mm) : gt_lib(&c, mm);
     if (mm != 0) {
       l *= sm / x;
-      l += sm * (interp ? cheb_eval(a, K, ((double)mm - ctr) / hw) : alias_u(&c, (double)mm));
+      l += sm * (interp ? vehl_cheb_eval(a, K, ((double)mm - ctr) / hw) : alias_u(&c, (double)mm));
     }
     lam[j] = R * l;
   }

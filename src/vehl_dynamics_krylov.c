@@ -116,8 +116,6 @@ static int lu_usable(const vehl_workspace *L)
   return n0 >= 4 && (L->last_m == n0 + 2 || L->last_m == n0);
 }
 
-/* the coarse arc holding the centre of fine arc i (as the steady V-cycle, vehl_krylov.c) */
-static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * Nc) / (2 * N); }
 
 static int lu_setup(kry *k, const vehl_workspace *L)
 {
@@ -133,7 +131,7 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
-    k->lpos[ii] = cp[Nc == N ? i : coarse_arc(i, N, Nc)];
+    k->lpos[ii] = cp[Nc == N ? i : vehl_coarse_arc(i, N, Nc)];
   }
   free(cp);
   if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */

@@ -12,6 +12,7 @@ first column wrapped to length 2N - 1, zero-padded to the smallest 7-smooth leng
 */
 #include "vehl_operator.h"
 #include "vehl_error.h"
+#include "vehl_cheb_impl.h"
 #include <fftw3.h>
 #include <math.h>
 #include <pthread.h>
@@ -476,12 +477,6 @@ static double complex edge_v(const kernel_ctx *k, double m)
   const double Q = ALIAS_E;
   return acc + F * Q * Q * Q / (2 * (Q + 0.5) * (Q + 0.5));
 }
-static double complex cheb_eval(const double complex *a, int K, double t) /* Clenshaw */
-{
-  double complex b1 = 0, b2 = 0, b0;
-  for (int j = K - 1; j >= 1; j--) { b0 = a[j] + 2 * t * b1 - b2; b2 = b1; b1 = b0; }
-  return a[0] + t * b1 - b2;
-}
 /* 1 if the fast path filled op->lambda_edge */
 static int build_edge_fast(vehl_operator *op, const kernel_ctx *k)
 {
@@ -510,12 +505,12 @@ static int build_edge_fast(vehl_operator *op, const kernel_ctx *k)
   const int chk[3] = {3, K / 2, K - 5};
   for (int t = 0; t < 3; t++) {
     const double mm = round(ctr + hw * cos(M_PI * (chk[t] + 0.5) / (K - 1)));
-    if (!(cabs(cheb_eval(a, K, (mm - ctr) / hw) - edge_v(k, mm)) <= 1e-13 * vmax)) return 0;
+    if (!(cabs(vehl_cheb_eval(a, K, (mm - ctr) / hw) - edge_v(k, mm)) <= 1e-13 * vmax)) return 0;
   }
   for (size_t j = 0; j < M; j++) {
     const double sm = sin(M_PI * (double)j / (double)N), s2 = sm * sm;
     op->lambda_edge[j] =
-        op->R * (edge_term(k, (long)j, s2) + s2 * cheb_eval(a, K, ((double)j - ctr) / hw));
+        op->R * (edge_term(k, (long)j, s2) + s2 * vehl_cheb_eval(a, K, ((double)j - ctr) / hw));
   }
   return 1;
 }

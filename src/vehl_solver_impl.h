@@ -104,6 +104,15 @@ void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
    The baseline's default tol_step is its own best, 1e-8 (vehl_baseline.c). */
 #define VEHL_STEP_TOL 1e-6
 
+/* a continuation step's (and a warm start's) Newton budget */
+#define VEHL_STEP_ITER 12
+
+/* the coarse arc holding the centre of fine arc i (sequencing levels need not nest) */
+static inline size_t vehl_coarse_arc(size_t i, size_t N, size_t Nc)
+{
+  return ((2 * i + 1) * Nc) / (2 * N);
+}
+
 /* angle reduced to [0, 2 pi) */
 double vehl_wrap_angle(double a);
 

@@ -36,7 +36,6 @@ loads), and last to the sequenced cold solve (vehl_solve, vehl_continuation.c).
 #include <stdlib.h>
 #include <string.h>
 
-#define VEHL_STEP_ITER 12 /* a continuation step's Newton budget (as in vehl_continuation.c) */
 #define VEHL_ARC_WARM_MAX 2048 /* the arclength corrector's dense LU: grids up to here */
 #define VEHL_WARM_REFRESH 2 /* level refreshes per warm solve at most */
 #define VEHL_WARM_LEVELS 24 /* the deepest chain of kept levels walked */
@@ -105,8 +104,6 @@ static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
   return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
 }
 
-/* the coarse arc holding the centre of fine arc i (as in vehl_krylov.c) */
-static size_t coarse_arc(size_t i, size_t N, size_t Nc) { return ((2 * i + 1) * Nc) / (2 * N); }
 
 /* the kept levels below w, finest first; their number */
 static size_t levels(vehl_workspace *w, vehl_workspace **lv)
@@ -145,7 +142,7 @@ static int refresh_levels(vehl_workspace *w)
     memset(c->x, 0, Nc * sizeof(double));
     memset(cnt, 0, Nc * sizeof(double));
     for (size_t i = 0; i < N; i++) {
-      const size_t j = coarse_arc(i, N, Nc);
+      const size_t j = vehl_coarse_arc(i, N, Nc);
       c->x[j] += f->x[i];
       cnt[j] += 1;
     }
