@@ -69,9 +69,20 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
 }
 
 #define VEHL_SEQ_MIN 128
+/* the continuation of the VEHL_SEQ_MIN level (when it starts a finer grid) runs on VEHL_SEQ_FLOOR
+   arcs up to VEHL_FLOOR_FRAC of the load, then on its own arcs: a dense step on half the arcs
+   costs a third (measured: 17 against 50 us). Not up to the full load: the 64-arc film at the
+   full load of a soft bearing starts the 128-arc Newton at |F| = 9, and it fails (HS, SS), while
+   at half the load the 128-arc Newton converges in 3 iterations. */
+#define VEHL_SEQ_FLOOR 64
+#define VEHL_FLOOR_FRAC 0.5
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
-#define VEHL_NK_MIN 1024 /* from here on Newton-Krylov beats the dense reduced LU (measured: equal at
-                            512, 1.7x faster at 1024, 40x at 16384) */
+#define VEHL_NK_MIN 1024 /* grids up to here start straight from the coarsest level */
+/* the largest grid solved by the dense reduced LU when a finer one is sequenced: from twice the
+   coarsest level on, Newton-Krylov with the multigrid preconditioner beats it (measured, paper
+   points, cold, after the V-cycle of v0.2: N = 512 2.1-3.2 ms against 4.8-6.6 ms dense; N = 256
+   1.8-2.9 against 2.3-3.5 ms) */
+#define VEHL_DENSE_MAX VEHL_SEQ_MIN
 /* a continuation step gives up after this many consecutive line searches that cut the step below
    1/16 (vehl_newton.c): such a step creeps (measured: 9 iterations at alpha 1e-3 .. 4e-6 before
    the budget ran out, HS, N = 128, 111 -> 220 N/m); the halved step converges in a few */
@@ -81,6 +92,11 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
    fold buys nothing the arclength continuation does not do (measured: the sweep step across
    the fold of Fig. 7, N = 512: 16 s with 1e-3) */
 #define VEHL_RHO_MIN 1e-2
+/* Tried for the continuation and dropped (measured, paper points and tests/test_arclength.c):
+   intermediate loads to 1e-3 with a film-only check and a budget of 8 (12 % fewer iterations at
+   N = 128, but the fold cases at N = 128 then land on the other branch or stall, and the N = 512
+   S-curve goes around 4 folds instead of 2); a step control by the last step's Newton count (no
+   gain at VEHL_STEP_TOL). */
 int vehl_ws_validity(vehl_workspace *w, int report)
 {
   const size_t N = w->N;
@@ -215,6 +231,10 @@ static int continuation(vehl_workspace *w, double W0, double W1)
        it, onto another branch (measured: HS, F = 4e-3, w_J = -0.25, N = 128 lands at chi_B =
        2.87e-3 instead of the light-load branch's 3.32e-3, tests/test_arclength.c) */
     rho = sqrt(rho);
+    /* a step capped at W1 would be tried again unchanged while the halved ratio still reaches
+       W1 (the same state, predictor and load: the same failure, measured): halve on to the
+       first ratio that does not, the same next attempt as the halvings would reach */
+    while (Wn == W1 && Wc * rho >= W1 * (1 - 1e-12) && rho >= 1.0 + VEHL_RHO_MIN) rho = sqrt(rho);
     if (rho < 1.0 + VEHL_RHO_MIN) {
       if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL) {
         vehl_ws_set_load(w, Wn, angle);
@@ -332,7 +352,7 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
   /* the finest level decides where the dense LU at the bottom of the Krylov levels' multigrid
      preconditioner sits (vehl_krylov.c) */
   const size_t dense_max = w->dense_max ? w->dense_max
-                           : VEHL_NK_MIN / 2; /* the V-cycle (vehl_krylov.c) spans any ratio */
+                           : VEHL_DENSE_MAX; /* the V-cycle (vehl_krylov.c) spans any ratio */
   /* the coarse level of the last solve on w, when it fits: no allocation, and its operators are
      kept by its plan (measured: 0.2-0.3 ms of a 1024-arc solve) */
   const int reuse = w->spare && w->spare->N == Nc;
@@ -382,7 +402,8 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
                                 w->resid);
     if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
     if (st == VEHL_SUCCESS) {
-      if (!w->keep) vehl_workspace_free(wc);
+      if (!w->keep && !w->spare) w->spare = wc; /* the next solve's coarse level */
+      else if (!w->keep) vehl_workspace_free(wc);
       return VEHL_SUCCESS;
     }
     if (w->keep) { w->keep = NULL; w->pc = NULL; }
@@ -427,8 +448,9 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   if (w->N >= 2 * VEHL_SEQ_MIN && !w->no_sequence) {
     const size_t N = w->N;
     size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
-    if (!w->seq_halve && N <= VEHL_NK_MIN)
-      while ((Nc + 1) / 2 >= VEHL_SEQ_MIN) Nc = (Nc + 1) / 2;
+    /* up to VEHL_NK_MIN arcs straight from VEHL_SEQ_MIN itself (not from the halving chain's
+       last level, up to twice as fine: N = 362 from 181 cost 5.3-8.8 ms, from 128 2.1-3.4) */
+    if (!w->seq_halve && N <= VEHL_NK_MIN) Nc = VEHL_SEQ_MIN;
     if (sequenced(w, par, Nc, 0) == VEHL_SUCCESS)
       return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
     if (Nc != (N + 1) / 2) {
@@ -446,6 +468,24 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (w->seq_inner && w->N > VEHL_SEQ_CONT_MAX) return VEHL_ESTALL;
     if (w->opt.verbose) fprintf(stderr, " grid sequencing from N = %zu failed: continuation\n", Nc);
     memset(&w->stats, 0, sizeof w->stats);
+  }
+  /* the coarsest level of a sequenced solve: its continuation on VEHL_SEQ_FLOOR arcs up to
+     VEHL_FLOOR_FRAC of the load, on its own arcs from there; if that fails, all on its own */
+  if (w->seq_inner && !w->no_sequence && !w->seq_halve && w->N == VEHL_SEQ_MIN &&
+      par->W * VEHL_FLOOR_FRAC > vehl_ws_rigid_capacity(w, 0.8)) {
+    vehl_params pq = *par;
+    pq.W = par->W * VEHL_FLOOR_FRAC;
+    vehl_ws_set_load(w, pq.W, par->load_angle);
+    st = sequenced(w, &pq, VEHL_SEQ_FLOOR, 0);
+    if (st == VEHL_SUCCESS) st = continuation(w, pq.W, par->W);
+    if (st == VEHL_SUCCESS && w->par.W == par->W)
+      return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
+    if (w->opt.verbose)
+      fprintf(stderr, " continuation from N = %d failed (status %d): on N = %zu\n",
+              VEHL_SEQ_FLOOR, st, w->N);
+    memset(&w->stats, 0, sizeof w->stats);
+    vehl_ws_set_load(w, par->W, par->load_angle);
+    w->stats.load_fraction = 0;
   }
   /* start where the rigid bearing would run at eps = EPS0 (half-Sommerfeld estimate; the rigid
      Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
