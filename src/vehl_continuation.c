@@ -441,11 +441,12 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* grid sequencing: on a fine grid, solve on a coarser grid first and start from that
      solution (linear interpolation); the fine Newton then needs a few iterations instead of a
      whole continuation (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). A grid
-     up to VEHL_NK_MIN arcs starts straight from the coarsest level (VEHL_SEQ_MIN up to twice
-     that), the rest from half their arcs (recursively). If the fine Newton from the coarsest
+     above 9/8 VEHL_SEQ_MIN and up to VEHL_NK_MIN arcs starts straight from VEHL_SEQ_MIN (N = 152
+     .. 216 solved on their own arcs cost 2-5x N = 256, measured), the rest from half their arcs
+     (recursively). If the fine Newton from the coarsest
      level fails, the chain of halvings is tried (its levels on the sides of a fold resolve it
      on the coarsest grid that sees it); if that fails too, the continuation below. */
-  if (w->N >= 2 * VEHL_SEQ_MIN && !w->no_sequence) {
+  if (w->N > VEHL_SEQ_MIN + VEHL_SEQ_MIN / 8 && !w->no_sequence) {
     const size_t N = w->N;
     size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
     /* up to VEHL_NK_MIN arcs straight from VEHL_SEQ_MIN itself (not from the halving chain's

@@ -259,16 +259,23 @@ int vehl_solver_test(const vehl_workspace *w, double tol)
 {
   return w->resid <= fmax(tol, residual_floor(w)) ? VEHL_SUCCESS : VEHL_CONTINUE;
 }
+/* a continuation step (w->ls_giveup set) whose residual rose this far above its start has left
+   the basin: it gives up, to be halved (measured: SS, N = 128, the step 155 -> 220 N/m went 0.22
+   -> 19 -> 29 and failed after its 12 iterations anyway; the steps that converged at the paper
+   points rose at most 5.3x, SH 28 -> 56 N/m; 10 and 20 cost iterations at HS and SH) */
+#define VEHL_STEP_DIVERGE 50.0
 /* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
 int vehl_ws_newton(vehl_workspace *w, size_t max_iter)
 {
   vehl_ws_reset_watch(w);
   w->ls_collapsed = 0;
+  const double r0 = w->resid;
   for (size_t it = 0; it < max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
     int st = vehl_solver_iterate(w);
     if (st) return st;
     if (w->ls_giveup && w->ls_collapsed >= w->ls_giveup) return VEHL_ESTALL;
+    if (w->ls_giveup && w->resid > VEHL_STEP_DIVERGE * r0) return VEHL_ESTALL;
   }
   return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
 }
