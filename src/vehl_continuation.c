@@ -75,7 +75,7 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
    full load of a soft bearing starts the 128-arc Newton at |F| = 9, and it fails (HS, SS), while
    at half the load the 128-arc Newton converges in 3 iterations. */
 #define VEHL_SEQ_FLOOR 64
-#define VEHL_FLOOR_FRAC 0.5
+#define VEHL_FLOOR_FRAC M_SQRT1_2
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* grids up to here start straight from the coarsest level */
 /* the largest grid solved by the dense reduced LU when a finer one is sequenced: from twice the
@@ -443,15 +443,16 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
      whole continuation (measured: N = 4096, Fig. 2 case, 26 s cold, about 1 s sequenced). A grid
      above 9/8 VEHL_SEQ_MIN and up to VEHL_NK_MIN arcs starts straight from VEHL_SEQ_MIN (N = 152
      .. 216 solved on their own arcs cost 2-5x N = 256, measured), the rest from half their arcs
-     (recursively). If the fine Newton from the coarsest
-     level fails, the chain of halvings is tried (its levels on the sides of a fold resolve it
-     on the coarsest grid that sees it); if that fails too, the continuation below. */
+     (recursively; up to 9/8 VEHL_NK_MIN straight, so that 2^k + 1 arcs have the levels of 2^k).
+     If the fine Newton from the coarsest level fails, the chain of halvings is tried (its levels
+     on the sides of a fold resolve it on the coarsest grid that sees it); if that fails too, the
+     continuation below. */
   if (w->N > VEHL_SEQ_MIN + VEHL_SEQ_MIN / 8 && !w->no_sequence) {
     const size_t N = w->N;
     size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
     /* up to VEHL_NK_MIN arcs straight from VEHL_SEQ_MIN itself (not from the halving chain's
        last level, up to twice as fine: N = 362 from 181 cost 5.3-8.8 ms, from 128 2.1-3.4) */
-    if (!w->seq_halve && N <= VEHL_NK_MIN) Nc = VEHL_SEQ_MIN;
+    if (!w->seq_halve && N <= VEHL_NK_MIN + VEHL_NK_MIN / 8) Nc = VEHL_SEQ_MIN;
     if (sequenced(w, par, Nc, 0) == VEHL_SUCCESS)
       return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
     if (Nc != (N + 1) / 2) {
