@@ -325,7 +325,11 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
     else w->wprev_ok = 0;
     free(xw);
   }
-  if (!done && o->sequencing && N >= 256 && N % 2 == 0) {
+  /* the halving chain down to 128 arcs, and below that to the floor level when 128 is an inner
+     level (the Newton solver's VEHL_SEQ_FLOOR; measured for this method: -21 .. +7 %, mean -3 %,
+     at the paper points, N = 256 and 512, at the full load; to a part of the load, as the Newton
+     solver, slower) */
+  if (!done && o->sequencing && (N >= 256 || (inner && N == 2 * VEHL_SEQ_FLOOR)) && N % 2 == 0) {
     vehl_params pc = *par;
     pc.N = N / 2;
     vehl_workspace *wc = vehl_workspace_alloc(N / 2);
@@ -348,10 +352,11 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
     if (!done && inner) goto out; /* the finest grid runs the one continuation */
   }
   if (!done) { /* the Newton solver's start (vehl_solve) and continuation */
-    double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, 0.8));
+    const double eps0 = inner && N == VEHL_SEQ_FLOOR ? VEHL_FLOOR_EPS : VEHL_START_EPS;
+    double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, eps0));
     for (int attempt = 0; attempt < 6; attempt++, W0 *= 0.25) {
       vehl_ws_set_load(w, W0, par->load_angle);
-      vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0));
+      vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0, eps0));
       b.Bok = 0;
       st = bl_at_load(w, o, &b, W0 < par->W ? tol_step : tol_here);
       if (st == VEHL_SUCCESS || (st < 0 && st != VEHL_EDIVERGE && st != VEHL_ESING)) break;

@@ -52,11 +52,11 @@ double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps)
          (w->par.c * w->par.c);
 }
 
-/* the eccentricity ratio of the start at load W0 [N/m]: 0.8, or at a lighter load the rigid
+/* the eccentricity ratio of the start at load W0 [N/m]: eps0, or at a lighter load the rigid
    half-Sommerfeld eps that carries W0 (bisection); the Newton solver and the baseline share it */
-double vehl_ws_start_eps(const vehl_workspace *w, double W0)
+double vehl_ws_start_eps(const vehl_workspace *w, double W0, double eps0)
 {
-  double EPS0 = 0.8;
+  double EPS0 = eps0;
   if (W0 < vehl_ws_rigid_capacity(w, EPS0)) {
     double lo = 1e-3, hi = EPS0;
     for (int k = 0; k < 60; k++) {
@@ -74,7 +74,6 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0)
    costs a third (measured: 17 against 50 us). Not up to the full load: the 64-arc film at the
    full load of a soft bearing starts the 128-arc Newton at |F| = 9, and it fails (HS, SS), while
    at half the load the 128-arc Newton converges in 3 iterations. */
-#define VEHL_SEQ_FLOOR 64
 #define VEHL_FLOOR_FRAC M_SQRT1_2
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* grids up to here start straight from the coarsest level */
@@ -474,7 +473,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* the coarsest level of a sequenced solve: its continuation on VEHL_SEQ_FLOOR arcs up to
      VEHL_FLOOR_FRAC of the load, on its own arcs from there; if that fails, all on its own */
   if (w->seq_inner && !w->no_sequence && !w->seq_halve && w->N == VEHL_SEQ_MIN &&
-      par->W * VEHL_FLOOR_FRAC > vehl_ws_rigid_capacity(w, 0.8)) {
+      par->W * VEHL_FLOOR_FRAC > vehl_ws_rigid_capacity(w, VEHL_FLOOR_EPS)) {
     vehl_params pq = *par;
     pq.W = par->W * VEHL_FLOOR_FRAC;
     vehl_ws_set_load(w, pq.W, par->load_angle);
@@ -492,12 +491,13 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
   /* start where the rigid bearing would run at eps = EPS0 (half-Sommerfeld estimate; the rigid
      Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
      A larger EPS0 skips light-load steps whose pressurised arc (dense system) is largest. */
-  double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, 0.8));
+  const double eps0 = w->seq_inner && w->N == VEHL_SEQ_FLOOR ? VEHL_FLOOR_EPS : VEHL_START_EPS;
+  double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, eps0));
   /* a soft body already deforms at the starting load: if the rigid start fails there, start
      again at a quarter of the load (a stiffer-looking problem) */
   for (int attempt = 0; attempt < 6; attempt++, W0 *= 0.25) {
     vehl_ws_set_load(w, W0, par->load_angle);
-    vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0));
+    vehl_ws_guess_rigid(w, vehl_ws_start_eps(w, W0, eps0));
     vehl_ws_refresh(w);
     w->stats.steps++;
     st = vehl_ws_newton(w, w->opt.max_iter);

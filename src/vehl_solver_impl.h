@@ -144,7 +144,18 @@ int vehl_ws_newton(vehl_workspace *w, size_t max_iter);
 /* vehl_continuation.c */
 void vehl_ws_guess_rigid(vehl_workspace *w, double eps);
 double vehl_ws_rigid_capacity(const vehl_workspace *w, double eps);
-double vehl_ws_start_eps(const vehl_workspace *w, double W0);
+/* the rigid start (both methods): at the load the rigid bearing carries at VEHL_START_EPS (or
+   the target, if lighter), and on the floor level of a sequenced solve (VEHL_SEQ_FLOOR arcs) at
+   VEHL_FLOOR_EPS: a heavier start, one load step fewer (measured, paper points, N = 362 .. 1024:
+   30-32 Newton iterations over all levels against 43-47 at 0.8; the 243-point map at N = 256:
+   the same answers, 8 % fewer iterations). Not on the top level: at N = 128, 0.9 already moves
+   the fold cases of tests/test_arclength.c onto other branches. */
+#define VEHL_START_EPS 0.8
+#define VEHL_FLOOR_EPS 0.95
+#define VEHL_SEQ_FLOOR 64
+/* the eccentricity ratio of the start at load W0: eps0, or at a lighter load the rigid
+   half-Sommerfeld eps that carries W0 */
+double vehl_ws_start_eps(const vehl_workspace *w, double W0, double eps0);
 int vehl_ws_validity(vehl_workspace *w, int report);
 int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *where);
 

@@ -287,9 +287,12 @@ static void run_faults(void)
     remove(o);
     remove_glob(t);
     /* job control (set -m): a background job of a script would have SIGINT and SIGQUIT
-       ignored, and an ignored signal stays ignored (tested below with SIGHUP) */
+       ignored, and an ignored signal stays ignored (tested below with SIGHUP). The run must
+       outlast the poll: 40 points at N = 512 (about 40 ms since the solver got faster) could
+       finish between seeing the temporary file and the kill (seen: SIGUSR1, SIGALRM); the
+       signal ends this one within tens of milliseconds */
     snprintf(cmd, sizeof cmd,
-             "ulimit -c 0; set -m; %s examples/hs-sweep.ini --N=512 --points=40 -q -o %s & pid=$!; "
+             "ulimit -c 0; set -m; %s examples/hs-sweep.ini --N=1024 --points=400 -q -o %s & pid=$!; "
              "for i in $(seq 100); do ls %s >/dev/null 2>&1 && break; sleep 0.02; done; "
              "ls %s >/dev/null 2>&1 && echo tmp-seen; kill -%s $pid; wait $pid; echo rc=$?",
              bin(), o, t, t, sigs[k]);
