@@ -283,10 +283,12 @@ int main(int argc, char **argv)
   if (!f) { fprintf(stderr, "bench: %s\n", vehl_last_error()); return 1; }
   printf("# bench, revision %s: Newton (vehl_solve) vs the paper's method (vehl_baseline_solve)\n",
          vehl_revision());
-  printf("# both: the same N, start (rigid state, eps 0.8), final stopping test (scaled residual <=\n"
-         "# 1e-10) and sweep predictor; each its best continuation and sequencing from N = 128 and\n"
-         "# intermediate tolerance (Newton: tangent predictor, 128 -> N up to 1024, 1e-6; the paper's\n"
-         "# method: secant predictor, halving chain, 1e-8), README. The paper's method: dense Eq. 12-13\n"
+  printf("# both: the same N, start (rigid state, eps 0.8; 0.95 on a 64-arc floor level), final\n"
+         "# stopping test (scaled residual <= 1e-10) and sweep predictor; each its best continuation,\n"
+         "# sequencing and intermediate tolerance (Newton: tangent predictor, 128 -> N up to 1152,\n"
+         "# Newton-Krylov from 256, the 128 level's continuation on 64 arcs to 0.71 W, 1e-6; the paper's\n"
+         "# method: secant predictor, halving chain to 128 (64 below an inner 128), 1e-8), README.\n"
+         "# The paper's method: dense Eq. 12-13\n"
          "# matrices, Irons-Tuck factor in [1e-3, 1], damped Broyden load balance. error = max relative\n"
          "# error of eps, h_min, p_max, chi_B, chi_J against the Richardson limit (Newton, N = 2048,\n"
          "# 4096, 8192); |dp| = max |p_paper - p_newton| / max p; medians of 5 (Newton), 3 (paper)\n");
@@ -459,7 +461,7 @@ int main(int argc, char **argv)
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     size_t n = 0, nf = 0;
     printf("\n# Newton cost against N (Fig. 3 HS, cold, grid sequencing from N = 128, Newton-Krylov with\n"
-           "# the multigrid preconditioner from N = 1024, inexact Newton; medians of 3 up to N = 16384,\n"
+           "# the multigrid preconditioner from N = 256, inexact Newton; medians of 3 up to N = 16384,\n"
            "# then one run):\n"
            "# a power of two, an odd N (2^k + 1) and the largest prime below 2^k side by side (to 2^17); the dense\n"
            "# reduced Newton up to N = 4096; peak memory: the resident peak of the power-of-two solve's own\n"
