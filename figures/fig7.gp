@@ -42,5 +42,5 @@ do for [fmt in "pdf png"] {
   unset title
   unset multiplot
   set output
-  system(sprintf("mv %s.%s.tmp %s.%s", out, fmt, out, fmt))
+  dummy = finish(fmt)
 }
