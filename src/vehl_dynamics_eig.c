@@ -121,11 +121,62 @@ static int eig_setup(eig_ctx *c, vehl_kernel kernel, const vehl_material *m, dou
 }
 
 
+/* the Chebyshev series a (K terms) at t_j = (m_j - ctr)/hw for the modes m_j = j (j <= N/2),
+   j - N (above) into U: Clenshaw for 8 modes at a time (independent recurrences: no latency
+   chain; in AVX2 registers where the processor has them, the same operations in the same order,
+   so the same values) */
+#define CHEB_MODES(NAME, ATTR, V)                                                                \
+  ATTR static void NAME(const double *ar, const double *ai, int K, double ctr, double hw,        \
+                        size_t N, double complex *U)                                             \
+  {                                                                                              \
+    for (size_t j0 = 0; j0 < N; j0 += 8) {                                                       \
+      double tt[8];                                                                              \
+      for (int q = 0; q < 8; q++) {                                                              \
+        const size_t j = j0 + (size_t)q < N ? j0 + (size_t)q : N - 1;                            \
+        tt[q] = ((j <= N / 2 ? (double)j : (double)j - (double)N) - ctr) / hw;                    \
+      }                                                                                          \
+      V t0, t1, b1r0 = {0}, b1r1 = {0}, b1i0 = {0}, b1i1 = {0};                                  \
+      V b2r0 = {0}, b2r1 = {0}, b2i0 = {0}, b2i1 = {0};                                          \
+      memcpy(&t0, tt, sizeof t0);                                                                \
+      memcpy(&t1, tt + sizeof t0 / sizeof(double), sizeof t1);                                   \
+      for (int k = K - 1; k >= 1; k--) {                                                         \
+        const V r0 = ar[k] + 2 * t0 * b1r0 - b2r0, r1 = ar[k] + 2 * t1 * b1r1 - b2r1;            \
+        const V i0 = ai[k] + 2 * t0 * b1i0 - b2i0, i1 = ai[k] + 2 * t1 * b1i1 - b2i1;            \
+        b2r0 = b1r0; b2r1 = b1r1; b2i0 = b1i0; b2i1 = b1i1;                                      \
+        b1r0 = r0; b1r1 = r1; b1i0 = i0; b1i1 = i1;                                              \
+      }                                                                                          \
+      const V pr0 = ar[0] + t0 * b1r0 - b2r0, pr1 = ar[0] + t1 * b1r1 - b2r1;                    \
+      const V pi0 = ai[0] + t0 * b1i0 - b2i0, pi1 = ai[0] + t1 * b1i1 - b2i1;                    \
+      double pr[8], pi[8];                                                                       \
+      memcpy(pr, &pr0, sizeof pr0); memcpy(pr + sizeof pr0 / sizeof(double), &pr1, sizeof pr1); \
+      memcpy(pi, &pi0, sizeof pi0); memcpy(pi + sizeof pi0 / sizeof(double), &pi1, sizeof pi1); \
+      for (int q = 0; q < 8 && j0 + (size_t)q < N; q++) U[j0 + (size_t)q] = CMPLX(pr[q], pi[q]); \
+    }                                                                                            \
+  }
+typedef double v4e __attribute__((vector_size(32)));
+/* the generic path handles 8 modes as two v4e of the generic vector extension too (GCC lowers
+   it to SSE2 pairs); AVX2: one register each */
+CHEB_MODES(cheb_modes_generic, , v4e)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+CHEB_MODES(cheb_modes_avx2, __attribute__((target("avx2"))), v4e)
+#define DYN_EIG_AVX2 1
+#endif
+static void cheb_modes(const double complex *a, int K, double ctr, double hw, size_t N,
+                       double complex *U)
+{
+  double ar[DYN_EIG_NODES], ai[DYN_EIG_NODES];
+  for (int j = 0; j < K; j++) { ar[j] = creal(a[j]); ai[j] = cimag(a[j]); }
+#ifdef DYN_EIG_AVX2
+  if (__builtin_cpu_supports("avx2")) { cheb_modes_avx2(ar, ai, K, ctr, hw, N, U); return; }
+#endif
+  cheb_modes_generic(ar, ai, K, ctr, hw, N, U);
+}
+
 /* the eigenvalues of one body (as vehl_operator_eigenvalues_shift: lambda[j], mode j for
-   j <= N/2, j - N above) */
+   j <= N/2, j - N above); sn[j] = sin(j pi/N), sc[j] = sn[j]/(j pi/N) for j <= N/2 */
 static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R, double Ro,
                             double omega, double Omega, double Lref, size_t N,
-                            double complex *lam)
+                            const double *sn, const double *sc, double complex *lam)
 {
   eig_ctx c;
   if (kernel == VEHL_KERNEL_LINER)
@@ -139,14 +190,16 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
   const double lo = -(double)((N - 1) / 2), hi = (double)(N / 2);
   const double ctr = 0.5 * (lo + hi), hw = 0.5 * (hi - lo);
   double complex U[DYN_EIG_NODES], a[DYN_EIG_NODES];
+  double ck[2 * (DYN_EIG_NODES - 1)]; /* cos(pi j/(K - 1)), j < 2 (K - 1) */
+  for (int j = 0; j < 2 * (K - 1); j++) ck[j] = cos(M_PI * j / (K - 1));
   double umax = 0;
   for (int k = 0; k < K; k++) {
-    U[k] = alias_u(&c, ctr + hw * cos(M_PI * k / (K - 1)));
+    U[k] = alias_u(&c, ctr + hw * ck[k]);
     umax = fmax(umax, cabs(U[k]));
   }
   for (int j = 0; j < K; j++) { /* Chebyshev coefficients (DCT-I of the values at the nodes) */
     double complex s = 0.5 * (U[0] + ((j & 1) ? -U[K - 1] : U[K - 1]));
-    for (int k = 1; k < K - 1; k++) s += U[k] * cos(M_PI * j * k / (K - 1));
+    for (int k = 1; k < K - 1; k++) s += U[k] * ck[(j * k) % (2 * (K - 1))];
     a[j] = s * 2.0 / (K - 1);
   }
   a[0] *= 0.5;
@@ -157,14 +210,13 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
     const double mm = round(ctr + hw * cos(M_PI * (chk[t] + 0.5) / (K - 1)));
     interp = cabs(vehl_cheb_eval(a, K, (mm - ctr) / hw) - alias_u(&c, mm)) <= 1e-14 * umax;
   }
+  if (interp) cheb_modes(a, K, ctr, hw, N, lam); /* lam holds U first */
   for (size_t j = 0; j < N; j++) {
     const long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
-    const double x = M_PI * (double)mm / (double)N, sm = sin(x);
-    double complex l = labs(mm) >= 2 ? gt_fast(&c, (double)mm) : gt_lib(&c, mm);
-    if (mm != 0) {
-      l *= sm / x;
-      l += sm * (interp ? vehl_cheb_eval(a, K, ((double)mm - ctr) / hw) : alias_u(&c, (double)mm));
-    }
+    const size_t am = (size_t)labs(mm);
+    const double sm = mm < 0 ? -sn[am] : sn[am];
+    double complex l = am >= 2 ? gt_fast(&c, (double)mm) : gt_lib(&c, mm);
+    if (mm != 0) l = l * sc[am] + sm * (interp ? lam[j] : alias_u(&c, (double)mm));
     lam[j] = R * l;
   }
   return VEHL_SUCCESS;
@@ -176,11 +228,20 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
   const double RJ = P->R_B - P->c;
   const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
   const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+  /* sin(m pi/N) and sinc for m = 0 .. N/2 (odd and even in m: the negative modes mirror) */
+  double *sn = malloc((N + 2) * sizeof *sn), *sc = sn ? sn + N / 2 + 1 : NULL;
+  if (!sn) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  for (size_t j = 0; j <= N / 2; j++) {
+    const double x = M_PI * (double)j / (double)N;
+    sn[j] = sin(x);
+    sc[j] = j ? sn[j] / x : 1.0;
+  }
   int st = body_eigenvalues(P->liner_thickness > 0 ? VEHL_KERNEL_LINER : P->bearing_kernel,
                             &P->bearing, P->R_B, P->R_B + P->liner_thickness, P->omega_B, Omega,
-                            LrefB, N, lam);
+                            LrefB, N, sn, sc, lam);
   if (!st) st = body_eigenvalues(VEHL_KERNEL_JOURNAL, &P->journal, RJ, 0.0, P->omega_J, Omega,
-                                 LrefJ, N, tmp);
+                                 LrefJ, N, sn, sc, tmp);
+  free(sn);
   if (st) return st;
   for (size_t j = 0; j < N; j++) lam[j] -= tmp[j];
   return VEHL_SUCCESS;

@@ -40,6 +40,10 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
 double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b);
 void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
 double vehl_dyn_znorm(size_t n, const double complex *a);
+/* modified Gram-Schmidt of y against the columns 0..q-1 of V (n each): h_i = V_i^H y, y -= h_i V_i
+   in turn (each update fused with the next product, the same arithmetic); returns |y| after */
+double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex *y,
+                    double complex *h);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
 /* complex Givens rotation zeroing b against a ([c, s; -conj(s), c]) and its application */
 void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s);
@@ -60,4 +64,19 @@ void vehl_dyn_cache_forget(vehl_workspace *w);
 /* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);
 
+#ifdef DYN_PROF
+#include <time.h>
+extern double vehl_dyn_prof[16];
+static inline double dyn_now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+#define PROF_B(i) const double prof_t##i = dyn_now()
+#define PROF_E(i) vehl_dyn_prof[i] += dyn_now() - prof_t##i
+#else
+#define PROF_B(i) (void)0
+#define PROF_E(i) (void)0
+#endif
 #endif

@@ -40,6 +40,9 @@ the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef DYN_PROF
+double vehl_dyn_prof[16];
+#endif
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
 #define DYN_BW 2           /* half-bandwidth of the two-grid smoother (3, 5, 8: the same iterations) */
@@ -64,7 +67,9 @@ typedef struct {
   /* PC_LU, PC_TWOGRID: the steady level L's LU (m0 rows, n0 arcs), our arc -> its row */
   const vehl_workspace *L;
   size_t m0, n0;
-  long *lpos;
+  long *lpos, *lp1; /* linear transfer: the second coarse arc and its weight */
+  double *lt;
+  int lin;
   double *Y, *rr, Zi[4];
   double complex *AB; /* PC_TWOGRID: band LU of A(Omega) */
   lapack_int *bpiv;
@@ -76,6 +81,7 @@ typedef struct {
 
 static void kry_matvec(kry *k, const double complex *x, double complex *y)
 {
+  PROF_B(5);
   const size_t N = k->N, n = k->n;
   const double f = k->w->ps / k->w->par.c;
   memset(k->z, 0, N * sizeof *k->z);
@@ -99,6 +105,7 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
     if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
     y[ii] = v;
   }
+  PROF_E(5);
 }
 
 /* ------------------------------------------------------------ the steady LU as preconditioner */
@@ -121,8 +128,11 @@ static int lu_setup(kry *k, const vehl_workspace *L)
 {
   const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
   k->L = L; k->n0 = n0; k->m0 = m0;
-  free(k->lpos); free(k->Y); free(k->rr);
+  free(k->lpos); free(k->Y); free(k->rr); free(k->lp1); free(k->lt);
   k->lpos = malloc(k->n * sizeof *k->lpos);
+  k->lp1 = malloc(k->n * sizeof *k->lp1);
+  k->lt = malloc(k->n * sizeof *k->lt);
+  k->lin = Nc != N;
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
   long *cp = malloc(Nc * sizeof *cp); /* L's arc -> its row in the LU */
@@ -132,6 +142,11 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
     k->lpos[ii] = cp[Nc == N ? i : vehl_coarse_arc(i, N, Nc)];
+    if (k->lin) {
+      const double sft = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(sft);
+      const size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
+      k->lpos[ii] = cp[j0]; k->lp1[ii] = cp[j1]; k->lt[ii] = sft - fl;
+    }
   }
   free(cp);
   if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */
@@ -161,6 +176,45 @@ static void lu_apply(kry *k)
   }
 }
 
+/* LU with partial pivoting of the band matrix AB (n x n, kl = ku = DYN_BW, LAPACK band storage,
+   the kl rows of fill-in zero): zgbtf2's algorithm written out (LAPACK's calls four BLAS
+   routines per column on vectors of length 2, which cost more than the arithmetic); the pivot
+   is the largest |re| + |im| as izamax's. Returns 0 or the first zero pivot's column + 1. */
+static size_t band_lu(double complex *AB, size_t n, lapack_int *ipiv)
+{
+  const size_t kl = DYN_BW, ku = DYN_BW, kv = kl + ku, ld = 2 * kl + ku + 1;
+  size_t ju = 0; /* the last column the U part reaches so far (0-based) */
+  for (size_t j = 0; j < n; j++) {
+    double complex *cj = AB + j * ld + kv; /* A(j, j) ... A(j + km, j) */
+    const size_t km = kl < n - 1 - j ? kl : n - 1 - j;
+    size_t jp = 0;
+    double amax = fabs(creal(cj[0])) + fabs(cimag(cj[0]));
+    for (size_t i = 1; i <= km; i++) {
+      const double a = fabs(creal(cj[i])) + fabs(cimag(cj[i]));
+      if (a > amax) { amax = a; jp = i; }
+    }
+    ipiv[j] = (lapack_int)(j + jp + 1);
+    if (!(amax > 0)) return j + 1;
+    const size_t jr = j + ku + jp < n - 1 ? j + ku + jp : n - 1;
+    if (jr > ju) ju = jr;
+    if (jp) /* swap rows j and j + jp in columns j .. ju: A(r, c) at AB[c ld + kv + r - c] */
+      for (size_t c = j; c <= ju; c++) {
+        double complex *a = AB + c * ld + kv + j - c, t = a[0];
+        a[0] = a[jp];
+        a[jp] = t;
+      }
+    if (!km) continue;
+    const double complex rp = 1 / cj[0];
+    for (size_t i = 1; i <= km; i++) cj[i] = vehl_dyn_cmul(cj[i], rp);
+    for (size_t c = j + 1; c <= ju; c++) { /* A(j+1.., c) -= l * A(j, c) */
+      double complex *a = AB + c * ld + kv + j - c;
+      const double complex u = a[0];
+      for (size_t i = 1; i <= km; i++) a[i] -= vehl_dyn_cmul(cj[i], u);
+    }
+  }
+  return 0;
+}
+
 /* the banded part of A(Omega) in the order of idx, factorised (LAPACK band storage) */
 static int band_setup(kry *k)
 {
@@ -176,17 +230,17 @@ static int band_setup(kry *k)
     const size_t k0 = ii > DYN_BW ? ii - DYN_BW : 0, k1 = ii + DYN_BW < n ? ii + DYN_BW : n - 1;
     for (size_t kk = k0; kk <= k1; kk++) {
       const size_t j = k->idx[kk];
-      double complex v = f * (r[3] * k->col[(ip + N - j) % N] + (r[4] + k->s) * k->col[(i + N - j) % N] +
-                              r[5] * k->col[(im + N - j) % N]);
+      const size_t dp = ip + N - j, d0 = i + N - j, dm = im + N - j; /* in (0, 2N) */
+      double complex v = f * (r[3] * k->col[dp < N ? dp : dp - N] +
+                              (r[4] + k->s) * k->col[d0 < N ? d0 : d0 - N] +
+                              r[5] * k->col[dm < N ? dm : dm - N]);
       if (j == ip) v += r[0];
       if (j == i) v += r[1];
       if (j == im) v += r[2];
       k->AB[kk * ld + 2 * DYN_BW + ii - kk] = v;
     }
   }
-  lapack_int info = LAPACKE_zgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, DYN_BW,
-                                        DYN_BW, k->AB, (lapack_int)ld, k->bpiv);
-  if (info != 0) return VEHL_ESING;
+  if (band_lu(k->AB, n, k->bpiv)) return VEHL_ESING;
   for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = 1 / k->AB[j * ld + 2 * DYN_BW];
   return VEHL_SUCCESS;
 }
@@ -280,13 +334,72 @@ static int agg_setup(kry *k)
   return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
 }
 
+/* the coarse-grid correction u += P C^{-1} R w for nv vectors (two-grid) */
+static void coarse_add(kry *k, const double complex *const *wv, double complex **u, int nv)
+{
+  const size_t n = k->n;
+  double *r = k->rr;
+  memset(r, 0, 4 * k->m0 * sizeof *r);
+  for (int b = 0; b < nv; b++)
+    for (size_t ii = 0; ii < n; ii++) {
+      const long p = k->lpos[ii], p1 = k->lin ? k->lp1[ii] : -1;
+      const double t1 = k->lin ? k->lt[ii] : 0;
+      const double wr = creal(wv[b][ii]), wi = cimag(wv[b][ii]);
+      if (p >= 0) { r[4 * p + 2 * b] += (1 - t1) * wr; r[4 * p + 2 * b + 1] += (1 - t1) * wi; }
+      if (p1 >= 0) { r[4 * p1 + 2 * b] += t1 * wr; r[4 * p1 + 2 * b + 1] += t1 * wi; }
+    }
+  PROF_B(9);
+  lu_apply(k);
+  PROF_E(9);
+  for (int b = 0; b < nv; b++)
+    for (size_t ii = 0; ii < n; ii++) {
+      const long p = k->lpos[ii], p1 = k->lin ? k->lp1[ii] : -1;
+      const double t1 = k->lin ? k->lt[ii] : 0;
+      u[b][ii] += (p >= 0 ? (1 - t1) * CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : 0) +
+                  (p1 >= 0 ? t1 * CMPLX(r[4 * p1 + 2 * b], r[4 * p1 + 2 * b + 1]) : 0);
+    }
+}
+
+/* wv_b = v_b - A u_b */
+static void resid_of(kry *k, const double complex *const *v, double complex **u, int nv)
+{
+  const size_t n = k->n;
+  for (int b = 0; b < nv; b++) {
+    double complex *wb = k->wv + (size_t)b * n;
+    kry_matvec(k, u[b], wb);
+    for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
+  }
+}
+
+/* u += B^{-1} wv */
+static void smooth_add(kry *k, double complex **u, int nv)
+{
+  const size_t n = k->n;
+  PROF_B(8);
+  band_solve(k, k->wv, nv == 2 ? k->wv + n : NULL);
+  PROF_E(8);
+  for (int b = 0; b < nv; b++)
+    for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
+}
+
+/* the two-grid cycle: the coarse-grid correction, then smoothing with the band LU */
+static void twogrid(kry *k, const double complex *const *v, double complex **u, int nv)
+{
+  for (int b = 0; b < nv; b++) memset(u[b], 0, k->n * sizeof *u[b]);
+  coarse_add(k, v, u, nv);
+  resid_of(k, v, u, nv);
+  smooth_add(k, u, nv);
+}
+
 /* u = P^{-1} v for the pair (v0, v1) (v1 may be NULL) */
 static void kry_precond(kry *k, const double complex *v0, const double complex *v1,
                         double complex *u0, double complex *u1)
 {
+  PROF_B(6);
   const size_t n = k->n;
   const double complex *v[2] = {v0, v1};
   double complex *u[2] = {u0, u1};
+  const double complex *const *vc = v;
   const int nv = v1 ? 2 : 1;
   if (k->pc == PC_AGG) {
     for (int b = 0; b < nv; b++) {
@@ -300,6 +413,7 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
     }
     return;
   }
+  if (k->pc == PC_TWOGRID) { twogrid(k, vc, u, nv); PROF_E(6); return; }
   double *r = k->rr;
   memset(r, 0, 4 * k->m0 * sizeof *r);
   for (int b = 0; b < nv; b++)
@@ -308,23 +422,12 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
       if (p >= 0) { r[4 * p + 2 * b] += creal(v[b][ii]); r[4 * p + 2 * b + 1] += cimag(v[b][ii]); }
     }
   lu_apply(k);
-  for (int b = 0; b < nv; b++) {
+  for (int b = 0; b < nv; b++)
     for (size_t ii = 0; ii < n; ii++) {
       const long p = k->lpos[ii];
-      u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1])
-                        : (k->pc == PC_LU ? v[b][ii] * k->diag[ii] : 0);
+      u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : v[b][ii] * k->diag[ii];
     }
-    if (k->pc == PC_TWOGRID) { /* smoothing: u += B^{-1} (v - A u) */
-      double complex *wb = k->wv + (size_t)b * n;
-      kry_matvec(k, u[b], wb);
-      for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
-    }
-  }
-  if (k->pc == PC_TWOGRID) {
-    band_solve(k, k->wv, nv == 2 ? k->wv + n : NULL);
-    for (int b = 0; b < nv; b++)
-      for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
-  }
+  PROF_E(6);
 }
 
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
@@ -333,7 +436,9 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
 {
   const size_t n = k->n;
   for (int c = 0; c < nb; c++) {
+    PROF_B(10);
     kry_matvec(k, X + c * n, R + c * n);
+    PROF_E(10);
     for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
     rn[c] = vehl_dyn_znorm(n, R + c * n);
   }
@@ -356,7 +461,11 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
   if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
-    residuals(k, B, X, nb, R, rn);
+    if (rs || warm) residuals(k, B, X, nb, R, rn);
+    else { /* from X = 0: R = B (no product) */
+      memcpy(R, B, (size_t)nb * n * sizeof *R);
+      for (int c = 0; c < nb; c++) rn[c] = bn[c];
+    }
     int conv = 1;
     for (int c = 0; c < nb; c++) conv &= rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c];
     if (conv) return VEHL_SUCCESS;
@@ -395,15 +504,13 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       kry_matvec(k, k->Zv + j * n, Vn);
       (*its)++;
       double complex *h = H + j * ld;
+      PROF_B(7);
       memset(h, 0, ld * sizeof *h);
-      for (size_t i = 0; i < j + nb; i++) { /* modified Gram-Schmidt */
-        const double complex *Vi = k->V + i * n;
-        h[i] = vehl_dyn_zdotc(n, Vi, Vn);
-        vehl_dyn_zaxmy(n, h[i], Vi, Vn);
-      }
-      const double hn = vehl_dyn_znorm(n, Vn);
+      /* modified Gram-Schmidt (each update fused with the next vector's product) */
+      const double hn = vehl_dyn_mgs(n, k->V, j + nb, Vn, h);
       h[j + nb] = hn;
       if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
+      PROF_E(7);
       /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
@@ -452,7 +559,7 @@ static void kry_free(kry *k)
   fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
   fftw_free(k->col);
   free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
-  free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv);
+  free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv); free(k->lp1); free(k->lt);
   free(k->Ac); free(k->rc); free(k->pivc);
 }
 
@@ -559,7 +666,9 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
                     size_t *its)
 {
   kry *kp = NULL;
+  PROF_B(2);
   int st = cache_get(w, idx, n, &kp);
+  PROF_E(2);
   if (st) return st;
   kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
   const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
@@ -569,11 +678,15 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   k.lam1 = k.lam2 = lam;
   k.s = s;
   k.tq = 1;
+  PROF_B(3);
   if (!st) st = kry_setup(&k);
+  PROF_E(3);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
   if (!st && X0) memcpy(X, X0, 2 * n * sizeof *X);
+  PROF_B(4);
   if (!st) st = kry_block(&k, B, X, 2, X0 != NULL, its);
+  PROF_E(4);
   if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
     double complex *y = malloc(n * sizeof *y);
     k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;

@@ -82,6 +82,68 @@ void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double 
   zaxmy_scalar(n, d, x, y);
 }
 
+/* y -= d x, then sum_t conj(z_t) y_t of the updated y (z NULL: sum_t |y_t|^2), in one pass */
+static double complex zaxmy_dot_scalar(size_t n, double complex d, const double complex *x,
+                                       double complex *y, const double complex *z)
+{
+  const double dr = creal(d), di = cimag(d);
+  double re = 0, im = 0;
+  for (size_t t = 0; t < n; t++) {
+    const double yr = creal(y[t]) - (dr * creal(x[t]) - di * cimag(x[t]));
+    const double yi = cimag(y[t]) - (dr * cimag(x[t]) + di * creal(x[t]));
+    y[t] = CMPLX(yr, yi);
+    const double zr = z ? creal(z[t]) : yr, zi = z ? cimag(z[t]) : yi;
+    re += zr * yr + zi * yi;
+    im += zr * yi - zi * yr;
+  }
+  return CMPLX(re, im);
+}
+#ifdef DYN_AVX2
+__attribute__((target("avx2"))) static double complex
+zaxmy_dot_avx2(size_t n, double complex d, const double complex *x, double complex *y,
+               const double complex *z)
+{
+  const double dr = creal(d), di = cimag(d), *px = (const double *)x;
+  const double *pz = z ? (const double *)z : (const double *)y;
+  double *py = (double *)y;
+  const v4u D1 = {dr, dr, dr, dr}, D2 = {-di, di, -di, di};
+  v4u p = {0, 0, 0, 0}, q = {0, 0, 0, 0};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) {
+    const v4u X = *(const v4u *)(px + 2 * t);
+    const v4u Y = *(const v4u *)(py + 2 * t) - (D1 * X + D2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2}));
+    *(v4u *)(py + 2 * t) = Y;
+    const v4u Z = *(const v4u *)(pz + 2 * t);
+    p += Z * Y;
+    q += Z * __builtin_shuffle(Y, (v4i){1, 0, 3, 2});
+  }
+  double complex r = CMPLX((p[0] + p[1]) + (p[2] + p[3]), (q[0] - q[1]) + (q[2] - q[3]));
+  if (t < n) r += zaxmy_dot_scalar(n - t, d, x + t, y + t, z ? z + t : NULL);
+  return r;
+}
+#endif
+static double complex zaxmy_dot(size_t n, double complex d, const double complex *x,
+                                double complex *y, const double complex *z)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) return zaxmy_dot_avx2(n, d, x, y, z);
+#endif
+  return zaxmy_dot_scalar(n, d, x, y, z);
+}
+
+double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex *y,
+                    double complex *h)
+{
+  if (!q) return vehl_dyn_znorm(n, y);
+  h[0] = vehl_dyn_zdotc(n, V, y);
+  for (size_t i = 0; i < q; i++) {
+    const double complex r = zaxmy_dot(n, h[i], V + i * n, y, i + 1 < q ? V + (i + 1) * n : NULL);
+    if (i + 1 < q) h[i + 1] = r;
+    else return sqrt(fmax(creal(r), 0.0));
+  }
+  return 0;
+}
+
 double vehl_dyn_znorm(size_t n, const double complex *a)
 {
   double s = 0;

@@ -316,9 +316,9 @@ void test_dynamics(void)
     vehl_workspace_free(w);
   }
 
-  /* 6. fine grids: GMRES (two-level preconditioner) against the dense complex LU, same state */
-  {
-    const size_t N = 512;
+  /* 6. fine grids: GMRES against the dense complex LU, same state: N = 512 (preconditioned by
+     the grid's own steady LU) and N = 1024 (the two-grid cycle on the coarse level's LU) */
+  for (size_t N = 512; N <= 1024; N *= 2) {
     vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, N);
     vehl_workspace *w = vehl_workspace_alloc(N);
     vehl_result *r = vehl_result_alloc(N);
@@ -338,9 +338,11 @@ void test_dynamics(void)
       }
       e = fmax(e, fmax(dk / kmax(cd[k].K), dc / kmax(cd[k].C)));
     }
-    check_true("dynamics N = 512: GMRES and dense solves", st == 0, "status %d", st);
-    check_close("dynamics SS N = 512: GMRES vs dense LU, Omega = 0, omega_J, -2 omega_J (rel.)", e, 0,
-                0, 1e-9, "the same system solved directly (zgetrf); GMRES relative residual 1e-11");
+    char nm[128];
+    snprintf(nm, sizeof nm, "dynamics N = %zu: GMRES and dense solves", N);
+    check_true(nm, st == 0, "status %d", st);
+    snprintf(nm, sizeof nm, "dynamics SS N = %zu: GMRES vs dense LU, Omega = 0, omega_J, -2 omega_J (rel.)", N);
+    check_close(nm, e, 0, 0, 1e-9, "the same system solved directly (zgetrf); GMRES relative residual 1e-11");
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
