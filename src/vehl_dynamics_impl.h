@@ -58,6 +58,16 @@ static inline double complex vehl_dyn_cmul(double complex a, double complex b)
   return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
 }
 
+/* 1/a without the Annex G recovery (a library call); a tiny or huge |a| takes the library's */
+static inline double complex vehl_dyn_crecip(double complex a)
+{
+  const double d = creal(a) * creal(a) + cimag(a) * cimag(a);
+  if (!(d > 1e-280 && d < 1e280)) return 1.0 / a;
+  return CMPLX(creal(a) / d, -cimag(a) / d);
+}
+/* out_m = a_m b_m, m < n (vehl_dynamics_la.c) */
+void vehl_dyn_zmul(size_t n, const double complex *a, const double complex *b, double complex *out);
+
 /* the kept GMRES setup is rebuilt at the next frequency (its memory is kept; the benchmark) */
 void vehl_dyn_cache_forget(vehl_workspace *w);
 

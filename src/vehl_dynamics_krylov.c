@@ -69,6 +69,8 @@ typedef struct {
   size_t m0, n0;
   long *lpos, *lp1; /* linear transfer: the second coarse arc and its weight */
   double *lt;
+  size_t *rptr, *rcol; /* the restriction by coarse rows: fine arcs rcol[rptr[p] .. rptr[p+1]) */
+  double *rw;          /* and their weights */
   int lin;
   double *Y, *rr, Zi[4];
   double complex *AB; /* PC_TWOGRID: band LU of A(Omega) */
@@ -84,27 +86,34 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
   PROF_B(5);
   const size_t N = k->N, n = k->n;
   const double f = k->w->ps / k->w->par.c;
-  memset(k->z, 0, N * sizeof *k->z);
+  /* z is zero off the pressurised arcs (kry_setup_state), which alone are written here */
   for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
   fftw_execute_dft(k->fw, k->z, k->zh);
-  for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam1[m]);
+  vehl_dyn_zmul(N, k->zh, k->lam1, k->t);
   fftw_execute_dft(k->bw, k->t, k->M1);
-  double complex *M2 = k->M1;
-  if (k->lam2 != k->lam1) {
-    for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam2[m]);
-    fftw_execute_dft(k->bw, k->t, k->M2);
-    M2 = k->M2;
-  }
   const double complex sf = k->s * f;
   const double complex *M1 = k->M1, *z = k->z;
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
-    const double *r = k->row + 6 * ii;
-    double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
-                       vehl_dyn_cmul(sf, M2[i]);
-    if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
-    y[ii] = v;
-  }
+  if (k->lam2 != k->lam1) {
+    vehl_dyn_zmul(N, k->zh, k->lam2, k->t);
+    fftw_execute_dft(k->bw, k->t, k->M2);
+    const double complex *M2 = k->M2;
+    for (size_t ii = 0; ii < n; ii++) {
+      const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
+      const double *r = k->row + 6 * ii;
+      double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
+                         vehl_dyn_cmul(sf, M2[i]);
+      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      y[ii] = v;
+    }
+  } else /* the squeeze term on the diagonal of the film stencil */
+    for (size_t ii = 0; ii < n; ii++) {
+      const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
+      const double *r = k->row + 6 * ii;
+      const double complex c0 = CMPLX(f * r[4] + creal(sf), cimag(sf));
+      double complex v = f * (r[3] * M1[ip] + r[5] * M1[im]) + vehl_dyn_cmul(c0, M1[i]);
+      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      y[ii] = v;
+    }
   PROF_E(5);
 }
 
@@ -129,6 +138,10 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
   k->L = L; k->n0 = n0; k->m0 = m0;
   free(k->lpos); free(k->Y); free(k->rr); free(k->lp1); free(k->lt);
+  free(k->rptr); free(k->rcol); free(k->rw);
+  k->rptr = malloc((n0 + 1) * sizeof *k->rptr);
+  k->rcol = malloc(2 * k->n * sizeof *k->rcol);
+  k->rw = malloc(2 * k->n * sizeof *k->rw);
   k->lpos = malloc(k->n * sizeof *k->lpos);
   k->lp1 = malloc(k->n * sizeof *k->lp1);
   k->lt = malloc(k->n * sizeof *k->lt);
@@ -136,7 +149,10 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
   long *cp = malloc(Nc * sizeof *cp); /* L's arc -> its row in the LU */
-  if (!k->lpos || !k->Y || !k->rr || !cp) { free(cp); return VEHL_ENOMEM; }
+  if (!k->lpos || !k->lp1 || !k->lt || !k->rptr || !k->rcol || !k->rw || !k->Y || !k->rr || !cp) {
+    free(cp);
+    return VEHL_ENOMEM;
+  }
   for (size_t j = 0; j < Nc; j++) cp[j] = -1;
   for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
   for (size_t ii = 0; ii < k->n; ii++) {
@@ -146,8 +162,27 @@ static int lu_setup(kry *k, const vehl_workspace *L)
       const double sft = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(sft);
       const size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
       k->lpos[ii] = cp[j0]; k->lp1[ii] = cp[j1]; k->lt[ii] = sft - fl;
-    }
+    } else { k->lp1[ii] = -1; k->lt[ii] = 0; }
   }
+  /* the transpose: coarse row by coarse row (a gather, no chain of stores to one row) */
+  memset(k->rptr, 0, (n0 + 1) * sizeof *k->rptr);
+  for (size_t ii = 0; ii < k->n; ii++) {
+    if (k->lpos[ii] >= 0) k->rptr[k->lpos[ii] + 1]++;
+    if (k->lp1[ii] >= 0) k->rptr[k->lp1[ii] + 1]++;
+  }
+  for (size_t p = 0; p < n0; p++) k->rptr[p + 1] += k->rptr[p];
+  for (size_t ii = 0; ii < k->n; ii++) {
+    const long p[2] = {k->lpos[ii], k->lp1[ii]};
+    const double wt[2] = {1 - k->lt[ii], k->lt[ii]};
+    for (int t = 0; t < 2; t++)
+      if (p[t] >= 0) {
+        const size_t e = k->rptr[p[t]]++;
+        k->rcol[e] = ii;
+        k->rw[e] = wt[t];
+      }
+  }
+  for (size_t p = n0; p > 0; p--) k->rptr[p] = k->rptr[p - 1];
+  k->rptr[0] = 0;
   free(cp);
   if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */
   double *r = k->rr;
@@ -204,7 +239,7 @@ static size_t band_lu(double complex *AB, size_t n, lapack_int *ipiv)
         a[jp] = t;
       }
     if (!km) continue;
-    const double complex rp = 1 / cj[0];
+    const double complex rp = vehl_dyn_crecip(cj[0]);
     for (size_t i = 1; i <= km; i++) cj[i] = vehl_dyn_cmul(cj[i], rp);
     for (size_t c = j + 1; c <= ju; c++) { /* A(j+1.., c) -= l * A(j, c) */
       double complex *a = AB + c * ld + kv + j - c;
@@ -241,7 +276,7 @@ static int band_setup(kry *k)
     }
   }
   if (band_lu(k->AB, n, k->bpiv)) return VEHL_ESING;
-  for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = 1 / k->AB[j * ld + 2 * DYN_BW];
+  for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = vehl_dyn_crecip(k->AB[j * ld + 2 * DYN_BW]);
   return VEHL_SUCCESS;
 }
 
@@ -339,15 +374,18 @@ static void coarse_add(kry *k, const double complex *const *wv, double complex *
 {
   const size_t n = k->n;
   double *r = k->rr;
-  memset(r, 0, 4 * k->m0 * sizeof *r);
-  for (int b = 0; b < nv; b++)
-    for (size_t ii = 0; ii < n; ii++) {
-      const long p = k->lpos[ii], p1 = k->lin ? k->lp1[ii] : -1;
-      const double t1 = k->lin ? k->lt[ii] : 0;
-      const double wr = creal(wv[b][ii]), wi = cimag(wv[b][ii]);
-      if (p >= 0) { r[4 * p + 2 * b] += (1 - t1) * wr; r[4 * p + 2 * b + 1] += (1 - t1) * wi; }
-      if (p1 >= 0) { r[4 * p1 + 2 * b] += t1 * wr; r[4 * p1 + 2 * b + 1] += t1 * wi; }
+  const double complex *w0 = wv[0], *w1 = nv == 2 ? wv[1] : wv[0];
+  for (size_t p = 0; p < k->n0; p++) {
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+    for (size_t e = k->rptr[p]; e < k->rptr[p + 1]; e++) {
+      const size_t ii = k->rcol[e];
+      const double t = k->rw[e];
+      a0 += t * creal(w0[ii]); a1 += t * cimag(w0[ii]);
+      a2 += t * creal(w1[ii]); a3 += t * cimag(w1[ii]);
     }
+    r[4 * p] = a0; r[4 * p + 1] = a1; r[4 * p + 2] = nv == 2 ? a2 : 0; r[4 * p + 3] = nv == 2 ? a3 : 0;
+  }
+  memset(r + 4 * k->n0, 0, 4 * (k->m0 - k->n0) * sizeof *r); /* the load rows */
   PROF_B(9);
   lu_apply(k);
   PROF_E(9);
@@ -560,6 +598,7 @@ static void kry_free(kry *k)
   fftw_free(k->col);
   free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
   free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv); free(k->lp1); free(k->lt);
+  free(k->rptr); free(k->rcol); free(k->rw);
   free(k->Ac); free(k->rc); free(k->pivc);
 }
 
@@ -591,6 +630,7 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
 static int kry_setup_state(kry *k)
 {
   const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < k->N ? w->pc : w;
+  memset(k->z, 0, k->N * sizeof *k->z); /* kry_matvec writes the pressurised arcs only */
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
     vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
@@ -611,7 +651,7 @@ static int kry_setup(kry *k)
   fftw_execute_dft(k->bw, k->t, k->col);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
-    k->diag[ii] = 1 / (r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
+    k->diag[ii] = vehl_dyn_crecip(r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
                                    r[5] * k->col[N - 1]));
   }
   int st = k->pc == PC_AGG ? VEHL_EFAILED : VEHL_SUCCESS;

@@ -144,6 +144,30 @@ double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex 
   return 0;
 }
 
+#ifdef DYN_AVX2
+__attribute__((target("avx2"))) static void zmul_avx2(size_t n, const double complex *a,
+                                                      const double complex *b, double complex *out)
+{
+  const double *pa = (const double *)a, *pb = (const double *)b;
+  double *po = (double *)out;
+  const v4u sg = {-1, 1, -1, 1};
+  size_t t = 0;
+  for (; t + 2 <= n; t += 2) { /* (ar br - ai bi, ar bi + ai br) */
+    const v4u A = *(const v4u *)(pa + 2 * t), B = *(const v4u *)(pb + 2 * t);
+    const v4u Ar = __builtin_shuffle(A, (v4i){0, 0, 2, 2}), Ai = __builtin_shuffle(A, (v4i){1, 1, 3, 3});
+    *(v4u *)(po + 2 * t) = Ar * B + sg * (Ai * __builtin_shuffle(B, (v4i){1, 0, 3, 2}));
+  }
+  for (; t < n; t++) out[t] = vehl_dyn_cmul(a[t], b[t]);
+}
+#endif
+void vehl_dyn_zmul(size_t n, const double complex *a, const double complex *b, double complex *out)
+{
+#ifdef DYN_AVX2
+  if (__builtin_cpu_supports("avx2")) { zmul_avx2(n, a, b, out); return; }
+#endif
+  for (size_t t = 0; t < n; t++) out[t] = vehl_dyn_cmul(a[t], b[t]);
+}
+
 double vehl_dyn_znorm(size_t n, const double complex *a)
 {
   double s = 0;
