@@ -159,10 +159,8 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
     VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
   /* GMRES needs the eigenvalues only (col + N), the dense solve the column */
-  PROF_B(1);
   st = kry ? vehl_dyn_film_eigenvalues(P, N, Omega, col + N, col)
            : film_column(P, N, Omega, col, col + N);
-  PROF_E(1);
   const double complex s = I * Omega * P->R_B * w->dth / fabs(w->ubar);
   const double dOm = 1e-6 * fmax(fmax(fabs(P->omega_B), fabs(P->omega_J)), 1e-3);
   const double complex ds = I * P->R_B * w->dth / fabs(w->ubar);
@@ -284,10 +282,7 @@ int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4],
 {
   if (!w || !Z || !its) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
   *its = 0;
-  PROF_B(0);
-  int st = respond(w, Omega, Z, NULL, NULL, its, NULL);
-  PROF_E(0);
-  return st;
+  return respond(w, Omega, Z, NULL, NULL, its, NULL);
 }
 
 int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],

@@ -23,7 +23,10 @@ mismatch above 1e-13, e.g. a kernel or material law added later, means the libra
 used). The liner kernel and small grids use the library. Measured against it (Fig. 3 point,
 lambda^B - lambda^J): at most 1.7e-15 relative per mode for N = 512 ... 2048 and Omega / omega_J
 = -2 ... 1000 (from about 300 the unchecked interpolant would miss, a pole of Jhat near the
-interval: the check sends those to the direct sums); about 10 times faster at N = 512.
+interval: the check sends those to the direct sums); about 10 times faster at N = 512. The
+interpolant is evaluated at the N modes by Clenshaw's recurrence for 8 modes at a time (one
+mode's recurrence is a chain of dependent operations), the sines of the modes and the cosines of
+the coefficients' transform come from tables: 86 -> 44 us a body at N = 1024, the same values.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_cheb_impl.h"

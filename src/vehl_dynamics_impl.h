@@ -45,6 +45,19 @@ double vehl_dyn_znorm(size_t n, const double complex *a);
 double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex *y,
                     double complex *h);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
+/* complex band LU with partial pivoting (kl = ku = bw, LAPACK band storage, ld = 3 bw + 1, the
+   fill-in rows zero; returns 0 or the first zero pivot's column + 1), and the solve with its
+   factors once the diagonal of U holds the pivots' reciprocals, for b0 and (non-NULL) b1 */
+size_t vehl_dyn_band_lu(double complex *AB, size_t n, size_t bw, lapack_int *ipiv);
+void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
+                         double complex *b0, double complex *b1);
+/* the level L's dense LU is usable as the preconditioner (its last Newton step factorised the
+   system of its current active set, EHL) */
+int vehl_dyn_lu_usable(const vehl_workspace *L);
+/* the Galerkin aggregate of the perturbed operator, factorised (the fallback preconditioner) */
+int vehl_dyn_agg_factor(size_t N, size_t n, const size_t *idx, const double *row, double f,
+                        double complex s, const double complex *col, size_t agg,
+                        double complex *Ac, lapack_int *pivc);
 /* complex Givens rotation zeroing b against a ([c, s; -conj(s), c]) and its application */
 void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s);
 void vehl_dyn_rotate(double c, double complex s, double complex *a, double complex *b);
@@ -74,19 +87,4 @@ void vehl_dyn_cache_forget(vehl_workspace *w);
 /* vehl_dynamics_impedance that also counts the GMRES iterations (0: dense; the benchmark) */
 int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4], size_t *its);
 
-#ifdef DYN_PROF
-#include <time.h>
-extern double vehl_dyn_prof[16];
-static inline double dyn_now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-#define PROF_B(i) const double prof_t##i = dyn_now()
-#define PROF_E(i) vehl_dyn_prof[i] += dyn_now() - prof_t##i
-#else
-#define PROF_B(i) (void)0
-#define PROF_E(i) (void)0
-#endif
 #endif

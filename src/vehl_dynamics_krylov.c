@@ -10,28 +10,26 @@ The preconditioner is the steady Newton system, already factorised by the steady
 differs from the steady reduced Jacobian A_0 = dr/dpt + (p_s/c) dr/dht M(0) by the squeeze term
 `s (p_s/c) M(Omega)` and by `(p_s/c) dr/dht (M(Omega) - M(0))`, both smoothing (the compliance's
 eigenvalues fall like 1/|m| and their change with frequency like 1/|m|^3, against the Poiseuille
-stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part: its eigenvalues
-leave 1 in conjugate-like pairs, |mu - 1| falling from ~1 like 1/k^2 (measured, SS N = 512,
-Omega = omega_J), the squeeze term's, so GMRES converges superlinearly: 14-17 iterations for both
-right-hand sides at N = 512 (4 at Omega = 0), 18-23 at N = 1024 (Fig. 3 point). Deflating the
-lowest Fourier modes or A_0^{-1} dr/de, or a wider smoother, saved at most 3 (not kept).
-Which factorisation:
+stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part (|mu - 1| falling from
+~1 like 1/k^2, measured, SS N = 512, Omega = omega_J) and GMRES converges superlinearly: 14-17
+iterations for both right-hand sides at N = 512 (4 at Omega = 0), 15-17 at N = 1024 (Fig. 3
+point). Which factorisation:
 - the grid's own dense LU (N up to 512, where the steady Newton steps are dense): the bordered
   system [A_0, -dr/de; load rows, 0] of the last Newton step (w->A), its inverse on the arcs
   obtained by a rank-2 correction (A_0^{-1} v = y - Y Z^{-1} z, [y; z] = K^{-1} [v; 0],
-  [Y; Z] = K^{-1} [0; I]);
-- on Newton-Krylov grids (N >= 1024) the same LU of the dense level at the bottom of the steady
-  multigrid (w->pc), as a two-grid cycle: restrict (a coarse arc's balance is the sum of the fine
-  arcs' whose centres it holds), solve there, prolong piecewise-constantly, then smooth with the
-  banded part of A(Omega) (half-bandwidth DYN_BW, complex band LU);
+  [Y; Z] = K^{-1} [0; I]); arcs pressurised now but not in its active set get a Jacobi step;
+- on Newton-Krylov grids (N >= 1024) the LU of the dense level at the bottom of the steady
+  multigrid (w->pc, 128 arcs at the paper's points), as a two-grid cycle: restrict (the transpose
+  of linear interpolation between the coarse arc centres, as the steady V-cycle's), solve there,
+  interpolate linearly, then smooth with the banded part of A(Omega) (half-bandwidth DYN_BW,
+  complex band LU). Piecewise-constant transfer took 17-19 iterations instead of 15-17;
+  smoothing before the coarse correction 16-19, before and after 18-21, damped (0.8, 1.1) 20-24;
 - without a usable steady LU (a state set from outside, a stale factorisation): the Galerkin
   aggregate of DYN_AGG consecutive arcs factorised per frequency (one complex LU of n/4).
-The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
-active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
-changes only the iterations, never the answer: the true residual decides.
+The preconditioner changes only the iterations, never the answer: the true residual decides.
 Kept in the workspace (w->dyn): plans and scratch (per workspace), the stencil rows and the level
-LU's rank-2 correction (rebuilt when a fingerprint of the steady state changes); per frequency:
-the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
+LU's rank-2 correction and transfer (rebuilt when a fingerprint of the steady state changes); per
+frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
@@ -40,9 +38,6 @@ the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef DYN_PROF
-double vehl_dyn_prof[16];
-#endif
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
 #define DYN_BW 2           /* half-bandwidth of the two-grid smoother (3, 5, 8: the same iterations) */
@@ -71,7 +66,6 @@ typedef struct {
   double *lt;
   size_t *rptr, *rcol; /* the restriction by coarse rows: fine arcs rcol[rptr[p] .. rptr[p+1]) */
   double *rw;          /* and their weights */
-  int lin;
   double *Y, *rr, Zi[4];
   double complex *AB; /* PC_TWOGRID: band LU of A(Omega) */
   lapack_int *bpiv;
@@ -83,7 +77,6 @@ typedef struct {
 
 static void kry_matvec(kry *k, const double complex *x, double complex *y)
 {
-  PROF_B(5);
   const size_t N = k->N, n = k->n;
   const double f = k->w->ps / k->w->par.c;
   /* z is zero off the pressurised arcs (kry_setup_state), which alone are written here */
@@ -114,24 +107,9 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
       if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
       y[ii] = v;
     }
-  PROF_E(5);
 }
 
 /* ------------------------------------------------------------ the steady LU as preconditioner */
-
-/* the level whose dense LU is usable: its last Newton step was dense and factorised the system
-   of its current active-set record (sizes agree), EHL */
-static int lu_usable(const vehl_workspace *L)
-{
-  if (!L || !L->A || !L->ipiv || L->last_m == 0 || L->last_m > L->Acap ||
-      L->par.mode != VEHL_MODE_EHL)
-    return 0;
-  const size_t n0 = L->N - L->stats.active;
-  /* n0 + 2: bordered by the load rows; n0: a prescribed-eccentricity step (the flag may have
-     been reset since, as by a re-solve at prescribed eccentricity inside a caller) */
-  return n0 >= 4 && (L->last_m == n0 + 2 || L->last_m == n0);
-}
-
 
 static int lu_setup(kry *k, const vehl_workspace *L)
 {
@@ -145,7 +123,6 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   k->lpos = malloc(k->n * sizeof *k->lpos);
   k->lp1 = malloc(k->n * sizeof *k->lp1);
   k->lt = malloc(k->n * sizeof *k->lt);
-  k->lin = Nc != N;
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
   long *cp = malloc(Nc * sizeof *cp); /* L's arc -> its row in the LU */
@@ -157,12 +134,12 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
-    k->lpos[ii] = cp[Nc == N ? i : vehl_coarse_arc(i, N, Nc)];
-    if (k->lin) {
+    k->lpos[ii] = cp[i]; k->lp1[ii] = -1; k->lt[ii] = 0; /* the grid's own LU */
+    if (Nc != N) { /* linear: fine arc i at the coarse position (i + 1/2) Nc/N - 1/2 */
       const double sft = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(sft);
       const size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
       k->lpos[ii] = cp[j0]; k->lp1[ii] = cp[j1]; k->lt[ii] = sft - fl;
-    } else { k->lp1[ii] = -1; k->lt[ii] = 0; }
+    }
   }
   /* the transpose: coarse row by coarse row (a gather, no chain of stores to one row) */
   memset(k->rptr, 0, (n0 + 1) * sizeof *k->rptr);
@@ -211,45 +188,6 @@ static void lu_apply(kry *k)
   }
 }
 
-/* LU with partial pivoting of the band matrix AB (n x n, kl = ku = DYN_BW, LAPACK band storage,
-   the kl rows of fill-in zero): zgbtf2's algorithm written out (LAPACK's calls four BLAS
-   routines per column on vectors of length 2, which cost more than the arithmetic); the pivot
-   is the largest |re| + |im| as izamax's. Returns 0 or the first zero pivot's column + 1. */
-static size_t band_lu(double complex *AB, size_t n, lapack_int *ipiv)
-{
-  const size_t kl = DYN_BW, ku = DYN_BW, kv = kl + ku, ld = 2 * kl + ku + 1;
-  size_t ju = 0; /* the last column the U part reaches so far (0-based) */
-  for (size_t j = 0; j < n; j++) {
-    double complex *cj = AB + j * ld + kv; /* A(j, j) ... A(j + km, j) */
-    const size_t km = kl < n - 1 - j ? kl : n - 1 - j;
-    size_t jp = 0;
-    double amax = fabs(creal(cj[0])) + fabs(cimag(cj[0]));
-    for (size_t i = 1; i <= km; i++) {
-      const double a = fabs(creal(cj[i])) + fabs(cimag(cj[i]));
-      if (a > amax) { amax = a; jp = i; }
-    }
-    ipiv[j] = (lapack_int)(j + jp + 1);
-    if (!(amax > 0)) return j + 1;
-    const size_t jr = j + ku + jp < n - 1 ? j + ku + jp : n - 1;
-    if (jr > ju) ju = jr;
-    if (jp) /* swap rows j and j + jp in columns j .. ju: A(r, c) at AB[c ld + kv + r - c] */
-      for (size_t c = j; c <= ju; c++) {
-        double complex *a = AB + c * ld + kv + j - c, t = a[0];
-        a[0] = a[jp];
-        a[jp] = t;
-      }
-    if (!km) continue;
-    const double complex rp = vehl_dyn_crecip(cj[0]);
-    for (size_t i = 1; i <= km; i++) cj[i] = vehl_dyn_cmul(cj[i], rp);
-    for (size_t c = j + 1; c <= ju; c++) { /* A(j+1.., c) -= l * A(j, c) */
-      double complex *a = AB + c * ld + kv + j - c;
-      const double complex u = a[0];
-      for (size_t i = 1; i <= km; i++) a[i] -= vehl_dyn_cmul(cj[i], u);
-    }
-  }
-  return 0;
-}
-
 /* the banded part of A(Omega) in the order of idx, factorised (LAPACK band storage) */
 static int band_setup(kry *k)
 {
@@ -261,13 +199,14 @@ static int band_setup(kry *k)
   memset(k->AB, 0, ld * n * sizeof *k->AB);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
     const size_t k0 = ii > DYN_BW ? ii - DYN_BW : 0, k1 = ii + DYN_BW < n ? ii + DYN_BW : n - 1;
+    const double complex c0 = CMPLX(r[4] + creal(k->s), cimag(k->s));
     for (size_t kk = k0; kk <= k1; kk++) {
       const size_t j = k->idx[kk];
       const size_t dp = ip + N - j, d0 = i + N - j, dm = im + N - j; /* in (0, 2N) */
       double complex v = f * (r[3] * k->col[dp < N ? dp : dp - N] +
-                              (r[4] + k->s) * k->col[d0 < N ? d0 : d0 - N] +
+                              vehl_dyn_cmul(c0, k->col[d0 < N ? d0 : d0 - N]) +
                               r[5] * k->col[dm < N ? dm : dm - N]);
       if (j == ip) v += r[0];
       if (j == i) v += r[1];
@@ -275,39 +214,9 @@ static int band_setup(kry *k)
       k->AB[kk * ld + 2 * DYN_BW + ii - kk] = v;
     }
   }
-  if (band_lu(k->AB, n, k->bpiv)) return VEHL_ESING;
+  if (vehl_dyn_band_lu(k->AB, n, DYN_BW, k->bpiv)) return VEHL_ESING;
   for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = vehl_dyn_crecip(k->AB[j * ld + 2 * DYN_BW]);
   return VEHL_SUCCESS;
-}
-
-/* solve with the band LU (zgbtrs's algorithm written out, as vehl_krylov.c's band_solve) */
-static void band_solve(const kry *k, double complex *b0, double complex *b1)
-{
-  const size_t n = k->n, kl = DYN_BW, kv = 2 * DYN_BW, ld = 3 * DYN_BW + 1;
-  const int two = b1 != NULL; /* two right-hand sides: independent chains interleaved */
-  if (!two) b1 = b0;
-  for (size_t j = 0; j + 1 < n; j++) {
-    const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
-    if (l != j) {
-      double complex t = b0[l]; b0[l] = b0[j]; b0[j] = t;
-      if (two) { t = b1[l]; b1[l] = b1[j]; b1[j] = t; }
-    }
-    const double complex x0 = b0[j], x1 = b1[j], *c = k->AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) {
-      b0[j + 1 + i] -= vehl_dyn_cmul(c[i], x0);
-      if (two) b1[j + 1 + i] -= vehl_dyn_cmul(c[i], x1);
-    }
-  }
-  for (size_t j = n; j-- > 0;) {
-    const double complex *c = k->AB + j * ld;
-    const double complex x0 = b0[j] = vehl_dyn_cmul(b0[j], c[kv]); /* inverse pivot (band_setup) */
-    const double complex x1 = two ? (b1[j] = vehl_dyn_cmul(b1[j], c[kv])) : 0;
-    const size_t lm = kv < j ? kv : j;
-    for (size_t i = 1; i <= lm; i++) {
-      b0[j - i] -= vehl_dyn_cmul(c[kv - i], x0);
-      if (two) b1[j - i] -= vehl_dyn_cmul(c[kv - i], x1);
-    }
-  }
 }
 
 /* ------------------------------------------- fallback: the aggregate coarse LU per frequency */
@@ -315,58 +224,12 @@ static int agg_setup(kry *k)
 {
   const size_t N = k->N, n = k->n, nc = k->nc = (n + DYN_AGG - 1) / DYN_AGG;
   const double f = k->w->ps / k->w->par.c;
-  const double complex *col = k->col;
   free(k->Ac); free(k->rc); free(k->pivc);
   k->Ac = malloc(nc * nc * sizeof *k->Ac);
   k->rc = malloc(nc * sizeof *k->rc);
   k->pivc = malloc(nc * sizeof *k->pivc);
-  double complex *colR = malloc(4 * N * sizeof *colR), *colx = colR ? colR + 2 * N : NULL;
-  long *pos = malloc(2 * N * sizeof *pos), *a0 = pos ? pos + N : NULL;
-  if (!k->Ac || !k->rc || !k->pivc || !colR || !pos) { free(colR); free(pos); return VEHL_ENOMEM; }
-  /* colR[N + d] = sum_{r < DYN_AGG} col[d - r], d in (-N, N): no modulo in the loop below */
-  for (size_t d = 0; d < N; d++) {
-    double complex a = 0;
-    for (size_t r = 0; r < DYN_AGG; r++) a += col[(d + N - r) % N];
-    colR[d] = colR[N + d] = a;
-    colx[d] = colx[N + d] = col[d];
-  }
-  for (size_t i = 0; i < N; i++) pos[i] = -1;
-  for (size_t kk = 0; kk < n; kk++) pos[k->idx[kk]] = (long)kk;
-  for (size_t bk = 0; bk < nc; bk++) { /* block starts of consecutive arcs (-1: not) */
-    const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-    a0[bk] = k1 - k0 == DYN_AGG && (k->idx[k1 - 1] + N - k->idx[k0]) % N == DYN_AGG - 1
-             ? (long)k->idx[k0] : -1;
-  }
-  memset(k->Ac, 0, nc * nc * sizeof *k->Ac);
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N, bi = ii / DYN_AGG;
-    const double *r = k->row + 6 * ii;
-    const double complex Dp = f * r[3], Dc = f * (r[4] + k->s), Dm = f * r[5];
-    double complex *Arow = k->Ac + bi;
-    for (size_t bk = 0; bk < nc; bk++) {
-      double complex v = 0;
-      if (a0[bk] >= 0) {
-        const long a = a0[bk];
-        v = Dp * colR[(long)N + (long)ip - a] + Dc * colR[(long)N + (long)i - a] +
-            Dm * colR[(long)N + (long)im - a];
-      } else {
-        const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-        for (size_t kk = k0; kk < k1; kk++) {
-          const long q = (long)k->idx[kk];
-          v += Dp * colx[(long)N + (long)ip - q] + Dc * colx[(long)N + (long)i - q] +
-               Dm * colx[(long)N + (long)im - q];
-        }
-      }
-      Arow[bk * nc] += v;
-    }
-    const size_t nb[3] = {ip, i, im};
-    for (int t = 0; t < 3; t++)
-      if (pos[nb[t]] >= 0) Arow[(size_t)pos[nb[t]] / DYN_AGG * nc] += r[t];
-  }
-  free(colR); free(pos);
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, k->Ac,
-                                   (lapack_int)nc, k->pivc);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+  if (!k->Ac || !k->rc || !k->pivc) return VEHL_ENOMEM;
+  return vehl_dyn_agg_factor(N, n, k->idx, k->row, f, k->s, k->col, DYN_AGG, k->Ac, k->pivc);
 }
 
 /* the coarse-grid correction u += P C^{-1} R w for nv vectors (two-grid) */
@@ -386,13 +249,11 @@ static void coarse_add(kry *k, const double complex *const *wv, double complex *
     r[4 * p] = a0; r[4 * p + 1] = a1; r[4 * p + 2] = nv == 2 ? a2 : 0; r[4 * p + 3] = nv == 2 ? a3 : 0;
   }
   memset(r + 4 * k->n0, 0, 4 * (k->m0 - k->n0) * sizeof *r); /* the load rows */
-  PROF_B(9);
   lu_apply(k);
-  PROF_E(9);
   for (int b = 0; b < nv; b++)
     for (size_t ii = 0; ii < n; ii++) {
-      const long p = k->lpos[ii], p1 = k->lin ? k->lp1[ii] : -1;
-      const double t1 = k->lin ? k->lt[ii] : 0;
+      const long p = k->lpos[ii], p1 = k->lp1[ii];
+      const double t1 = k->lt[ii];
       u[b][ii] += (p >= 0 ? (1 - t1) * CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : 0) +
                   (p1 >= 0 ? t1 * CMPLX(r[4 * p1 + 2 * b], r[4 * p1 + 2 * b + 1]) : 0);
     }
@@ -413,9 +274,7 @@ static void resid_of(kry *k, const double complex *const *v, double complex **u,
 static void smooth_add(kry *k, double complex **u, int nv)
 {
   const size_t n = k->n;
-  PROF_B(8);
-  band_solve(k, k->wv, nv == 2 ? k->wv + n : NULL);
-  PROF_E(8);
+  vehl_dyn_band_solve(k->AB, k->bpiv, n, DYN_BW, k->wv, nv == 2 ? k->wv + n : NULL);
   for (int b = 0; b < nv; b++)
     for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
 }
@@ -433,7 +292,6 @@ static void twogrid(kry *k, const double complex *const *v, double complex **u, 
 static void kry_precond(kry *k, const double complex *v0, const double complex *v1,
                         double complex *u0, double complex *u1)
 {
-  PROF_B(6);
   const size_t n = k->n;
   const double complex *v[2] = {v0, v1};
   double complex *u[2] = {u0, u1};
@@ -451,7 +309,7 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
     }
     return;
   }
-  if (k->pc == PC_TWOGRID) { twogrid(k, vc, u, nv); PROF_E(6); return; }
+  if (k->pc == PC_TWOGRID) { twogrid(k, vc, u, nv); return; }
   double *r = k->rr;
   memset(r, 0, 4 * k->m0 * sizeof *r);
   for (int b = 0; b < nv; b++)
@@ -465,7 +323,6 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
       const long p = k->lpos[ii];
       u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : v[b][ii] * k->diag[ii];
     }
-  PROF_E(6);
 }
 
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
@@ -474,9 +331,7 @@ static void residuals(kry *k, const double complex *B, const double complex *X, 
 {
   const size_t n = k->n;
   for (int c = 0; c < nb; c++) {
-    PROF_B(10);
     kry_matvec(k, X + c * n, R + c * n);
-    PROF_E(10);
     for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
     rn[c] = vehl_dyn_znorm(n, R + c * n);
   }
@@ -542,13 +397,11 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       kry_matvec(k, k->Zv + j * n, Vn);
       (*its)++;
       double complex *h = H + j * ld;
-      PROF_B(7);
       memset(h, 0, ld * sizeof *h);
       /* modified Gram-Schmidt (each update fused with the next vector's product) */
       const double hn = vehl_dyn_mgs(n, k->V, j + nb, Vn, h);
       h[j + nb] = hn;
       if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
-      PROF_E(7);
       /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
@@ -636,7 +489,7 @@ static int kry_setup_state(kry *k)
     vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
     k->nb[2 * ii] = (i + 1) % k->N, k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
   }
-  if (!lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
+  if (!vehl_dyn_lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
   const int st = lu_setup(k, L);
   k->pc = st ? PC_AGG : L == w ? PC_LU : PC_TWOGRID;
   return st == VEHL_ENOMEM ? st : VEHL_SUCCESS;
@@ -687,7 +540,7 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
   }
   if (!c) return VEHL_ENOMEM;
   const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < w->N ? w->pc : w;
-  const unsigned long long key = vehl_dyn_fingerprint(w, L, lu_usable(L), idx, n);
+  const unsigned long long key = vehl_dyn_fingerprint(w, L, vehl_dyn_lu_usable(L), idx, n);
   c->k.w = w;
   if (!st && (!c->ok || key != c->key || c->n != n)) {
     memcpy(c->idx, idx, n * sizeof *idx);
@@ -706,9 +559,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
                     size_t *its)
 {
   kry *kp = NULL;
-  PROF_B(2);
   int st = cache_get(w, idx, n, &kp);
-  PROF_E(2);
   if (st) return st;
   kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
   const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
@@ -718,15 +569,11 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   k.lam1 = k.lam2 = lam;
   k.s = s;
   k.tq = 1;
-  PROF_B(3);
   if (!st) st = kry_setup(&k);
-  PROF_E(3);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
   if (!st && X0) memcpy(X, X0, 2 * n * sizeof *X);
-  PROF_B(4);
   if (!st) st = kry_block(&k, B, X, 2, X0 != NULL, its);
-  PROF_E(4);
   if (!st && dB) { /* dB - dA X, dA x = f D circ(dlam) x + ds f circ(lam) x */
     double complex *y = malloc(n * sizeof *y);
     k.lam1 = dlam; k.lam2 = lam; k.s = ds; k.tq = 0;

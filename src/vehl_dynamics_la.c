@@ -6,10 +6,15 @@ Complex dot products and updates written out (C99 complex products call a recove
 inf/nan operands; OpenBLAS's are not the cblas symbols the link resolves), and the LU solve for
 four right-hand sides at once (the real and imaginary parts of two complex vectors): LAPACK's
 dgetrs packs the whole matrix on every call, which costs more than its arithmetic for so few
-columns.
+columns. Also the Gram-Schmidt sweep (each update fused with the next vector's product: one pass
+over the vector per basis vector instead of two), the pointwise products of the FFT operator, the
+smoother's complex band LU and solve (zgbtf2's and zgbtrs's algorithms: LAPACK's call BLAS routines
+on vectors of length 2 per column), the fallback preconditioner's aggregate and the fingerprint.
 */
 #include "vehl_dynamics_impl.h"
+#include "vehl_error.h"
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* sum_t conj(a_t) b_t and y -= d x, scalar (the reference) */
@@ -231,6 +236,149 @@ void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, doub
 #endif
   lu_solve4_generic(LU, ipiv, m, (v4d *)r);
 }
+
+/* LU with partial pivoting of the band matrix AB (n x n, kl = ku = bw, LAPACK band storage,
+   the kl rows of fill-in zero): zgbtf2's algorithm written out (LAPACK's calls four BLAS
+   routines per column on vectors of length 2, which cost more than the arithmetic); the pivot
+   is the largest |re| + |im| as izamax's. Returns 0 or the first zero pivot's column + 1. */
+size_t vehl_dyn_band_lu(double complex *AB, size_t n, size_t bw, lapack_int *ipiv)
+{
+  const size_t kl = bw, ku = bw, kv = kl + ku, ld = 2 * kl + ku + 1;
+  size_t ju = 0; /* the last column the U part reaches so far (0-based) */
+  for (size_t j = 0; j < n; j++) {
+    double complex *cj = AB + j * ld + kv; /* A(j, j) ... A(j + km, j) */
+    const size_t km = kl < n - 1 - j ? kl : n - 1 - j;
+    size_t jp = 0;
+    double amax = fabs(creal(cj[0])) + fabs(cimag(cj[0]));
+    for (size_t i = 1; i <= km; i++) {
+      const double a = fabs(creal(cj[i])) + fabs(cimag(cj[i]));
+      if (a > amax) { amax = a; jp = i; }
+    }
+    ipiv[j] = (lapack_int)(j + jp + 1);
+    if (!(amax > 0)) return j + 1;
+    const size_t jr = j + ku + jp < n - 1 ? j + ku + jp : n - 1;
+    if (jr > ju) ju = jr;
+    if (jp) /* swap rows j and j + jp in columns j .. ju: A(r, c) at AB[c ld + kv + r - c] */
+      for (size_t c = j; c <= ju; c++) {
+        double complex *a = AB + c * ld + kv + j - c, t = a[0];
+        a[0] = a[jp];
+        a[jp] = t;
+      }
+    if (!km) continue;
+    const double complex rp = vehl_dyn_crecip(cj[0]);
+    for (size_t i = 1; i <= km; i++) cj[i] = vehl_dyn_cmul(cj[i], rp);
+    for (size_t c = j + 1; c <= ju; c++) { /* A(j+1.., c) -= l * A(j, c) */
+      double complex *a = AB + c * ld + kv + j - c;
+      const double complex u = a[0];
+      for (size_t i = 1; i <= km; i++) a[i] -= vehl_dyn_cmul(cj[i], u);
+    }
+  }
+  return 0;
+}
+
+/* solve with vehl_dyn_band_lu's factors, the pivots inverted (zgbtrs's algorithm written out, as
+   vehl_krylov.c's band_solve), for one or two right-hand sides (b1 NULL: one) */
+void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
+                         double complex *b0, double complex *b1)
+{
+  const size_t kl = bw, kv = 2 * bw, ld = 3 * bw + 1;
+  const int two = b1 != NULL; /* two right-hand sides: independent chains interleaved */
+  if (!two) b1 = b0;
+  for (size_t j = 0; j + 1 < n; j++) {
+    const size_t l = (size_t)ipiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
+    if (l != j) {
+      double complex t = b0[l]; b0[l] = b0[j]; b0[j] = t;
+      if (two) { t = b1[l]; b1[l] = b1[j]; b1[j] = t; }
+    }
+    const double complex x0 = b0[j], x1 = b1[j], *c = AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) {
+      b0[j + 1 + i] -= vehl_dyn_cmul(c[i], x0);
+      if (two) b1[j + 1 + i] -= vehl_dyn_cmul(c[i], x1);
+    }
+  }
+  for (size_t j = n; j-- > 0;) {
+    const double complex *c = AB + j * ld;
+    const double complex x0 = b0[j] = vehl_dyn_cmul(b0[j], c[kv]); /* inverse pivot (band_setup) */
+    const double complex x1 = two ? (b1[j] = vehl_dyn_cmul(b1[j], c[kv])) : 0;
+    const size_t lm = kv < j ? kv : j;
+    for (size_t i = 1; i <= lm; i++) {
+      b0[j - i] -= vehl_dyn_cmul(c[kv - i], x0);
+      if (two) b1[j - i] -= vehl_dyn_cmul(c[kv - i], x1);
+    }
+  }
+}
+
+/* the Galerkin aggregate of the perturbed operator (agg consecutive pressurised arcs per coarse
+   unknown, nc = ceil(n/agg); rows: the stencils tq[3], Dq[3] per arc; col the compliance column,
+   f = p_s/c, s the squeeze factor), factorised into Ac (nc x nc), pivc (vehl_dynamics_krylov.c's
+   fallback preconditioner) */
+int vehl_dyn_agg_factor(size_t N, size_t n, const size_t *idx, const double *row, double f,
+                        double complex s, const double complex *col, size_t agg,
+                        double complex *Ac, lapack_int *pivc)
+{
+  const size_t nc = (n + agg - 1) / agg;
+  double complex *colR = malloc(4 * N * sizeof *colR), *colx = colR ? colR + 2 * N : NULL;
+  long *pos = malloc(2 * N * sizeof *pos), *a0 = pos ? pos + N : NULL;
+  if (!colR || !pos) { free(colR); free(pos); return VEHL_ENOMEM; }
+  /* colR[N + d] = sum_{r < agg} col[d - r], d in (-N, N): no modulo in the loop below */
+  for (size_t d = 0; d < N; d++) {
+    double complex a = 0;
+    for (size_t r = 0; r < agg; r++) a += col[(d + N - r) % N];
+    colR[d] = colR[N + d] = a;
+    colx[d] = colx[N + d] = col[d];
+  }
+  for (size_t i = 0; i < N; i++) pos[i] = -1;
+  for (size_t kk = 0; kk < n; kk++) pos[idx[kk]] = (long)kk;
+  for (size_t bk = 0; bk < nc; bk++) { /* block starts of consecutive arcs (-1: not) */
+    const size_t k0 = bk * agg, k1 = k0 + agg < n ? k0 + agg : n;
+    a0[bk] = k1 - k0 == agg && (idx[k1 - 1] + N - idx[k0]) % N == agg - 1
+             ? (long)idx[k0] : -1;
+  }
+  memset(Ac, 0, nc * nc * sizeof *Ac);
+  for (size_t ii = 0; ii < n; ii++) {
+    const size_t i = idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N, bi = ii / agg;
+    const double *r = row + 6 * ii;
+    const double complex Dp = f * r[3], Dc = f * (r[4] + s), Dm = f * r[5];
+    double complex *Arow = Ac + bi;
+    for (size_t bk = 0; bk < nc; bk++) {
+      double complex v = 0;
+      if (a0[bk] >= 0) {
+        const long a = a0[bk];
+        v = Dp * colR[(long)N + (long)ip - a] + Dc * colR[(long)N + (long)i - a] +
+            Dm * colR[(long)N + (long)im - a];
+      } else {
+        const size_t k0 = bk * agg, k1 = k0 + agg < n ? k0 + agg : n;
+        for (size_t kk = k0; kk < k1; kk++) {
+          const long q = (long)idx[kk];
+          v += Dp * colx[(long)N + (long)ip - q] + Dc * colx[(long)N + (long)i - q] +
+               Dm * colx[(long)N + (long)im - q];
+        }
+      }
+      Arow[bk * nc] += v;
+    }
+    const size_t nb[3] = {ip, i, im};
+    for (int t = 0; t < 3; t++)
+      if (pos[nb[t]] >= 0) Arow[(size_t)pos[nb[t]] / agg * nc] += r[t];
+  }
+  free(colR); free(pos);
+  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, Ac,
+                                   (lapack_int)nc, pivc);
+  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+}
+
+/* the level whose dense LU is usable: its last Newton step was dense and factorised the system
+   of its current active-set record (sizes agree), EHL */
+int vehl_dyn_lu_usable(const vehl_workspace *L)
+{
+  if (!L || !L->A || !L->ipiv || L->last_m == 0 || L->last_m > L->Acap ||
+      L->par.mode != VEHL_MODE_EHL)
+    return 0;
+  const size_t n0 = L->N - L->stats.active;
+  /* n0 + 2: bordered by the load rows; n0: a prescribed-eccentricity step (the flag may have
+     been reset since, as by a re-solve at prescribed eccentricity inside a caller) */
+  return n0 >= 4 && (L->last_m == n0 + 2 || L->last_m == n0);
+}
+
 
 /* complex Givens rotation zeroing b against a: [c, s; -conj(s), c] */
 void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s)
