@@ -40,15 +40,17 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
 double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b);
 void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
 double vehl_dyn_znorm(size_t n, const double complex *a);
-/* modified Gram-Schmidt of y against the columns 0..q-1 of V (n each): h_i = V_i^H y, y -= h_i V_i
+/* modified Gram-Schmidt of y against the columns 0..q-1 of V (n each, stride ldv): h_i = V_i^H y, y -= h_i V_i
    in turn (each update fused with the next product, the same arithmetic); returns |y| after */
-double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex *y,
+double vehl_dyn_mgs(size_t n, const double complex *V, size_t ldv, size_t q, double complex *y,
                     double complex *h);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
 /* complex band LU with partial pivoting (kl = ku = bw, LAPACK band storage, ld = 3 bw + 1, the
-   fill-in rows zero; returns 0 or the first zero pivot's column + 1), and the solve with its
-   factors once the diagonal of U holds the pivots' reciprocals, for b0 and (non-NULL) b1 */
+   fill-in rows zero; returns 0 or the first zero pivot's column + 1), the preparation of its
+   factors for the solve (U's columns scaled by the reciprocal pivots), and the solve with the
+   prepared factors for b0 and (non-NULL) b1 */
 size_t vehl_dyn_band_lu(double complex *AB, size_t n, size_t bw, lapack_int *ipiv);
+void vehl_dyn_band_prep(double complex *AB, size_t n, size_t bw);
 void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
                          double complex *b0, double complex *b1);
 /* the level L's dense LU is usable as the preconditioner (its last Newton step factorised the

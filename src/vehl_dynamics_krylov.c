@@ -134,8 +134,9 @@ static int lu_setup(kry *k, const vehl_workspace *L)
   for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
-    k->lpos[ii] = cp[i]; k->lp1[ii] = -1; k->lt[ii] = 0; /* the grid's own LU */
-    if (Nc != N) { /* linear: fine arc i at the coarse position (i + 1/2) Nc/N - 1/2 */
+    k->lp1[ii] = -1; k->lt[ii] = 0;
+    if (Nc == N) k->lpos[ii] = cp[i]; /* the grid's own LU */
+    else { /* linear: fine arc i at the coarse position (i + 1/2) Nc/N - 1/2 */
       const double sft = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(sft);
       const size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
       k->lpos[ii] = cp[j0]; k->lp1[ii] = cp[j1]; k->lt[ii] = sft - fl;
@@ -215,7 +216,7 @@ static int band_setup(kry *k)
     }
   }
   if (vehl_dyn_band_lu(k->AB, n, DYN_BW, k->bpiv)) return VEHL_ESING;
-  for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = vehl_dyn_crecip(k->AB[j * ld + 2 * DYN_BW]);
+  vehl_dyn_band_prep(k->AB, n, DYN_BW);
   return VEHL_SUCCESS;
 }
 
@@ -327,13 +328,13 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
 
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
 static void residuals(kry *k, const double complex *B, const double complex *X, int nb,
-                      double complex *R, double *rn)
+                      double complex *R, size_t ldr, double *rn)
 {
   const size_t n = k->n;
   for (int c = 0; c < nb; c++) {
-    kry_matvec(k, X + c * n, R + c * n);
-    for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
-    rn[c] = vehl_dyn_znorm(n, R + c * n);
+    kry_matvec(k, X + c * n, R + c * ldr);
+    for (size_t i = 0; i < n; i++) R[c * ldr + i] = B[c * n + i] - R[c * ldr + i];
+    rn[c] = vehl_dyn_znorm(n, R + c * ldr);
   }
 }
 
@@ -348,15 +349,16 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
                      size_t *its)
 {
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
+  const size_t nl = n + (n & 1); /* the basis vectors' stride: 32-byte multiples (AVX2) */
   double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
   double cs[2 * DYN_M], bn[2], rn[2];
   double complex *R = k->V; /* the residuals become the first basis vectors */
   if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
-    if (rs || warm) residuals(k, B, X, nb, R, rn);
+    if (rs || warm) residuals(k, B, X, nb, R, nl, rn);
     else { /* from X = 0: R = B (no product) */
-      memcpy(R, B, (size_t)nb * n * sizeof *R);
+      for (int c = 0; c < nb; c++) memcpy(R + c * nl, B + c * n, n * sizeof *R);
       for (int c = 0; c < nb; c++) rn[c] = bn[c];
     }
     int conv = 1;
@@ -366,10 +368,10 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     memset(G, 0, sizeof G);
     int q = nb;
     for (int c = 0; c < nb; c++) {
-      double complex *v = k->V + c * n;
+      double complex *v = k->V + c * nl;
       for (int i = 0; i < c; i++) {
-        const double complex h = vehl_dyn_zdotc(n, k->V + i * n, v);
-        vehl_dyn_zaxmy(n, h, k->V + i * n, v);
+        const double complex h = vehl_dyn_zdotc(n, k->V + i * nl, v);
+        vehl_dyn_zaxmy(n, h, k->V + i * nl, v);
         G[c * ld + i] = h;
       }
       const double r = vehl_dyn_znorm(n, v);
@@ -389,19 +391,22 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     int done = 0;
     for (; j < M && !done; j++) {
       if (j % 2 == 0) /* the preconditioner for v_j and v_{j+1} together */
-        kry_precond(k, k->V + j * n, j + 1 < M && nb == 2 ? k->V + (j + 1) * n : NULL,
-                    k->Zv + j * n, j + 1 < M ? k->Zv + (j + 1) * n : NULL);
+        kry_precond(k, k->V + j * nl, j + 1 < M && nb == 2 ? k->V + (j + 1) * nl : NULL,
+                    k->Zv + j * nl, j + 1 < M ? k->Zv + (j + 1) * nl : NULL);
       else if (nb == 1)
-        kry_precond(k, k->V + j * n, NULL, k->Zv + j * n, NULL);
-      double complex *Vn = k->V + (j + nb) * n;
-      kry_matvec(k, k->Zv + j * n, Vn);
+        kry_precond(k, k->V + j * nl, NULL, k->Zv + j * nl, NULL);
+      double complex *Vn = k->V + (j + nb) * nl;
+      kry_matvec(k, k->Zv + j * nl, Vn);
       (*its)++;
       double complex *h = H + j * ld;
       memset(h, 0, ld * sizeof *h);
       /* modified Gram-Schmidt (each update fused with the next vector's product) */
-      const double hn = vehl_dyn_mgs(n, k->V, j + nb, Vn, h);
+      const double hn = vehl_dyn_mgs(n, k->V, nl, j + nb, Vn, h);
       h[j + nb] = hn;
-      if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
+      if (hn > 0) {
+        const double ri = 1 / hn;
+        for (size_t t = 0; t < n; t++) Vn[t] *= ri;
+      }
       /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
@@ -432,12 +437,12 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
         Y[i] = t / H[i * ld + i];
       }
       for (size_t i = 0; i < j; i++) {
-        const double complex *zi = k->Zv + i * n;
+        const double complex *zi = k->Zv + i * nl;
         vehl_dyn_zaxmy(n, -Y[i], zi, X + c * n);
       }
     }
   }
-  residuals(k, B, X, nb, R, rn); /* the true residuals decide */
+  residuals(k, B, X, nb, R, nl, rn); /* the true residuals decide */
   for (int c = 0; c < nb; c++)
     if (!(rn[c] <= 10 * DYN_RTOL * bn[c])) return VEHL_EMAXITER;
   return VEHL_SUCCESS;
@@ -466,8 +471,8 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
   k->row = malloc(6 * n * sizeof *k->row);
   k->nb = malloc(2 * n * sizeof *k->nb);
   k->diag = malloc(n * sizeof *k->diag);
-  k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
-  k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
+  k->V = aligned_alloc(32, (DYN_M + 2) * (n + 1) * sizeof *k->V); /* stride n + (n & 1) */
+  k->Zv = aligned_alloc(32, DYN_M * (n + 1) * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
   k->wv = malloc(2 * n * sizeof *k->wv);
   if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->nb ||

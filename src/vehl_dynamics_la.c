@@ -136,13 +136,13 @@ static double complex zaxmy_dot(size_t n, double complex d, const double complex
   return zaxmy_dot_scalar(n, d, x, y, z);
 }
 
-double vehl_dyn_mgs(size_t n, const double complex *V, size_t q, double complex *y,
+double vehl_dyn_mgs(size_t n, const double complex *V, size_t ldv, size_t q, double complex *y,
                     double complex *h)
 {
   if (!q) return vehl_dyn_znorm(n, y);
   h[0] = vehl_dyn_zdotc(n, V, y);
   for (size_t i = 0; i < q; i++) {
-    const double complex r = zaxmy_dot(n, h[i], V + i * n, y, i + 1 < q ? V + (i + 1) * n : NULL);
+    const double complex r = zaxmy_dot(n, h[i], V + i * ldv, y, i + 1 < q ? V + (i + 1) * ldv : NULL);
     if (i + 1 < q) h[i + 1] = r;
     else return sqrt(fmax(creal(r), 0.0));
   }
@@ -278,15 +278,16 @@ size_t vehl_dyn_band_lu(double complex *AB, size_t n, size_t bw, lapack_int *ipi
 
 /* solve with vehl_dyn_band_lu's factors, the pivots inverted (zgbtrs's algorithm written out, as
    vehl_krylov.c's band_solve), for one or two right-hand sides (b1 NULL: one) */
-void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
-                         double complex *b0, double complex *b1)
+static inline __attribute__((always_inline)) void
+band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
+           double complex *b0, double complex *b1)
 {
   const size_t kl = bw, kv = 2 * bw, ld = 3 * bw + 1;
   const int two = b1 != NULL; /* two right-hand sides: independent chains interleaved */
   if (!two) b1 = b0;
   for (size_t j = 0; j + 1 < n; j++) {
     const size_t l = (size_t)ipiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
-    if (l != j) {
+    { /* the interchange, also when l == j (no branch: the pivots follow no pattern) */
       double complex t = b0[l]; b0[l] = b0[j]; b0[j] = t;
       if (two) { t = b1[l]; b1[l] = b1[j]; b1[j] = t; }
     }
@@ -296,10 +297,11 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
       if (two) b1[j + 1 + i] -= vehl_dyn_cmul(c[i], x1);
     }
   }
-  for (size_t j = n; j-- > 0;) {
+  for (size_t j = n; j-- > 0;) { /* U, its columns scaled (vehl_dyn_band_prep) */
     const double complex *c = AB + j * ld;
-    const double complex x0 = b0[j] = vehl_dyn_cmul(b0[j], c[kv]); /* inverse pivot (band_setup) */
-    const double complex x1 = two ? (b1[j] = vehl_dyn_cmul(b1[j], c[kv])) : 0;
+    const double complex x0 = b0[j], x1 = b1[j];
+    b0[j] = vehl_dyn_cmul(x0, c[kv]);
+    if (two) b1[j] = vehl_dyn_cmul(x1, c[kv]);
     const size_t lm = kv < j ? kv : j;
     for (size_t i = 1; i <= lm; i++) {
       b0[j - i] -= vehl_dyn_cmul(c[kv - i], x0);
@@ -307,6 +309,86 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
     }
   }
 }
+/* half-bandwidth 2: the rows the elimination is working on carried in registers for both
+   right-hand sides (each step's product depends on the last: through memory it waited for
+   the store), the interchanges within that window */
+static void band_solve2(const double complex *AB, const lapack_int *ipiv, size_t n,
+                        double complex *b, double complex *e)
+{
+  enum { kv = 4, ld = 7 };
+  double complex w0 = b[0], w1 = b[1], w2 = b[2], v0 = e[0], v1 = e[1], v2 = e[2];
+  for (size_t j = 0; j + 3 < n; j++) { /* L: rows j, j + 1, j + 2 in w (b) and v (e) */
+    const size_t d = (size_t)ipiv[j] - 1 - j;
+    if (d == 1) {
+      double complex t = w0; w0 = w1; w1 = t;
+      t = v0; v0 = v1; v1 = t;
+    } else if (d == 2) {
+      double complex t = w0; w0 = w2; w2 = t;
+      t = v0; v0 = v2; v2 = t;
+    }
+    const double complex *c = AB + j * ld + kv + 1, x = w0, y = v0;
+    b[j] = x; e[j] = y;
+    w0 = w1 - vehl_dyn_cmul(c[0], x); v0 = v1 - vehl_dyn_cmul(c[0], y);
+    w1 = w2 - vehl_dyn_cmul(c[1], x); v1 = v2 - vehl_dyn_cmul(c[1], y);
+    w2 = b[j + 3]; v2 = e[j + 3];
+  }
+  b[n - 3] = w0; b[n - 2] = w1; b[n - 1] = w2;
+  e[n - 3] = v0; e[n - 2] = v1; e[n - 1] = v2;
+  for (size_t j = n - 3; j + 1 < n; j++) { /* the last two rows */
+    const size_t l = (size_t)ipiv[j] - 1, lm = 2 < n - 1 - j ? 2 : n - 1 - j;
+    double complex t = b[l]; b[l] = b[j]; b[j] = t;
+    t = e[l]; e[l] = e[j]; e[j] = t;
+    const double complex x = b[j], y = e[j], *c = AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) {
+      b[j + 1 + i] -= vehl_dyn_cmul(c[i], x);
+      e[j + 1 + i] -= vehl_dyn_cmul(c[i], y);
+    }
+  }
+  double complex u0 = b[n - 1], u1 = b[n - 2], u2 = b[n - 3], u3 = b[n - 4], u4 = b[n - 5];
+  double complex q0 = e[n - 1], q1 = e[n - 2], q2 = e[n - 3], q3 = e[n - 4], q4 = e[n - 5];
+  size_t j = n - 1;
+  for (;; j--) { /* U (scaled columns): rows j, j - 1, ..., j - 4 in u (b) and q (e) */
+    const double complex *c = AB + j * ld;
+    b[j] = vehl_dyn_cmul(u0, c[kv]); e[j] = vehl_dyn_cmul(q0, c[kv]);
+    const double complex x = u0, y = q0;
+    u0 = u1 - vehl_dyn_cmul(c[kv - 1], x); q0 = q1 - vehl_dyn_cmul(c[kv - 1], y);
+    u1 = u2 - vehl_dyn_cmul(c[kv - 2], x); q1 = q2 - vehl_dyn_cmul(c[kv - 2], y);
+    u2 = u3 - vehl_dyn_cmul(c[kv - 3], x); q2 = q3 - vehl_dyn_cmul(c[kv - 3], y);
+    u3 = u4 - vehl_dyn_cmul(c[kv - 4], x); q3 = q4 - vehl_dyn_cmul(c[kv - 4], y);
+    if (j == 5) break;
+    u4 = b[j - 5]; q4 = e[j - 5];
+  }
+  b[4] = u0; b[3] = u1; b[2] = u2; b[1] = u3;
+  e[4] = q0; e[3] = q1; e[2] = q2; e[1] = q3;
+  for (j = 5; j-- > 0;) {
+    const double complex *c = AB + j * ld, x = b[j], y = e[j];
+    b[j] = vehl_dyn_cmul(x, c[kv]); e[j] = vehl_dyn_cmul(y, c[kv]);
+    for (size_t i = 1; i <= j; i++) {
+      b[j - i] -= vehl_dyn_cmul(c[kv - i], x);
+      e[j - i] -= vehl_dyn_cmul(c[kv - i], y);
+    }
+  }
+}
+
+/* the diagonal of U replaced by its reciprocals, U's other entries of each column scaled by it
+   (the back-substitution's products then do not wait for the division's) */
+void vehl_dyn_band_prep(double complex *AB, size_t n, size_t bw)
+{
+  const size_t kv = 2 * bw, ld = 3 * bw + 1;
+  for (size_t j = 0; j < n; j++) {
+    double complex *c = AB + j * ld;
+    const double complex d = c[kv] = vehl_dyn_crecip(c[kv]);
+    for (size_t i = 1; i <= kv && i <= j; i++) c[kv - i] = vehl_dyn_cmul(c[kv - i], d);
+  }
+}
+
+void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
+                         double complex *b0, double complex *b1)
+{
+  if (bw == 2 && b1 && n >= 8) band_solve2(AB, ipiv, n, b0, b1);
+  else band_solve(AB, ipiv, n, bw, b0, b1);
+}
+
 
 /* the Galerkin aggregate of the perturbed operator (agg consecutive pressurised arcs per coarse
    unknown, nc = ceil(n/agg); rows: the stencils tq[3], Dq[3] per arc; col the compliance column,
