@@ -370,6 +370,81 @@ static void band_solve2(const double complex *AB, const lapack_int *ipiv, size_t
   }
 }
 
+#ifdef DYN_AVX2
+/* the same with the two right-hand sides' row j as one AVX2 register (b re, im, e re, im): the
+   same products in the same order, so the same values */
+static inline __attribute__((always_inline, target("avx2"))) v4d bs_ld(const double complex *b,
+                                                                       const double complex *e,
+                                                                       size_t j)
+{
+  const double t[4] = {creal(b[j]), cimag(b[j]), creal(e[j]), cimag(e[j])};
+  v4d r;
+  memcpy(&r, t, sizeof r);
+  return r;
+}
+static inline __attribute__((always_inline, target("avx2"))) void
+bs_st(double complex *b, double complex *e, size_t j, v4d v)
+{
+  b[j] = CMPLX(v[0], v[1]);
+  e[j] = CMPLX(v[2], v[3]);
+}
+/* c x for both halves of X */
+static inline __attribute__((always_inline, target("avx2"))) v4d bs_mul(double complex c, v4d X)
+{
+  const double cr = creal(c), ci = cimag(c);
+  const v4d C1 = {cr, cr, cr, cr}, C2 = {-ci, ci, -ci, ci};
+  return C1 * X + C2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2});
+}
+__attribute__((target("avx2"))) static void band_solve2_avx2(const double complex *AB,
+                                                             const lapack_int *ipiv, size_t n,
+                                                             double complex *b, double complex *e)
+{
+  enum { kv = 4, ld = 7 };
+  v4d w0 = bs_ld(b, e, 0), w1 = bs_ld(b, e, 1), w2 = bs_ld(b, e, 2);
+  for (size_t j = 0; j + 3 < n; j++) {
+    const size_t d = (size_t)ipiv[j] - 1 - j;
+    if (d == 1) { const v4d t = w0; w0 = w1; w1 = t; }
+    else if (d == 2) { const v4d t = w0; w0 = w2; w2 = t; }
+    const double complex *c = AB + j * ld + kv + 1;
+    const v4d x = w0;
+    bs_st(b, e, j, x);
+    w0 = w1 - bs_mul(c[0], x);
+    w1 = w2 - bs_mul(c[1], x);
+    w2 = bs_ld(b, e, j + 3);
+  }
+  bs_st(b, e, n - 3, w0); bs_st(b, e, n - 2, w1); bs_st(b, e, n - 1, w2);
+  for (size_t j = n - 3; j + 1 < n; j++) {
+    const size_t l = (size_t)ipiv[j] - 1, lm = 2 < n - 1 - j ? 2 : n - 1 - j;
+    const v4d t = bs_ld(b, e, l);
+    bs_st(b, e, l, bs_ld(b, e, j));
+    bs_st(b, e, j, t);
+    const double complex *c = AB + j * ld + kv + 1;
+    for (size_t i = 0; i < lm; i++) bs_st(b, e, j + 1 + i, bs_ld(b, e, j + 1 + i) - bs_mul(c[i], t));
+  }
+  v4d u0 = bs_ld(b, e, n - 1), u1 = bs_ld(b, e, n - 2), u2 = bs_ld(b, e, n - 3);
+  v4d u3 = bs_ld(b, e, n - 4), u4 = bs_ld(b, e, n - 5);
+  size_t j = n - 1;
+  for (;; j--) {
+    const double complex *c = AB + j * ld;
+    const v4d x = u0;
+    bs_st(b, e, j, bs_mul(c[kv], x));
+    u0 = u1 - bs_mul(c[kv - 1], x);
+    u1 = u2 - bs_mul(c[kv - 2], x);
+    u2 = u3 - bs_mul(c[kv - 3], x);
+    u3 = u4 - bs_mul(c[kv - 4], x);
+    if (j == 5) break;
+    u4 = bs_ld(b, e, j - 5);
+  }
+  bs_st(b, e, 4, u0); bs_st(b, e, 3, u1); bs_st(b, e, 2, u2); bs_st(b, e, 1, u3);
+  for (j = 5; j-- > 0;) {
+    const double complex *c = AB + j * ld;
+    const v4d x = bs_ld(b, e, j);
+    bs_st(b, e, j, bs_mul(c[kv], x));
+    for (size_t i = 1; i <= j; i++) bs_st(b, e, j - i, bs_ld(b, e, j - i) - bs_mul(c[kv - i], x));
+  }
+}
+#endif
+
 /* the diagonal of U replaced by its reciprocals, U's other entries of each column scaled by it
    (the back-substitution's products then do not wait for the division's) */
 void vehl_dyn_band_prep(double complex *AB, size_t n, size_t bw)
@@ -385,6 +460,12 @@ void vehl_dyn_band_prep(double complex *AB, size_t n, size_t bw)
 void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
                          double complex *b0, double complex *b1)
 {
+#ifdef DYN_AVX2
+  if (bw == 2 && b1 && n >= 8 && __builtin_cpu_supports("avx2")) {
+    band_solve2_avx2(AB, ipiv, n, b0, b1);
+    return;
+  }
+#endif
   if (bw == 2 && b1 && n >= 8) band_solve2(AB, ipiv, n, b0, b1);
   else band_solve(AB, ipiv, n, bw, b0, b1);
 }
