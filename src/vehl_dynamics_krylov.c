@@ -233,12 +233,13 @@ static int agg_setup(kry *k)
   return vehl_dyn_agg_factor(N, n, k->idx, k->row, f, k->s, k->col, DYN_AGG, k->Ac, k->pivc);
 }
 
-/* the coarse-grid correction u += P C^{-1} R w for nv vectors (two-grid) */
-static void coarse_add(kry *k, const double complex *const *wv, double complex **u, int nv)
+/* the two-grid cycle for nv vectors: the coarse-grid correction u = P C^{-1} R v, then smoothing
+   with the band LU, u += B^{-1} (v - A u) */
+static void twogrid(kry *k, const double complex *const *v, double complex **u, int nv)
 {
   const size_t n = k->n;
   double *r = k->rr;
-  const double complex *w0 = wv[0], *w1 = nv == 2 ? wv[1] : wv[0];
+  const double complex *w0 = v[0], *w1 = nv == 2 ? v[1] : v[0];
   for (size_t p = 0; p < k->n0; p++) {
     double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
     for (size_t e = k->rptr[p]; e < k->rptr[p + 1]; e++) {
@@ -251,42 +252,20 @@ static void coarse_add(kry *k, const double complex *const *wv, double complex *
   }
   memset(r + 4 * k->n0, 0, 4 * (k->m0 - k->n0) * sizeof *r); /* the load rows */
   lu_apply(k);
-  for (int b = 0; b < nv; b++)
+  for (int b = 0; b < nv; b++) {
+    double complex *wb = k->wv + (size_t)b * n;
     for (size_t ii = 0; ii < n; ii++) {
       const long p = k->lpos[ii], p1 = k->lp1[ii];
       const double t1 = k->lt[ii];
-      u[b][ii] += (p >= 0 ? (1 - t1) * CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : 0) +
-                  (p1 >= 0 ? t1 * CMPLX(r[4 * p1 + 2 * b], r[4 * p1 + 2 * b + 1]) : 0);
+      u[b][ii] = (p >= 0 ? (1 - t1) * CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : 0) +
+                 (p1 >= 0 ? t1 * CMPLX(r[4 * p1 + 2 * b], r[4 * p1 + 2 * b + 1]) : 0);
     }
-}
-
-/* wv_b = v_b - A u_b */
-static void resid_of(kry *k, const double complex *const *v, double complex **u, int nv)
-{
-  const size_t n = k->n;
-  for (int b = 0; b < nv; b++) {
-    double complex *wb = k->wv + (size_t)b * n;
     kry_matvec(k, u[b], wb);
     for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
   }
-}
-
-/* u += B^{-1} wv */
-static void smooth_add(kry *k, double complex **u, int nv)
-{
-  const size_t n = k->n;
   vehl_dyn_band_solve(k->AB, k->bpiv, n, DYN_BW, k->wv, nv == 2 ? k->wv + n : NULL);
   for (int b = 0; b < nv; b++)
     for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
-}
-
-/* the two-grid cycle: the coarse-grid correction, then smoothing with the band LU */
-static void twogrid(kry *k, const double complex *const *v, double complex **u, int nv)
-{
-  for (int b = 0; b < nv; b++) memset(u[b], 0, k->n * sizeof *u[b]);
-  coarse_add(k, v, u, nv);
-  resid_of(k, v, u, nv);
-  smooth_add(k, u, nv);
 }
 
 /* u = P^{-1} v for the pair (v0, v1) (v1 may be NULL) */
@@ -569,8 +548,9 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
   const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
   const size_t N = w->N;
-  for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
-  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
+  const double rN = 1.0 / (double)N;
+  for (size_t m = 0; m < N; m++) lam[m] *= rN;
+  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] *= rN;
   k.lam1 = k.lam2 = lam;
   k.s = s;
   k.tq = 1;

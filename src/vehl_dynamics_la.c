@@ -309,70 +309,11 @@ band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw
     }
   }
 }
-/* half-bandwidth 2: the rows the elimination is working on carried in registers for both
-   right-hand sides (each step's product depends on the last: through memory it waited for
-   the store), the interchanges within that window */
-static void band_solve2(const double complex *AB, const lapack_int *ipiv, size_t n,
-                        double complex *b, double complex *e)
-{
-  enum { kv = 4, ld = 7 };
-  double complex w0 = b[0], w1 = b[1], w2 = b[2], v0 = e[0], v1 = e[1], v2 = e[2];
-  for (size_t j = 0; j + 3 < n; j++) { /* L: rows j, j + 1, j + 2 in w (b) and v (e) */
-    const size_t d = (size_t)ipiv[j] - 1 - j;
-    if (d == 1) {
-      double complex t = w0; w0 = w1; w1 = t;
-      t = v0; v0 = v1; v1 = t;
-    } else if (d == 2) {
-      double complex t = w0; w0 = w2; w2 = t;
-      t = v0; v0 = v2; v2 = t;
-    }
-    const double complex *c = AB + j * ld + kv + 1, x = w0, y = v0;
-    b[j] = x; e[j] = y;
-    w0 = w1 - vehl_dyn_cmul(c[0], x); v0 = v1 - vehl_dyn_cmul(c[0], y);
-    w1 = w2 - vehl_dyn_cmul(c[1], x); v1 = v2 - vehl_dyn_cmul(c[1], y);
-    w2 = b[j + 3]; v2 = e[j + 3];
-  }
-  b[n - 3] = w0; b[n - 2] = w1; b[n - 1] = w2;
-  e[n - 3] = v0; e[n - 2] = v1; e[n - 1] = v2;
-  for (size_t j = n - 3; j + 1 < n; j++) { /* the last two rows */
-    const size_t l = (size_t)ipiv[j] - 1, lm = 2 < n - 1 - j ? 2 : n - 1 - j;
-    double complex t = b[l]; b[l] = b[j]; b[j] = t;
-    t = e[l]; e[l] = e[j]; e[j] = t;
-    const double complex x = b[j], y = e[j], *c = AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) {
-      b[j + 1 + i] -= vehl_dyn_cmul(c[i], x);
-      e[j + 1 + i] -= vehl_dyn_cmul(c[i], y);
-    }
-  }
-  double complex u0 = b[n - 1], u1 = b[n - 2], u2 = b[n - 3], u3 = b[n - 4], u4 = b[n - 5];
-  double complex q0 = e[n - 1], q1 = e[n - 2], q2 = e[n - 3], q3 = e[n - 4], q4 = e[n - 5];
-  size_t j = n - 1;
-  for (;; j--) { /* U (scaled columns): rows j, j - 1, ..., j - 4 in u (b) and q (e) */
-    const double complex *c = AB + j * ld;
-    b[j] = vehl_dyn_cmul(u0, c[kv]); e[j] = vehl_dyn_cmul(q0, c[kv]);
-    const double complex x = u0, y = q0;
-    u0 = u1 - vehl_dyn_cmul(c[kv - 1], x); q0 = q1 - vehl_dyn_cmul(c[kv - 1], y);
-    u1 = u2 - vehl_dyn_cmul(c[kv - 2], x); q1 = q2 - vehl_dyn_cmul(c[kv - 2], y);
-    u2 = u3 - vehl_dyn_cmul(c[kv - 3], x); q2 = q3 - vehl_dyn_cmul(c[kv - 3], y);
-    u3 = u4 - vehl_dyn_cmul(c[kv - 4], x); q3 = q4 - vehl_dyn_cmul(c[kv - 4], y);
-    if (j == 5) break;
-    u4 = b[j - 5]; q4 = e[j - 5];
-  }
-  b[4] = u0; b[3] = u1; b[2] = u2; b[1] = u3;
-  e[4] = q0; e[3] = q1; e[2] = q2; e[1] = q3;
-  for (j = 5; j-- > 0;) {
-    const double complex *c = AB + j * ld, x = b[j], y = e[j];
-    b[j] = vehl_dyn_cmul(x, c[kv]); e[j] = vehl_dyn_cmul(y, c[kv]);
-    for (size_t i = 1; i <= j; i++) {
-      b[j - i] -= vehl_dyn_cmul(c[kv - i], x);
-      e[j - i] -= vehl_dyn_cmul(c[kv - i], y);
-    }
-  }
-}
-
 #ifdef DYN_AVX2
-/* the same with the two right-hand sides' row j as one AVX2 register (b re, im, e re, im): the
-   same products in the same order, so the same values */
+/* half-bandwidth 2, two right-hand sides: the rows the elimination is working on carried in
+   registers (each step's product depends on the last: through memory it waited for the store),
+   the two right-hand sides' row j as one AVX2 register (b re, im, e re, im), the interchanges
+   within that window: the same products in the same order as band_solve, so the same values */
 static inline __attribute__((always_inline, target("avx2"))) v4d bs_ld(const double complex *b,
                                                                        const double complex *e,
                                                                        size_t j)
@@ -466,7 +407,6 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
     return;
   }
 #endif
-  if (bw == 2 && b1 && n >= 8) band_solve2(AB, ipiv, n, b0, b1);
   else band_solve(AB, ipiv, n, bw, b0, b1);
 }
 
