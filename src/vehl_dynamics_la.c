@@ -112,16 +112,23 @@ zaxmy_dot_avx2(size_t n, double complex d, const double complex *x, double compl
   const double *pz = z ? (const double *)z : (const double *)y;
   double *py = (double *)y;
   const v4u D1 = {dr, dr, dr, dr}, D2 = {-di, di, -di, di};
-  v4u p = {0, 0, 0, 0}, q = {0, 0, 0, 0};
+  v4u p = {0, 0, 0, 0}, q = {0, 0, 0, 0}, p2 = p, q2 = q; /* two sums: half the chain */
   size_t t = 0;
-  for (; t + 2 <= n; t += 2) {
-    const v4u X = *(const v4u *)(px + 2 * t);
+  for (; t + 4 <= n; t += 4) {
+    const v4u X = *(const v4u *)(px + 2 * t), X2 = *(const v4u *)(px + 2 * t + 4);
     const v4u Y = *(const v4u *)(py + 2 * t) - (D1 * X + D2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2}));
+    const v4u Y2 = *(const v4u *)(py + 2 * t + 4) -
+                   (D1 * X2 + D2 * __builtin_shuffle(X2, (v4i){1, 0, 3, 2}));
     *(v4u *)(py + 2 * t) = Y;
-    const v4u Z = *(const v4u *)(pz + 2 * t);
+    *(v4u *)(py + 2 * t + 4) = Y2;
+    const v4u Z = *(const v4u *)(pz + 2 * t), Z2 = *(const v4u *)(pz + 2 * t + 4);
     p += Z * Y;
     q += Z * __builtin_shuffle(Y, (v4i){1, 0, 3, 2});
+    p2 += Z2 * Y2;
+    q2 += Z2 * __builtin_shuffle(Y2, (v4i){1, 0, 3, 2});
   }
+  p += p2;
+  q += q2;
   double complex r = CMPLX((p[0] + p[1]) + (p[2] + p[3]), (q[0] - q[1]) + (q[2] - q[3]));
   if (t < n) r += zaxmy_dot_scalar(n - t, d, x + t, y + t, z ? z + t : NULL);
   return r;
