@@ -65,6 +65,53 @@ static double complex gt_fast(const eig_ctx *c, double n)
   return g * CMPLX(re, im);
 }
 
+/* gt_fast at the cnt points nv (|n| >= 2), times fv (if not NULL), into g: four at a time in
+   AVX2 registers where the processor has them, the same operations, so the same values */
+#define GT_AT(NAME, ATTR)                                                                        \
+  ATTR static void NAME(const eig_ctx *c, const double *nv, const double *fv, size_t cnt,        \
+                        double complex *g)                                                       \
+  {                                                                                              \
+    typedef double v4 __attribute__((vector_size(32)));                                          \
+    const int hp = c->kernel == VEHL_KERNEL_HALFPLANE, ve = c->m->kind == VEHL_VISCOELASTIC;     \
+    size_t j0 = 0;                                                                               \
+    for (; j0 + 4 <= cnt; j0 += 4) {                                                             \
+      double mt[4];                                                                              \
+      v4 n, an, gg, re = {c->Einv, c->Einv, c->Einv, c->Einv}, im = {0, 0, 0, 0};                \
+      memcpy(&n, nv + j0, sizeof n);                                                             \
+      for (int q = 0; q < 4; q++) mt[q] = fabs(nv[j0 + (size_t)q]);                              \
+      memcpy(&an, mt, sizeof an);                                                                \
+      gg = hp ? c->a / an : c->a / (an - 1.0) + c->b / (an + 1.0);                               \
+      if (ve)                                                                                    \
+        for (size_t k = 0; k < c->m->nterms; k++) {                                              \
+          const v4 x = (n * c->omega + c->Omega) * c->m->tau[k], d = c->Cf[k] / (1.0 + x * x);  \
+          re += d;                                                                               \
+          im -= d * x;                                                                           \
+        }                                                                                        \
+      re *= gg;                                                                                  \
+      im *= gg;                                                                                  \
+      if (fv) {                                                                                  \
+        v4 f;                                                                                    \
+        memcpy(&f, fv + j0, sizeof f);                                                           \
+        re *= f;                                                                                 \
+        im *= f;                                                                                 \
+      }                                                                                          \
+      for (int q = 0; q < 4; q++) g[j0 + (size_t)q] = CMPLX(re[q], im[q]);                       \
+    }                                                                                            \
+    for (; j0 < cnt; j0++) g[j0] = (fv ? fv[j0] : 1.0) * gt_fast(c, nv[j0]);                     \
+  }
+GT_AT(gt_at_generic, )
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+GT_AT(gt_at_avx2, __attribute__((target("avx2"))))
+#endif
+static void gt_at(const eig_ctx *c, const double *nv, const double *fv, size_t cnt,
+                  double complex *g)
+{
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+  if (__builtin_cpu_supports("avx2")) { gt_at_avx2(c, nv, fv, cnt, g); return; }
+#endif
+  gt_at_generic(c, nv, fv, cnt, g);
+}
+
 static double complex gt_lib(const eig_ctx *c, long n)
 {
   return vehl_kernel_g(c->kernel, n, c->m->nu, c->R, c->Lref) *
@@ -74,13 +121,17 @@ static double complex gt_lib(const eig_ctx *c, long n)
 /* U(m) of the header, the library's Euler-transformed sums written as weights */
 static double complex alias_u(const eig_ctx *c, double m)
 {
-  double complex tot = 0;
-  for (int s = -1; s <= 1; s += 2) {
-    double complex acc = 0;
-    for (int q = 1; q <= ALIAS_Q; q++) {
-      const double n = m + s * q * c->N;
-      acc += c->wq[q] * ((q & 1) ? -1.0 : 1.0) / (M_PI * n / c->N) * gt_fast(c, n);
+  double nv[2 * ALIAS_Q], fv[2 * ALIAS_Q];
+  double complex t[2 * ALIAS_Q], tot = 0;
+  for (int s = -1, i = 0; s <= 1; s += 2)
+    for (int q = 1; q <= ALIAS_Q; q++, i++) {
+      nv[i] = m + s * q * c->N;
+      fv[i] = c->wq[q] * ((q & 1) ? -1.0 : 1.0) / (M_PI * nv[i] / c->N);
     }
+  gt_at(c, nv, fv, 2 * ALIAS_Q, t); /* the terms, then summed in the library's order */
+  for (int s = 0; s < 2; s++) {
+    double complex acc = 0;
+    for (int q = 0; q < ALIAS_Q; q++) acc += t[s * ALIAS_Q + q];
     tot += acc;
   }
   return tot;
@@ -176,10 +227,12 @@ static void cheb_modes(const double complex *a, int K, double ctr, double hw, si
 }
 
 /* the eigenvalues of one body (as vehl_operator_eigenvalues_shift: lambda[j], mode j for
-   j <= N/2, j - N above); sn[j] = sin(j pi/N), sc[j] = sn[j]/(j pi/N) for j <= N/2 */
+   j <= N/2, j - N above); sn[j] = sin(j pi/N), sc[j] = sn[j]/(j pi/N) for j <= N/2, mv[j] the
+   modes; g: N of scratch */
 static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R, double Ro,
                             double omega, double Omega, double Lref, size_t N,
-                            const double *sn, const double *sc, double complex *lam)
+                            const double *sn, const double *sc, const double *mv,
+                            double complex *g, double complex *lam)
 {
   eig_ctx c;
   if (kernel == VEHL_KERNEL_LINER)
@@ -214,11 +267,12 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
     interp = cabs(vehl_cheb_eval(a, K, (mm - ctr) / hw) - alias_u(&c, mm)) <= 1e-14 * umax;
   }
   if (interp) cheb_modes(a, K, ctr, hw, N, lam); /* lam holds U first */
+  gt_at(&c, mv, NULL, N, g);
   for (size_t j = 0; j < N; j++) {
     const long mm = j <= N / 2 ? (long)j : (long)j - (long)N;
     const size_t am = (size_t)labs(mm);
     const double sm = mm < 0 ? -sn[am] : sn[am];
-    double complex l = am >= 2 ? gt_fast(&c, (double)mm) : gt_lib(&c, mm);
+    double complex l = am >= 2 ? g[j] : gt_lib(&c, mm);
     if (mm != 0) l = l * sc[am] + sm * (interp ? lam[j] : alias_u(&c, (double)mm));
     lam[j] = R * l;
   }
@@ -232,19 +286,23 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
   const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
   const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
   /* sin(m pi/N) and sinc for m = 0 .. N/2 (odd and even in m: the negative modes mirror) */
-  double *sn = malloc((N + 2) * sizeof *sn), *sc = sn ? sn + N / 2 + 1 : NULL;
-  if (!sn) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  double *sn = malloc((2 * N + 2) * sizeof *sn), *sc = sn ? sn + N / 2 + 1 : NULL;
+  double *mv = sn ? sn + N + 2 : NULL; /* the modes j (j <= N/2), j - N */
+  double complex *g = malloc(N * sizeof *g); /* the central terms gt(m) */
+  if (!sn || !g) { free(sn); free(g); VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM); }
   for (size_t j = 0; j <= N / 2; j++) {
     const double x = M_PI * (double)j / (double)N;
     sn[j] = sin(x);
     sc[j] = j ? sn[j] / x : 1.0;
   }
+  for (size_t j = 0; j < N; j++) mv[j] = j <= N / 2 ? (double)j : (double)j - (double)N;
   int st = body_eigenvalues(P->liner_thickness > 0 ? VEHL_KERNEL_LINER : P->bearing_kernel,
                             &P->bearing, P->R_B, P->R_B + P->liner_thickness, P->omega_B, Omega,
-                            LrefB, N, sn, sc, lam);
+                            LrefB, N, sn, sc, mv, g, lam);
   if (!st) st = body_eigenvalues(VEHL_KERNEL_JOURNAL, &P->journal, RJ, 0.0, P->omega_J, Omega,
-                                 LrefJ, N, sn, sc, tmp);
+                                 LrefJ, N, sn, sc, mv, g, tmp);
   free(sn);
+  free(g);
   if (st) return st;
   for (size_t j = 0; j < N; j++) lam[j] -= tmp[j];
   return VEHL_SUCCESS;
