@@ -40,7 +40,7 @@ frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper
 #include <string.h>
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
-#define DYN_BW 2           /* half-bandwidth of the two-grid smoother (3, 5, 8: the same iterations) */
+#define DYN_BW 1           /* half-bandwidth of the two-grid smoother (2: 15-17 iterations, 1: 14-16) */
 #define DYN_M 40           /* GMRES restart length */
 #define DYN_RESTARTS 8
 #define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */

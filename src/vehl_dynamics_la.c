@@ -391,6 +391,46 @@ __attribute__((target("avx2"))) static void band_solve2_avx2(const double comple
     for (size_t i = 1; i <= j; i++) bs_st(b, e, j - i, bs_ld(b, e, j - i) - bs_mul(c[kv - i], x));
   }
 }
+/* the same for half-bandwidth 1 (rows j, j + 1 in L; j, j - 1, j - 2 in U) */
+__attribute__((target("avx2"))) static void band_solve1_avx2(const double complex *AB,
+                                                             const lapack_int *ipiv, size_t n,
+                                                             double complex *b, double complex *e)
+{
+  enum { kv = 2, ld = 4 };
+  v4d w0 = bs_ld(b, e, 0), w1 = bs_ld(b, e, 1);
+  for (size_t j = 0; j + 2 < n; j++) {
+    if ((size_t)ipiv[j] - 1 != j) { const v4d t = w0; w0 = w1; w1 = t; }
+    const v4d x = w0;
+    bs_st(b, e, j, x);
+    w0 = w1 - bs_mul(AB[j * ld + kv + 1], x);
+    w1 = bs_ld(b, e, j + 2);
+  }
+  { /* the last row pair */
+    const size_t j = n - 2;
+    if ((size_t)ipiv[j] - 1 != j) { const v4d t = w0; w0 = w1; w1 = t; }
+    bs_st(b, e, j, w0);
+    bs_st(b, e, j + 1, w1 - bs_mul(AB[j * ld + kv + 1], w0));
+  }
+  v4d u0 = bs_ld(b, e, n - 1), u1 = bs_ld(b, e, n - 2), u2 = bs_ld(b, e, n - 3);
+  size_t j = n - 1;
+  for (;; j--) {
+    const double complex *c = AB + j * ld;
+    const v4d x = u0;
+    bs_st(b, e, j, bs_mul(c[kv], x));
+    u0 = u1 - bs_mul(c[kv - 1], x);
+    u1 = u2 - bs_mul(c[kv - 2], x);
+    if (j == 3) break;
+    u2 = bs_ld(b, e, j - 3);
+  }
+  bs_st(b, e, 2, u0); bs_st(b, e, 1, u1);
+  for (j = 3; j-- > 0;) {
+    const double complex *c = AB + j * ld;
+    const v4d x = bs_ld(b, e, j);
+    bs_st(b, e, j, bs_mul(c[kv], x));
+    for (size_t i = 1; i <= j && i <= kv; i++)
+      bs_st(b, e, j - i, bs_ld(b, e, j - i) - bs_mul(c[kv - i], x));
+  }
+}
 #endif
 
 /* the diagonal of U replaced by its reciprocals, U's other entries of each column scaled by it
@@ -409,8 +449,8 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
                          double complex *b0, double complex *b1)
 {
 #ifdef DYN_AVX2
-  if (bw == 2 && b1 && n >= 8 && __builtin_cpu_supports("avx2")) {
-    band_solve2_avx2(AB, ipiv, n, b0, b1);
+  if (bw <= 2 && bw >= 1 && b1 && n >= 8 && __builtin_cpu_supports("avx2")) {
+    (bw == 2 ? band_solve2_avx2 : band_solve1_avx2)(AB, ipiv, n, b0, b1);
     return;
   }
 #endif
