@@ -12,7 +12,7 @@ differs from the steady reduced Jacobian A_0 = dr/dpt + (p_s/c) dr/dht M(0) by t
 eigenvalues fall like 1/|m| and their change with frequency like 1/|m|^3, against the Poiseuille
 stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part (|mu - 1| falling from
 ~1 like 1/k^2, measured, SS N = 512, Omega = omega_J) and GMRES converges superlinearly: 14-17
-iterations for both right-hand sides at N = 512 (4 at Omega = 0), 15-17 at N = 1024 (Fig. 3
+iterations for both right-hand sides at N = 512 (4 at Omega = 0), 14-16 at N = 1024 (Fig. 3
 point). Which factorisation:
 - the grid's own dense LU (N up to 512, where the steady Newton steps are dense): the bordered
   system [A_0, -dr/de; load rows, 0] of the last Newton step (w->A), its inverse on the arcs
@@ -22,8 +22,9 @@ point). Which factorisation:
   multigrid (w->pc, 128 arcs at the paper's points), as a two-grid cycle: restrict (the transpose
   of linear interpolation between the coarse arc centres, as the steady V-cycle's), solve there,
   interpolate linearly, then smooth with the banded part of A(Omega) (half-bandwidth DYN_BW,
-  complex band LU). Piecewise-constant transfer took 17-19 iterations instead of 15-17;
-  smoothing before the coarse correction 16-19, before and after 18-21, damped (0.8, 1.1) 20-24;
+  complex band LU). Half-bandwidth 1: 14-16 iterations, 2: 15-17, 0 (Jacobi): 150+; with 2,
+  piecewise-constant transfer 17-19, smoothing before the coarse correction 16-19, before and
+  after 18-21, damped (0.8, 1.1) 20-24;
 - without a usable steady LU (a state set from outside, a stale factorisation): the Galerkin
   aggregate of DYN_AGG consecutive arcs factorised per frequency (one complex LU of n/4).
 The preconditioner changes only the iterations, never the answer: the true residual decides.

@@ -324,25 +324,39 @@ void test_dynamics(void)
     vehl_result *r = vehl_result_alloc(N);
     int st = vehl_solve(w, &p, &o, r);
     const double Om[3] = {0, p.omega_J, -2 * p.omega_J};
-    vehl_coefficients ck[3], cd[3];
+    vehl_coefficients ck[3], cd[3], ca[3];
     st |= vehl_dynamics_coefficients(w, Om, 3, ck);
+    /* the fallback preconditioner (the per-frequency aggregate LU): the steady LU hidden */
+    vehl_workspace *L = w->pc && w->pc != w && w->pc->N < N ? w->pc : w;
+    const size_t lm = L->last_m;
+    L->last_m = 0;
+    st |= vehl_dynamics_coefficients(w, Om, 3, ca);
+    L->last_m = lm;
     vehl_solver_krylov(w, 0);
     st |= vehl_dynamics_coefficients(w, Om, 3, cd);
     vehl_solver_krylov(w, 1);
-    double e = 0;
+    double e = 0, ea = 0;
     for (int k = 0; k < 3; k++) {
-      double dk = 0, dc = 0;
+      double dk = 0, dc = 0, ak = 0, ac = 0;
       for (int j = 0; j < 4; j++) {
         dk = fmax(dk, fabs(ck[k].K[j] - cd[k].K[j]));
         dc = fmax(dc, fabs(ck[k].C[j] - cd[k].C[j]));
+        ak = fmax(ak, fabs(ca[k].K[j] - cd[k].K[j]));
+        ac = fmax(ac, fabs(ca[k].C[j] - cd[k].C[j]));
       }
       e = fmax(e, fmax(dk / kmax(cd[k].K), dc / kmax(cd[k].C)));
+      ea = fmax(ea, fmax(ak / kmax(cd[k].K), ac / kmax(cd[k].C)));
     }
     char nm[128];
     snprintf(nm, sizeof nm, "dynamics N = %zu: GMRES and dense solves", N);
     check_true(nm, st == 0, "status %d", st);
     snprintf(nm, sizeof nm, "dynamics SS N = %zu: GMRES vs dense LU, Omega = 0, omega_J, -2 omega_J (rel.)", N);
     check_close(nm, e, 0, 0, 1e-9, "the same system solved directly (zgetrf); GMRES relative residual 1e-11");
+    snprintf(nm, sizeof nm, "dynamics SS N = %zu: GMRES, fallback preconditioner (no steady LU), vs dense LU", N);
+    check_close(nm, ea, 0, 0, 1e-9, "the same system solved directly (zgetrf); GMRES relative residual 1e-11");
+    /* a dense fallback (GMRES not converged) would reproduce the dense answers bit for bit */
+    snprintf(nm, sizeof nm, "dynamics SS N = %zu: the fallback's answers are GMRES's", N);
+    check_true(nm, ea > 0, "max deviation from the dense LU %.2e (0: the dense fallback ran)", ea);
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
