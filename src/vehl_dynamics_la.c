@@ -454,7 +454,7 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
     return;
   }
 #endif
-  else band_solve(AB, ipiv, n, bw, b0, b1);
+  band_solve(AB, ipiv, n, bw, b0, b1);
 }
 
 
