@@ -40,7 +40,26 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
 double complex vehl_dyn_zdotc(size_t n, const double complex *a, const double complex *b);
 void vehl_dyn_zaxmy(size_t n, double complex d, const double complex *x, double complex *y);
 double vehl_dyn_znorm(size_t n, const double complex *a);
+/* modified Gram-Schmidt of y against the columns 0..q-1 of V (n each, stride ldv): h_i = V_i^H y, y -= h_i V_i
+   in turn (each update fused with the next product, the same arithmetic); returns |y| after */
+double vehl_dyn_mgs(size_t n, const double complex *V, size_t ldv, size_t q, double complex *y,
+                    double complex *h);
 void vehl_dyn_lu_solve4(const double *LU, const lapack_int *ipiv, size_t m, double *r);
+/* complex band LU with partial pivoting (kl = ku = bw, LAPACK band storage, ld = 3 bw + 1, the
+   fill-in rows zero; returns 0 or the first zero pivot's column + 1), the preparation of its
+   factors for the solve (U's columns scaled by the reciprocal pivots), and the solve with the
+   prepared factors for b0 and (non-NULL) b1 */
+size_t vehl_dyn_band_lu(double complex *AB, size_t n, size_t bw, lapack_int *ipiv);
+void vehl_dyn_band_prep(double complex *AB, size_t n, size_t bw);
+void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw,
+                         double complex *b0, double complex *b1);
+/* the level L's dense LU is usable as the preconditioner (its last Newton step factorised the
+   system of its current active set, EHL) */
+int vehl_dyn_lu_usable(const vehl_workspace *L);
+/* the Galerkin aggregate of the perturbed operator, factorised (the fallback preconditioner) */
+int vehl_dyn_agg_factor(size_t N, size_t n, const size_t *idx, const double *row, double f,
+                        double complex s, const double complex *col, size_t agg,
+                        double complex *Ac, lapack_int *pivc);
 /* complex Givens rotation zeroing b against a ([c, s; -conj(s), c]) and its application */
 void vehl_dyn_givens(double complex a, double complex b, double *c, double complex *s);
 void vehl_dyn_rotate(double c, double complex s, double complex *a, double complex *b);
@@ -53,6 +72,16 @@ static inline double complex vehl_dyn_cmul(double complex a, double complex b)
 {
   return CMPLX(creal(a) * creal(b) - cimag(a) * cimag(b), creal(a) * cimag(b) + cimag(a) * creal(b));
 }
+
+/* 1/a without the Annex G recovery (a library call); a tiny or huge |a| takes the library's */
+static inline double complex vehl_dyn_crecip(double complex a)
+{
+  const double d = creal(a) * creal(a) + cimag(a) * cimag(a);
+  if (!(d > 1e-280 && d < 1e280)) return 1.0 / a;
+  return CMPLX(creal(a) / d, -cimag(a) / d);
+}
+/* out_m = a_m b_m, m < n (vehl_dynamics_la.c) */
+void vehl_dyn_zmul(size_t n, const double complex *a, const double complex *b, double complex *out);
 
 /* the kept GMRES setup is rebuilt at the next frequency (its memory is kept; the benchmark) */
 void vehl_dyn_cache_forget(vehl_workspace *w);

@@ -10,28 +10,27 @@ The preconditioner is the steady Newton system, already factorised by the steady
 differs from the steady reduced Jacobian A_0 = dr/dpt + (p_s/c) dr/dht M(0) by the squeeze term
 `s (p_s/c) M(Omega)` and by `(p_s/c) dr/dht (M(Omega) - M(0))`, both smoothing (the compliance's
 eigenvalues fall like 1/|m| and their change with frequency like 1/|m|^3, against the Poiseuille
-stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part: its eigenvalues
-leave 1 in conjugate-like pairs, |mu - 1| falling from ~1 like 1/k^2 (measured, SS N = 512,
-Omega = omega_J), the squeeze term's, so GMRES converges superlinearly: 14-17 iterations for both
-right-hand sides at N = 512 (4 at Omega = 0), 18-23 at N = 1024 (Fig. 3 point). Deflating the
-lowest Fourier modes or A_0^{-1} dr/de, or a wider smoother, saved at most 3 (not kept).
-Which factorisation:
+stencil's |m|^2), so A_0^{-1} A(Omega) is the identity plus a compact part (|mu - 1| falling from
+~1 like 1/k^2, measured, SS N = 512, Omega = omega_J) and GMRES converges superlinearly: 14-17
+iterations for both right-hand sides at N = 512 (4 at Omega = 0), 14-16 at N = 1024 (Fig. 3
+point). Which factorisation:
 - the grid's own dense LU (N up to 512, where the steady Newton steps are dense): the bordered
   system [A_0, -dr/de; load rows, 0] of the last Newton step (w->A), its inverse on the arcs
   obtained by a rank-2 correction (A_0^{-1} v = y - Y Z^{-1} z, [y; z] = K^{-1} [v; 0],
-  [Y; Z] = K^{-1} [0; I]);
-- on Newton-Krylov grids (N >= 1024) the same LU of the dense level at the bottom of the steady
-  multigrid (w->pc), as a two-grid cycle: restrict (a coarse arc's balance is the sum of the fine
-  arcs' whose centres it holds), solve there, prolong piecewise-constantly, then smooth with the
-  banded part of A(Omega) (half-bandwidth DYN_BW, complex band LU);
+  [Y; Z] = K^{-1} [0; I]); arcs pressurised now but not in its active set get a Jacobi step;
+- on Newton-Krylov grids (N >= 1024) the LU of the dense level at the bottom of the steady
+  multigrid (w->pc, 128 arcs at the paper's points), as a two-grid cycle: restrict (the transpose
+  of linear interpolation between the coarse arc centres, as the steady V-cycle's), solve there,
+  interpolate linearly, then smooth with the banded part of A(Omega) (half-bandwidth DYN_BW,
+  complex band LU). Half-bandwidth 1: 14-16 iterations, 2: 15-17, 0 (Jacobi): 150+; with 2,
+  piecewise-constant transfer 17-19, smoothing before the coarse correction 16-19, before and
+  after 18-21, damped (0.8, 1.1) 20-24;
 - without a usable steady LU (a state set from outside, a stale factorisation): the Galerkin
   aggregate of DYN_AGG consecutive arcs factorised per frequency (one complex LU of n/4).
-The LU is of the last Newton iterate's state (or, in the benchmark, a nearby one) and of its
-active set: arcs pressurised now but not in that set get a Jacobi step. The preconditioner
-changes only the iterations, never the answer: the true residual decides.
+The preconditioner changes only the iterations, never the answer: the true residual decides.
 Kept in the workspace (w->dyn): plans and scratch (per workspace), the stencil rows and the level
-LU's rank-2 correction (rebuilt when a fingerprint of the steady state changes); per frequency:
-the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
+LU's rank-2 correction and transfer (rebuilt when a fingerprint of the steady state changes); per
+frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
 #include "vehl_error.h"
@@ -42,7 +41,7 @@ the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s
 #include <string.h>
 
 #define DYN_AGG 4          /* fallback preconditioner: pressurised arcs per coarse unknown */
-#define DYN_BW 2           /* half-bandwidth of the two-grid smoother (3, 5, 8: the same iterations) */
+#define DYN_BW 1           /* half-bandwidth of the two-grid smoother (2: 15-17 iterations, 1: 14-16) */
 #define DYN_M 40           /* GMRES restart length */
 #define DYN_RESTARTS 8
 #define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */
@@ -64,7 +63,10 @@ typedef struct {
   /* PC_LU, PC_TWOGRID: the steady level L's LU (m0 rows, n0 arcs), our arc -> its row */
   const vehl_workspace *L;
   size_t m0, n0;
-  long *lpos;
+  long *lpos, *lp1; /* linear transfer: the second coarse arc and its weight */
+  double *lt;
+  size_t *rptr, *rcol; /* the restriction by coarse rows: fine arcs rcol[rptr[p] .. rptr[p+1]) */
+  double *rw;          /* and their weights */
   double *Y, *rr, Zi[4];
   double complex *AB; /* PC_TWOGRID: band LU of A(Omega) */
   lapack_int *bpiv;
@@ -78,61 +80,88 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
 {
   const size_t N = k->N, n = k->n;
   const double f = k->w->ps / k->w->par.c;
-  memset(k->z, 0, N * sizeof *k->z);
+  /* z is zero off the pressurised arcs (kry_setup_state), which alone are written here */
   for (size_t kk = 0; kk < n; kk++) k->z[k->idx[kk]] = x[kk];
   fftw_execute_dft(k->fw, k->z, k->zh);
-  for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam1[m]);
+  vehl_dyn_zmul(N, k->zh, k->lam1, k->t);
   fftw_execute_dft(k->bw, k->t, k->M1);
-  double complex *M2 = k->M1;
-  if (k->lam2 != k->lam1) {
-    for (size_t m = 0; m < N; m++) k->t[m] = vehl_dyn_cmul(k->zh[m], k->lam2[m]);
-    fftw_execute_dft(k->bw, k->t, k->M2);
-    M2 = k->M2;
-  }
   const double complex sf = k->s * f;
   const double complex *M1 = k->M1, *z = k->z;
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
-    const double *r = k->row + 6 * ii;
-    double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
-                       vehl_dyn_cmul(sf, M2[i]);
-    if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
-    y[ii] = v;
-  }
+  if (k->lam2 != k->lam1) {
+    vehl_dyn_zmul(N, k->zh, k->lam2, k->t);
+    fftw_execute_dft(k->bw, k->t, k->M2);
+    const double complex *M2 = k->M2;
+    for (size_t ii = 0; ii < n; ii++) {
+      const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
+      const double *r = k->row + 6 * ii;
+      double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
+                         vehl_dyn_cmul(sf, M2[i]);
+      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      y[ii] = v;
+    }
+  } else /* the squeeze term on the diagonal of the film stencil */
+    for (size_t ii = 0; ii < n; ii++) {
+      const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
+      const double *r = k->row + 6 * ii;
+      const double complex c0 = CMPLX(f * r[4] + creal(sf), cimag(sf));
+      double complex v = f * (r[3] * M1[ip] + r[5] * M1[im]) + vehl_dyn_cmul(c0, M1[i]);
+      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      y[ii] = v;
+    }
 }
 
 /* ------------------------------------------------------------ the steady LU as preconditioner */
-
-/* the level whose dense LU is usable: its last Newton step was dense and factorised the system
-   of its current active-set record (sizes agree), EHL */
-static int lu_usable(const vehl_workspace *L)
-{
-  if (!L || !L->A || !L->ipiv || L->last_m == 0 || L->last_m > L->Acap ||
-      L->par.mode != VEHL_MODE_EHL)
-    return 0;
-  const size_t n0 = L->N - L->stats.active;
-  /* n0 + 2: bordered by the load rows; n0: a prescribed-eccentricity step (the flag may have
-     been reset since, as by a re-solve at prescribed eccentricity inside a caller) */
-  return n0 >= 4 && (L->last_m == n0 + 2 || L->last_m == n0);
-}
-
 
 static int lu_setup(kry *k, const vehl_workspace *L)
 {
   const size_t N = k->N, Nc = L->N, n0 = L->N - L->stats.active, m0 = L->last_m;
   k->L = L; k->n0 = n0; k->m0 = m0;
-  free(k->lpos); free(k->Y); free(k->rr);
+  free(k->lpos); free(k->Y); free(k->rr); free(k->lp1); free(k->lt);
+  free(k->rptr); free(k->rcol); free(k->rw);
+  k->rptr = malloc((n0 + 1) * sizeof *k->rptr);
+  k->rcol = malloc(2 * k->n * sizeof *k->rcol);
+  k->rw = malloc(2 * k->n * sizeof *k->rw);
   k->lpos = malloc(k->n * sizeof *k->lpos);
+  k->lp1 = malloc(k->n * sizeof *k->lp1);
+  k->lt = malloc(k->n * sizeof *k->lt);
   k->Y = malloc(2 * m0 * sizeof *k->Y);
   k->rr = aligned_alloc(32, 4 * m0 * sizeof *k->rr); /* rows of four: 32 bytes (lu_solve4) */
   long *cp = malloc(Nc * sizeof *cp); /* L's arc -> its row in the LU */
-  if (!k->lpos || !k->Y || !k->rr || !cp) { free(cp); return VEHL_ENOMEM; }
+  if (!k->lpos || !k->lp1 || !k->lt || !k->rptr || !k->rcol || !k->rw || !k->Y || !k->rr || !cp) {
+    free(cp);
+    return VEHL_ENOMEM;
+  }
   for (size_t j = 0; j < Nc; j++) cp[j] = -1;
   for (size_t jj = 0; jj < n0; jj++) cp[L->idx[jj]] = (long)jj;
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
-    k->lpos[ii] = cp[Nc == N ? i : vehl_coarse_arc(i, N, Nc)];
+    k->lp1[ii] = -1; k->lt[ii] = 0;
+    if (Nc == N) k->lpos[ii] = cp[i]; /* the grid's own LU */
+    else { /* linear: fine arc i at the coarse position (i + 1/2) Nc/N - 1/2 */
+      const double sft = ((double)i + 0.5) * (double)Nc / (double)N - 0.5, fl = floor(sft);
+      const size_t j0 = (size_t)((long)fl + (long)Nc) % Nc, j1 = (j0 + 1) % Nc;
+      k->lpos[ii] = cp[j0]; k->lp1[ii] = cp[j1]; k->lt[ii] = sft - fl;
+    }
   }
+  /* the transpose: coarse row by coarse row (a gather, no chain of stores to one row) */
+  memset(k->rptr, 0, (n0 + 1) * sizeof *k->rptr);
+  for (size_t ii = 0; ii < k->n; ii++) {
+    if (k->lpos[ii] >= 0) k->rptr[k->lpos[ii] + 1]++;
+    if (k->lp1[ii] >= 0) k->rptr[k->lp1[ii] + 1]++;
+  }
+  for (size_t p = 0; p < n0; p++) k->rptr[p + 1] += k->rptr[p];
+  for (size_t ii = 0; ii < k->n; ii++) {
+    const long p[2] = {k->lpos[ii], k->lp1[ii]};
+    const double wt[2] = {1 - k->lt[ii], k->lt[ii]};
+    for (int t = 0; t < 2; t++)
+      if (p[t] >= 0) {
+        const size_t e = k->rptr[p[t]]++;
+        k->rcol[e] = ii;
+        k->rw[e] = wt[t];
+      }
+  }
+  for (size_t p = n0; p > 0; p--) k->rptr[p] = k->rptr[p - 1];
+  k->rptr[0] = 0;
   free(cp);
   if (m0 == n0) return VEHL_SUCCESS; /* prescribed eccentricity: no load rows */
   double *r = k->rr;
@@ -172,53 +201,24 @@ static int band_setup(kry *k)
   memset(k->AB, 0, ld * n * sizeof *k->AB);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
     const size_t k0 = ii > DYN_BW ? ii - DYN_BW : 0, k1 = ii + DYN_BW < n ? ii + DYN_BW : n - 1;
+    const double complex c0 = CMPLX(r[4] + creal(k->s), cimag(k->s));
     for (size_t kk = k0; kk <= k1; kk++) {
       const size_t j = k->idx[kk];
-      double complex v = f * (r[3] * k->col[(ip + N - j) % N] + (r[4] + k->s) * k->col[(i + N - j) % N] +
-                              r[5] * k->col[(im + N - j) % N]);
+      const size_t dp = ip + N - j, d0 = i + N - j, dm = im + N - j; /* in (0, 2N) */
+      double complex v = f * (r[3] * k->col[dp < N ? dp : dp - N] +
+                              vehl_dyn_cmul(c0, k->col[d0 < N ? d0 : d0 - N]) +
+                              r[5] * k->col[dm < N ? dm : dm - N]);
       if (j == ip) v += r[0];
       if (j == i) v += r[1];
       if (j == im) v += r[2];
       k->AB[kk * ld + 2 * DYN_BW + ii - kk] = v;
     }
   }
-  lapack_int info = LAPACKE_zgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, DYN_BW,
-                                        DYN_BW, k->AB, (lapack_int)ld, k->bpiv);
-  if (info != 0) return VEHL_ESING;
-  for (size_t j = 0; j < n; j++) k->AB[j * ld + 2 * DYN_BW] = 1 / k->AB[j * ld + 2 * DYN_BW];
+  if (vehl_dyn_band_lu(k->AB, n, DYN_BW, k->bpiv)) return VEHL_ESING;
+  vehl_dyn_band_prep(k->AB, n, DYN_BW);
   return VEHL_SUCCESS;
-}
-
-/* solve with the band LU (zgbtrs's algorithm written out, as vehl_krylov.c's band_solve) */
-static void band_solve(const kry *k, double complex *b0, double complex *b1)
-{
-  const size_t n = k->n, kl = DYN_BW, kv = 2 * DYN_BW, ld = 3 * DYN_BW + 1;
-  const int two = b1 != NULL; /* two right-hand sides: independent chains interleaved */
-  if (!two) b1 = b0;
-  for (size_t j = 0; j + 1 < n; j++) {
-    const size_t l = (size_t)k->bpiv[j] - 1, lm = kl < n - 1 - j ? kl : n - 1 - j;
-    if (l != j) {
-      double complex t = b0[l]; b0[l] = b0[j]; b0[j] = t;
-      if (two) { t = b1[l]; b1[l] = b1[j]; b1[j] = t; }
-    }
-    const double complex x0 = b0[j], x1 = b1[j], *c = k->AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) {
-      b0[j + 1 + i] -= vehl_dyn_cmul(c[i], x0);
-      if (two) b1[j + 1 + i] -= vehl_dyn_cmul(c[i], x1);
-    }
-  }
-  for (size_t j = n; j-- > 0;) {
-    const double complex *c = k->AB + j * ld;
-    const double complex x0 = b0[j] = vehl_dyn_cmul(b0[j], c[kv]); /* inverse pivot (band_setup) */
-    const double complex x1 = two ? (b1[j] = vehl_dyn_cmul(b1[j], c[kv])) : 0;
-    const size_t lm = kv < j ? kv : j;
-    for (size_t i = 1; i <= lm; i++) {
-      b0[j - i] -= vehl_dyn_cmul(c[kv - i], x0);
-      if (two) b1[j - i] -= vehl_dyn_cmul(c[kv - i], x1);
-    }
-  }
 }
 
 /* ------------------------------------------- fallback: the aggregate coarse LU per frequency */
@@ -226,58 +226,47 @@ static int agg_setup(kry *k)
 {
   const size_t N = k->N, n = k->n, nc = k->nc = (n + DYN_AGG - 1) / DYN_AGG;
   const double f = k->w->ps / k->w->par.c;
-  const double complex *col = k->col;
   free(k->Ac); free(k->rc); free(k->pivc);
   k->Ac = malloc(nc * nc * sizeof *k->Ac);
   k->rc = malloc(nc * sizeof *k->rc);
   k->pivc = malloc(nc * sizeof *k->pivc);
-  double complex *colR = malloc(4 * N * sizeof *colR), *colx = colR ? colR + 2 * N : NULL;
-  long *pos = malloc(2 * N * sizeof *pos), *a0 = pos ? pos + N : NULL;
-  if (!k->Ac || !k->rc || !k->pivc || !colR || !pos) { free(colR); free(pos); return VEHL_ENOMEM; }
-  /* colR[N + d] = sum_{r < DYN_AGG} col[d - r], d in (-N, N): no modulo in the loop below */
-  for (size_t d = 0; d < N; d++) {
-    double complex a = 0;
-    for (size_t r = 0; r < DYN_AGG; r++) a += col[(d + N - r) % N];
-    colR[d] = colR[N + d] = a;
-    colx[d] = colx[N + d] = col[d];
-  }
-  for (size_t i = 0; i < N; i++) pos[i] = -1;
-  for (size_t kk = 0; kk < n; kk++) pos[k->idx[kk]] = (long)kk;
-  for (size_t bk = 0; bk < nc; bk++) { /* block starts of consecutive arcs (-1: not) */
-    const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-    a0[bk] = k1 - k0 == DYN_AGG && (k->idx[k1 - 1] + N - k->idx[k0]) % N == DYN_AGG - 1
-             ? (long)k->idx[k0] : -1;
-  }
-  memset(k->Ac, 0, nc * nc * sizeof *k->Ac);
-  for (size_t ii = 0; ii < n; ii++) {
-    const size_t i = k->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N, bi = ii / DYN_AGG;
-    const double *r = k->row + 6 * ii;
-    const double complex Dp = f * r[3], Dc = f * (r[4] + k->s), Dm = f * r[5];
-    double complex *Arow = k->Ac + bi;
-    for (size_t bk = 0; bk < nc; bk++) {
-      double complex v = 0;
-      if (a0[bk] >= 0) {
-        const long a = a0[bk];
-        v = Dp * colR[(long)N + (long)ip - a] + Dc * colR[(long)N + (long)i - a] +
-            Dm * colR[(long)N + (long)im - a];
-      } else {
-        const size_t k0 = bk * DYN_AGG, k1 = k0 + DYN_AGG < n ? k0 + DYN_AGG : n;
-        for (size_t kk = k0; kk < k1; kk++) {
-          const long q = (long)k->idx[kk];
-          v += Dp * colx[(long)N + (long)ip - q] + Dc * colx[(long)N + (long)i - q] +
-               Dm * colx[(long)N + (long)im - q];
-        }
-      }
-      Arow[bk * nc] += v;
+  if (!k->Ac || !k->rc || !k->pivc) return VEHL_ENOMEM;
+  return vehl_dyn_agg_factor(N, n, k->idx, k->row, f, k->s, k->col, DYN_AGG, k->Ac, k->pivc);
+}
+
+/* the two-grid cycle for nv vectors: the coarse-grid correction u = P C^{-1} R v, then smoothing
+   with the band LU, u += B^{-1} (v - A u) */
+static void twogrid(kry *k, const double complex *const *v, double complex **u, int nv)
+{
+  const size_t n = k->n;
+  double *r = k->rr;
+  const double complex *w0 = v[0], *w1 = nv == 2 ? v[1] : v[0];
+  for (size_t p = 0; p < k->n0; p++) {
+    double a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+    for (size_t e = k->rptr[p]; e < k->rptr[p + 1]; e++) {
+      const size_t ii = k->rcol[e];
+      const double t = k->rw[e];
+      a0 += t * creal(w0[ii]); a1 += t * cimag(w0[ii]);
+      a2 += t * creal(w1[ii]); a3 += t * cimag(w1[ii]);
     }
-    const size_t nb[3] = {ip, i, im};
-    for (int t = 0; t < 3; t++)
-      if (pos[nb[t]] >= 0) Arow[(size_t)pos[nb[t]] / DYN_AGG * nc] += r[t];
+    r[4 * p] = a0; r[4 * p + 1] = a1; r[4 * p + 2] = nv == 2 ? a2 : 0; r[4 * p + 3] = nv == 2 ? a3 : 0;
   }
-  free(colR); free(pos);
-  lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)nc, (lapack_int)nc, k->Ac,
-                                   (lapack_int)nc, k->pivc);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+  memset(r + 4 * k->n0, 0, 4 * (k->m0 - k->n0) * sizeof *r); /* the load rows */
+  lu_apply(k);
+  for (int b = 0; b < nv; b++) {
+    double complex *wb = k->wv + (size_t)b * n;
+    for (size_t ii = 0; ii < n; ii++) {
+      const long p = k->lpos[ii], p1 = k->lp1[ii];
+      const double t1 = k->lt[ii];
+      u[b][ii] = (p >= 0 ? (1 - t1) * CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : 0) +
+                 (p1 >= 0 ? t1 * CMPLX(r[4 * p1 + 2 * b], r[4 * p1 + 2 * b + 1]) : 0);
+    }
+    kry_matvec(k, u[b], wb);
+    for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
+  }
+  vehl_dyn_band_solve(k->AB, k->bpiv, n, DYN_BW, k->wv, nv == 2 ? k->wv + n : NULL);
+  for (int b = 0; b < nv; b++)
+    for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
 }
 
 /* u = P^{-1} v for the pair (v0, v1) (v1 may be NULL) */
@@ -287,6 +276,7 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
   const size_t n = k->n;
   const double complex *v[2] = {v0, v1};
   double complex *u[2] = {u0, u1};
+  const double complex *const *vc = v;
   const int nv = v1 ? 2 : 1;
   if (k->pc == PC_AGG) {
     for (int b = 0; b < nv; b++) {
@@ -300,6 +290,7 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
     }
     return;
   }
+  if (k->pc == PC_TWOGRID) { twogrid(k, vc, u, nv); return; }
   double *r = k->rr;
   memset(r, 0, 4 * k->m0 * sizeof *r);
   for (int b = 0; b < nv; b++)
@@ -308,34 +299,22 @@ static void kry_precond(kry *k, const double complex *v0, const double complex *
       if (p >= 0) { r[4 * p + 2 * b] += creal(v[b][ii]); r[4 * p + 2 * b + 1] += cimag(v[b][ii]); }
     }
   lu_apply(k);
-  for (int b = 0; b < nv; b++) {
+  for (int b = 0; b < nv; b++)
     for (size_t ii = 0; ii < n; ii++) {
       const long p = k->lpos[ii];
-      u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1])
-                        : (k->pc == PC_LU ? v[b][ii] * k->diag[ii] : 0);
+      u[b][ii] = p >= 0 ? CMPLX(r[4 * p + 2 * b], r[4 * p + 2 * b + 1]) : v[b][ii] * k->diag[ii];
     }
-    if (k->pc == PC_TWOGRID) { /* smoothing: u += B^{-1} (v - A u) */
-      double complex *wb = k->wv + (size_t)b * n;
-      kry_matvec(k, u[b], wb);
-      for (size_t ii = 0; ii < n; ii++) wb[ii] = v[b][ii] - wb[ii];
-    }
-  }
-  if (k->pc == PC_TWOGRID) {
-    band_solve(k, k->wv, nv == 2 ? k->wv + n : NULL);
-    for (int b = 0; b < nv; b++)
-      for (size_t ii = 0; ii < n; ii++) u[b][ii] += k->wv[(size_t)b * n + ii];
-  }
 }
 
 /* the residuals R = B - A X of nb right-hand sides (n each) into R; their norms */
 static void residuals(kry *k, const double complex *B, const double complex *X, int nb,
-                      double complex *R, double *rn)
+                      double complex *R, size_t ldr, double *rn)
 {
   const size_t n = k->n;
   for (int c = 0; c < nb; c++) {
-    kry_matvec(k, X + c * n, R + c * n);
-    for (size_t i = 0; i < n; i++) R[c * n + i] = B[c * n + i] - R[c * n + i];
-    rn[c] = vehl_dyn_znorm(n, R + c * n);
+    kry_matvec(k, X + c * n, R + c * ldr);
+    for (size_t i = 0; i < n; i++) R[c * ldr + i] = B[c * n + i] - R[c * ldr + i];
+    rn[c] = vehl_dyn_znorm(n, R + c * ldr);
   }
 }
 
@@ -350,13 +329,18 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
                      size_t *its)
 {
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
+  const size_t nl = n + (n & 1); /* the basis vectors' stride: 32-byte multiples (AVX2) */
   double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
   double cs[2 * DYN_M], bn[2], rn[2];
   double complex *R = k->V; /* the residuals become the first basis vectors */
   if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
   for (int rs = 0; rs < DYN_RESTARTS; rs++) {
-    residuals(k, B, X, nb, R, rn);
+    if (rs || warm) residuals(k, B, X, nb, R, nl, rn);
+    else { /* from X = 0: R = B (no product) */
+      for (int c = 0; c < nb; c++) memcpy(R + c * nl, B + c * n, n * sizeof *R);
+      for (int c = 0; c < nb; c++) rn[c] = bn[c];
+    }
     int conv = 1;
     for (int c = 0; c < nb; c++) conv &= rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c];
     if (conv) return VEHL_SUCCESS;
@@ -364,10 +348,10 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     memset(G, 0, sizeof G);
     int q = nb;
     for (int c = 0; c < nb; c++) {
-      double complex *v = k->V + c * n;
+      double complex *v = k->V + c * nl;
       for (int i = 0; i < c; i++) {
-        const double complex h = vehl_dyn_zdotc(n, k->V + i * n, v);
-        vehl_dyn_zaxmy(n, h, k->V + i * n, v);
+        const double complex h = vehl_dyn_zdotc(n, k->V + i * nl, v);
+        vehl_dyn_zaxmy(n, h, k->V + i * nl, v);
         G[c * ld + i] = h;
       }
       const double r = vehl_dyn_znorm(n, v);
@@ -387,23 +371,22 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     int done = 0;
     for (; j < M && !done; j++) {
       if (j % 2 == 0) /* the preconditioner for v_j and v_{j+1} together */
-        kry_precond(k, k->V + j * n, j + 1 < M && nb == 2 ? k->V + (j + 1) * n : NULL,
-                    k->Zv + j * n, j + 1 < M ? k->Zv + (j + 1) * n : NULL);
+        kry_precond(k, k->V + j * nl, j + 1 < M && nb == 2 ? k->V + (j + 1) * nl : NULL,
+                    k->Zv + j * nl, j + 1 < M ? k->Zv + (j + 1) * nl : NULL);
       else if (nb == 1)
-        kry_precond(k, k->V + j * n, NULL, k->Zv + j * n, NULL);
-      double complex *Vn = k->V + (j + nb) * n;
-      kry_matvec(k, k->Zv + j * n, Vn);
+        kry_precond(k, k->V + j * nl, NULL, k->Zv + j * nl, NULL);
+      double complex *Vn = k->V + (j + nb) * nl;
+      kry_matvec(k, k->Zv + j * nl, Vn);
       (*its)++;
       double complex *h = H + j * ld;
       memset(h, 0, ld * sizeof *h);
-      for (size_t i = 0; i < j + nb; i++) { /* modified Gram-Schmidt */
-        const double complex *Vi = k->V + i * n;
-        h[i] = vehl_dyn_zdotc(n, Vi, Vn);
-        vehl_dyn_zaxmy(n, h[i], Vi, Vn);
-      }
-      const double hn = vehl_dyn_znorm(n, Vn);
+      /* modified Gram-Schmidt (each update fused with the next vector's product) */
+      const double hn = vehl_dyn_mgs(n, k->V, nl, j + nb, Vn, h);
       h[j + nb] = hn;
-      if (hn > 0) for (size_t t = 0; t < n; t++) Vn[t] /= hn;
+      if (hn > 0) {
+        const double ri = 1 / hn;
+        for (size_t t = 0; t < n; t++) Vn[t] *= ri;
+      }
       /* the earlier rotations, then this column's: zero h[j + nb], ..., h[j + 1] */
       for (size_t l = 0; l < j; l++)
         for (int b = nb; b >= 1; b--) {
@@ -434,12 +417,12 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
         Y[i] = t / H[i * ld + i];
       }
       for (size_t i = 0; i < j; i++) {
-        const double complex *zi = k->Zv + i * n;
+        const double complex *zi = k->Zv + i * nl;
         vehl_dyn_zaxmy(n, -Y[i], zi, X + c * n);
       }
     }
   }
-  residuals(k, B, X, nb, R, rn); /* the true residuals decide */
+  residuals(k, B, X, nb, R, nl, rn); /* the true residuals decide */
   for (int c = 0; c < nb; c++)
     if (!(rn[c] <= 10 * DYN_RTOL * bn[c])) return VEHL_EMAXITER;
   return VEHL_SUCCESS;
@@ -452,7 +435,8 @@ static void kry_free(kry *k)
   fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
   fftw_free(k->col);
   free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
-  free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv);
+  free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv); free(k->lp1); free(k->lt);
+  free(k->rptr); free(k->rcol); free(k->rw);
   free(k->Ac); free(k->rc); free(k->pivc);
 }
 
@@ -467,8 +451,8 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
   k->row = malloc(6 * n * sizeof *k->row);
   k->nb = malloc(2 * n * sizeof *k->nb);
   k->diag = malloc(n * sizeof *k->diag);
-  k->V = malloc((DYN_M + 2) * n * sizeof *k->V);
-  k->Zv = malloc(DYN_M * n * sizeof *k->Zv);
+  k->V = aligned_alloc(32, (DYN_M + 2) * (n + 1) * sizeof *k->V); /* stride n + (n & 1) */
+  k->Zv = aligned_alloc(32, DYN_M * (n + 1) * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
   k->wv = malloc(2 * n * sizeof *k->wv);
   if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->nb ||
@@ -484,12 +468,13 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
 static int kry_setup_state(kry *k)
 {
   const vehl_workspace *w = k->w, *L = w->pc && w->pc != w && w->pc->N < k->N ? w->pc : w;
+  memset(k->z, 0, k->N * sizeof *k->z); /* kry_matvec writes the pressurised arcs only */
   for (size_t ii = 0; ii < k->n; ii++) {
     const size_t i = k->idx[ii];
     vehl_reynolds_row(&w->rey, w->h, w->x, i, k->row + 6 * ii, k->row + 6 * ii + 3);
     k->nb[2 * ii] = (i + 1) % k->N, k->nb[2 * ii + 1] = (i + k->N - 1) % k->N;
   }
-  if (!lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
+  if (!vehl_dyn_lu_usable(L)) { k->pc = PC_AGG; return VEHL_SUCCESS; }
   const int st = lu_setup(k, L);
   k->pc = st ? PC_AGG : L == w ? PC_LU : PC_TWOGRID;
   return st == VEHL_ENOMEM ? st : VEHL_SUCCESS;
@@ -504,7 +489,7 @@ static int kry_setup(kry *k)
   fftw_execute_dft(k->bw, k->t, k->col);
   for (size_t ii = 0; ii < n; ii++) {
     const double *r = k->row + 6 * ii;
-    k->diag[ii] = 1 / (r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
+    k->diag[ii] = vehl_dyn_crecip(r[1] + f * (r[3] * k->col[1] + (r[4] + k->s) * k->col[0] +
                                    r[5] * k->col[N - 1]));
   }
   int st = k->pc == PC_AGG ? VEHL_EFAILED : VEHL_SUCCESS;
@@ -540,7 +525,7 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
   }
   if (!c) return VEHL_ENOMEM;
   const vehl_workspace *L = w->pc && w->pc != w && w->pc->N < w->N ? w->pc : w;
-  const unsigned long long key = vehl_dyn_fingerprint(w, L, lu_usable(L), idx, n);
+  const unsigned long long key = vehl_dyn_fingerprint(w, L, vehl_dyn_lu_usable(L), idx, n);
   c->k.w = w;
   if (!st && (!c->ok || key != c->key || c->n != n)) {
     memcpy(c->idx, idx, n * sizeof *idx);
@@ -564,8 +549,9 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   kry k = *kp; /* the kept setup (its per-frequency parts written back below) */
   const int pc_state = kp->pc; /* a fallback to the aggregate is for this frequency only */
   const size_t N = w->N;
-  for (size_t m = 0; m < N; m++) lam[m] /= (double)N;
-  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] /= (double)N;
+  const double rN = 1.0 / (double)N;
+  for (size_t m = 0; m < N; m++) lam[m] *= rN;
+  if (dlam) for (size_t m = 0; m < N; m++) dlam[m] *= rN;
   k.lam1 = k.lam2 = lam;
   k.s = s;
   k.tq = 1;
