@@ -325,11 +325,11 @@ static int bl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver
     else w->wprev_ok = 0;
     free(xw);
   }
-  /* the halving chain down to 128 arcs, and below that to the floor level when 128 is an inner
-     level (the Newton solver's VEHL_SEQ_FLOOR; measured for this method: -21 .. +7 %, mean -3 %,
-     at the paper points, N = 256 and 512, at the full load; to a part of the load, as the Newton
-     solver, slower) */
-  if (!done && o->sequencing && (N >= 256 || (inner && N == 2 * VEHL_SEQ_FLOOR)) && N % 2 == 0) {
+  /* the halving chain down to 128 arcs, and on to the floor level (the Newton solver's
+     VEHL_SEQ_FLOOR; measured for this method at the paper points, interleaved: N = 128 -39 .. +10
+     %, N = 256 -22 .. +1 %, N = 512 -7 .. +1 %, at the full load; to a part of the load, as the
+     Newton solver does, slower) */
+  if (!done && o->sequencing && (N >= 256 || N == 2 * VEHL_SEQ_FLOOR) && N % 2 == 0) {
     vehl_params pc = *par;
     pc.N = N / 2;
     vehl_workspace *wc = vehl_workspace_alloc(N / 2);

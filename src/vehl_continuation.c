@@ -470,9 +470,13 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (w->opt.verbose) fprintf(stderr, " grid sequencing from N = %zu failed: continuation\n", Nc);
     memset(&w->stats, 0, sizeof w->stats);
   }
-  /* the coarsest level of a sequenced solve: its continuation on VEHL_SEQ_FLOOR arcs up to
-     VEHL_FLOOR_FRAC of the load, on its own arcs from there; if that fails, all on its own */
-  if (w->seq_inner && !w->no_sequence && !w->seq_halve && w->N == VEHL_SEQ_MIN &&
+  /* the coarsest level (of a sequenced solve, or the target grid itself): its continuation on
+     VEHL_SEQ_FLOOR arcs up to VEHL_FLOOR_FRAC of the load, on its own arcs from there; if that
+     fails, all on its own (measured as the target grid, N = 128: the paper points 2.2-4x faster,
+     the 243-point map the same answers and statuses, 8 % fewer iterations, median point 0.99x:
+     light loads start above VEHL_FLOOR_FRAC W and take no floor) */
+  if (!w->no_sequence && !w->seq_halve && w->N >= VEHL_SEQ_MIN &&
+      w->N <= VEHL_SEQ_MIN + VEHL_SEQ_MIN / 8 &&
       par->W * VEHL_FLOOR_FRAC > vehl_ws_rigid_capacity(w, VEHL_FLOOR_EPS)) {
     vehl_params pq = *par;
     pq.W = par->W * VEHL_FLOOR_FRAC;
@@ -492,6 +496,7 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
      Newton converges from the Gumbel guess in a few steps at any eps), then continue in load.
      A larger EPS0 skips light-load steps whose pressurised arc (dense system) is largest. */
   const double eps0 = w->seq_inner && w->N == VEHL_SEQ_FLOOR ? VEHL_FLOOR_EPS : VEHL_START_EPS;
+  /* (the floor level is always an inner level: VEHL_SEQ_FLOOR < VEHL_SEQ_MIN) */
   double W0 = fmin(par->W, vehl_ws_rigid_capacity(w, eps0));
   /* a soft body already deforms at the starting load: if the rigid start fails there, start
      again at a quarter of the load (a stiffer-looking problem) */
