@@ -287,7 +287,7 @@ int main(int argc, char **argv)
          "# stopping test (scaled residual <= 1e-10) and sweep predictor; each its best continuation,\n"
          "# sequencing and intermediate tolerance (Newton: tangent predictor, 128 -> N up to 1152,\n"
          "# Newton-Krylov from 256, the 128 level's continuation on 64 arcs to 0.71 W, 1e-6; the paper's\n"
-         "# method: secant predictor, halving chain to 128 (64 below an inner 128), 1e-8), README.\n"
+         "# method: secant predictor, halving chain to 128, then 64, 1e-8), README.\n"
          "# The paper's method: dense Eq. 12-13\n"
          "# matrices, Irons-Tuck factor in [1e-3, 1], damped Broyden load balance. error = max relative\n"
          "# error of eps, h_min, p_max, chi_B, chi_J against the Richardson limit (Newton, N = 2048,\n"
