@@ -25,6 +25,8 @@ J v costs one FFT product with the film compliance (O(N log N)) and the 3-point 
 #define KRYLOV_M 40
 #define KRYLOV_RESTARTS 8
 #define KRYLOV_BW 3 /* half-bandwidth of the smoother */
+#define KRYLOV_ROW 11 /* kc per row: stencils (0..5), load columns (6, 7), diagonal (8), transfer
+                         weights (9, 10) */
 static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
 {
   const size_t N = w->N;
@@ -38,7 +40,7 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
   vehl_operator_apply_fdiff(w->opM, z, Mz, dMz);
   double lx = 0, ly = 0;
   for (size_t ii = 0; ii < n; ii++) {
-    const double *k = w->kc + 9 * ii;
+    const double *k = w->kc + KRYLOV_ROW * ii;
     size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
     y[ii] = k[0] * z[ip] + k[1] * z[i] + k[2] * z[im] +
             f * (2 * k[4] * Mz[i] + k[3] * dMz[i] - k[5] * dMz[im]) + k[6] * x[n] + k[7] * x[n + 1];
@@ -77,9 +79,11 @@ static vehl_workspace *coarse_of(const vehl_workspace *w)
   return c;
 }
 
-/* solve with the band LU of dgbtrf (LAPACK storage, kl = ku = KRYLOV_BW): dgbtrs's algorithm
-   written out (the BLAS calls of dgbtrs on vectors of length 3 cost more than the arithmetic) */
-static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, double *b)
+/* solve with the band LU of band_lu (LAPACK dgbtrf storage, kl = ku = KRYLOV_BW, the diagonal
+   of U stored inverted): dgbtrs's algorithm written out (the BLAS calls of dgbtrs on vectors of
+   length 3 cost more than the arithmetic), U's columns only as long as the pivoting filled them
+   (kBu: KRYLOV_BW when no row was interchanged) */
+static void band_solve(const double *AB, const lapack_int *ipiv, size_t ku, size_t n, double *b)
 {
   const size_t kl = KRYLOV_BW, kv = 2 * KRYLOV_BW, ld = 3 * KRYLOV_BW + 1;
   for (size_t j = 0; j + 1 < n; j++) { /* L: row interchanges and the multipliers */
@@ -88,32 +92,73 @@ static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, doubl
     const double bj = b[j], *c = AB + j * ld + kv + 1;
     for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= c[i] * bj;
   }
-  for (size_t j = n; j-- > 0;) { /* U: upper band of width kl + ku, by columns */
+  for (size_t j = n; j-- > 0;) { /* U: upper band of width ku (at most kl + ku), by columns */
     const double *c = AB + j * ld;
-    b[j] /= c[kv];
+    b[j] *= c[kv];
     const double bj = b[j];
-    const size_t lm = kv < j ? kv : j;
+    const size_t lm = ku < j ? ku : j;
     for (size_t i = 1; i <= lm; i++) b[j - i] -= c[kv - i] * bj;
   }
 }
 
+/* band LU with partial pivoting, dgbtf2's algorithm written out (dgbtrf's BLAS calls per column
+   on vectors of length 3 dominated the smoother's setup), the diagonal of U inverted; *ku the
+   upper bandwidth reached (KRYLOV_BW plus the rows' interchanges' fill). The fill rows of AB
+   (the first KRYLOV_BW of each column) must be 0 on entry. 0, or VEHL_ESING at a zero pivot. */
+static int band_lu(double *AB, lapack_int *ipiv, size_t n, size_t *ku)
+{
+  const size_t kl = KRYLOV_BW, kv = 2 * KRYLOV_BW, ld = 3 * KRYLOV_BW + 1;
+  size_t ju = 0, kmax = KRYLOV_BW;
+  for (size_t j = 0; j < n; j++) {
+    double *cj = AB + j * ld + kv; /* cj[i] = A(j + i, j) */
+    const size_t km = kl < n - 1 - j ? kl : n - 1 - j;
+    size_t jp = 0;
+    double amax = fabs(cj[0]);
+    for (size_t i = 1; i <= km; i++)
+      if (fabs(cj[i]) > amax) { amax = fabs(cj[i]); jp = i; }
+    ipiv[j] = (lapack_int)(j + jp + 1);
+    if (!(amax > 0)) return VEHL_ESING;
+    const size_t jl = j + KRYLOV_BW + jp < n - 1 ? j + KRYLOV_BW + jp : n - 1;
+    if (jl > ju) ju = jl;
+    if (ju - j > kmax) kmax = ju - j;
+    if (jp != 0) /* interchange rows j and j + jp in columns j .. ju */
+      for (size_t q = j; q <= ju; q++) {
+        double *a = AB + q * ld + kv + j - q, tmp = a[0];
+        a[0] = a[jp];
+        a[jp] = tmp;
+      }
+    const double r = 1 / cj[0];
+    for (size_t i = 1; i <= km; i++) cj[i] *= r;
+    for (size_t q = j + 1; q <= ju; q++) { /* rank-1 update of the trailing band */
+      double *a = AB + q * ld + kv + j - q; /* a[i] = A(j + i, q) */
+      const double ajq = a[0];
+      if (ajq != 0)
+        for (size_t i = 1; i <= km; i++) a[i] -= cj[i] * ajq;
+    }
+    cj[0] = r;
+  }
+  *ku = kmax;
+  return VEHL_SUCCESS;
+}
+
 static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t);
 
-/* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows) */
+/* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows); the transfer's
+   coarse rows and weights per fine row are those of the system's setup (transfer_setup) */
 static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double *u)
 {
   vehl_workspace *c = coarse_of(w);
-  const size_t N = w->N, Nc = c->N, mc = level_m(c), nc = mc - 2;
+  const size_t mc = level_m(c), nc = mc - 2;
   const int kry = level_krylov(c);
   double *rc = kry ? c->kx : c->b, *uc = kry ? c->kw : c->b;
+  const long *q = w->cpos + w->N;
+  const double *k = w->kc;
   memset(rc, 0, mc * sizeof(double));
   for (size_t kk = 0; kk < n; kk++) {
-    size_t j0, j1;
-    double t1;
-    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
-    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
-    if (p0 >= 0) rc[p0] += (1 - t1) * r[kk];
-    if (p1 >= 0) rc[p1] += t1 * r[kk];
+    const long p0 = q[2 * kk], p1 = q[2 * kk + 1];
+    const double *t = k + KRYLOV_ROW * kk + 9;
+    if (p0 >= 0) rc[p0] += t[0] * r[kk];
+    if (p1 >= 0) rc[p1] += t[1] * r[kk];
   }
   rc[nc] = r[n];
   rc[nc + 1] = r[n + 1];
@@ -121,14 +166,30 @@ static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double 
   else LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc,
                            c->ipiv, rc, (lapack_int)mc);
   for (size_t kk = 0; kk < n; kk++) {
-    size_t j0, j1;
-    double t1;
-    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
-    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
-    u[kk] += (p0 >= 0 ? (1 - t1) * uc[p0] : 0.0) + (p1 >= 0 ? t1 * uc[p1] : 0.0);
+    const long p0 = q[2 * kk], p1 = q[2 * kk + 1];
+    const double *t = k + KRYLOV_ROW * kk + 9;
+    u[kk] += (p0 >= 0 ? t[0] * uc[p0] : 0.0) + (p1 >= 0 ? t[1] * uc[p1] : 0.0);
   }
   u[n] += uc[nc];
   u[n + 1] += uc[nc + 1];
+}
+
+/* the transfer of the system's rows (setup): each fine row's two coarse rows (cpos + N; -1 where
+   the coarse arc is cavitated, no row) and linear weights (kc, entries 9 and 10 of a row) */
+static void transfer_setup(vehl_workspace *w, const vehl_workspace *c, size_t n)
+{
+  const size_t N = w->N, Nc = c->N;
+  long *q = w->cpos + N;
+  for (size_t kk = 0; kk < n; kk++) {
+    size_t j0, j1;
+    double t1;
+    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
+    double *t = w->kc + KRYLOV_ROW * kk + 9;
+    q[2 * kk] = w->cpos[j0];
+    q[2 * kk + 1] = w->cpos[j1];
+    t[0] = 1 - t1;
+    t[1] = t1;
+  }
 }
 
 /* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2. Smoothing
@@ -140,7 +201,7 @@ static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double 
 static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
 {
   memcpy(u, v, n * sizeof(double));
-  band_solve(w->kB, w->kBpiv, n, u);
+  band_solve(w->kB, w->kBpiv, w->kBu, n, u);
   u[n] = u[n + 1] = 0;
   kry_matvec(w, n, u, t);
   for (size_t ii = 0; ii < n + 2; ii++) t[ii] = v[ii] - t[ii];
@@ -173,7 +234,7 @@ static int band_factor(vehl_workspace *w, size_t n)
   const double f = w->ps / w->par.c;
   memset(w->kB, 0, ld * n * sizeof(double));
   for (size_t ii = 0; ii < n; ii++) {
-    const double *k = w->kc + 9 * ii;
+    const double *k = w->kc + KRYLOV_ROW * ii;
     const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
     const size_t k0 = ii > KRYLOV_BW ? ii - KRYLOV_BW : 0, k1 = ii + KRYLOV_BW < n ? ii + KRYLOV_BW : n - 1;
     for (size_t kk = k0; kk <= k1; kk++) {
@@ -186,9 +247,7 @@ static int band_factor(vehl_workspace *w, size_t n)
       w->kB[kk * ld + 2 * KRYLOV_BW + ii - kk] = v; /* AB(kl + ku + i - j, j) */
     }
   }
-  lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, KRYLOV_BW,
-                                        KRYLOV_BW, w->kB, (lapack_int)ld, w->kBpiv);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+  return band_lu(w->kB, w->kBpiv, n, &w->kBu);
 }
 
 int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
@@ -198,10 +257,10 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   vehl_workspace *c = coarse_of(w);
   if (!c || level_m(c) < 3) return VEHL_EFAILED;
   if (!w->kc) {
-    w->kc = malloc(9 * N * sizeof(double));
+    w->kc = malloc(KRYLOV_ROW * N * sizeof(double));
     w->kz = malloc(N * sizeof(double));
     w->kMz = malloc((N + 2) * sizeof(double));
-    w->cpos = malloc(N * sizeof(long));
+    w->cpos = malloc(3 * N * sizeof(long));
     w->kx = malloc((N + 2) * sizeof(double));
     w->kw = malloc((N + 2) * sizeof(double));
     w->kt = malloc((N + 2) * sizeof(double));
@@ -232,7 +291,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
   for (size_t ii = 0; ii < n; ii++) {
     size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
-    double *k = w->kc + 9 * ii;
+    double *k = w->kc + KRYLOV_ROW * ii;
     vehl_reynolds_row(&w->rey, h, x, i, k, k + 3);
     k[6] = -(k[3] * w->cs[ip] + k[4] * w->cs[i] + k[5] * w->cs[im]);
     k[7] = -(k[3] * w->sn[ip] + k[4] * w->sn[i] + k[5] * w->sn[im]);
@@ -247,6 +306,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   b[n + 1] = by;
   for (size_t ii = 0; ii < n; ii++) b[ii] /= w->d[w->idx[ii]];
   w->kn = 0;
+  transfer_setup(w, c, n);
   if (band_factor(w, n)) return VEHL_EFAILED;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
   double *xs = w->kx, *wv = w->kw, *zt = w->kt;

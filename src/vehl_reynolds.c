@@ -51,58 +51,101 @@ size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, doub
   return vehl_reynolds_lcp_source(R, h, NULL, act, p_out, work);
 }
 
+/* The sweeps' linear solves. The opened ring (row j = 0 the supply, p = 0; a cavitated row is
+   p_j = 0; the others r_j + src_j = 0, the tridiagonal rows lo p_{j-1} + di p_j + up p_{j+1} = b_j
+   of the face conductances cf) is solved by a twisted factorisation: a forward elimination
+   (p_j + fc_j p_{j+1} = fg_j, from row 0 up) and a backward one (p_j + be_j p_{j-1} = bh_j, from
+   row N - 1 down) meet at a row k, where p_k follows from its own row, and the pressure is
+   substituted outwards. A forward coefficient depends only on the rows above it, a backward one on
+   the rows below: a sweep that changed the set in rows jmin .. jmax keeps the forward ones below
+   jmin and the backward ones beyond jmax and meets at k = jmin, so the eliminations cost the rows
+   between the old meeting row and the changed ones (a front moving an arc a sweep: one or two),
+   the substitution O(N). (Before: a whole Thomas solve a sweep, and the sweeps are as many as the
+   arcs the front travels: measured 3-20 a Newton step of the HS warm sweep at N = 1024.) */
+typedef struct {
+  const double *cf, *b;
+  const int *act;
+  size_t N, s;
+} lcp_rows;
+
+static inline void lcp_row(const lcp_rows *L, size_t j, double *lo, double *di, double *up,
+                           double *rhs)
+{
+  const size_t N = L->N, i = L->s + j < N ? L->s + j : L->s + j - N;
+  if (j == 0 || L->act[i]) { *lo = 0; *di = 1; *up = 0; *rhs = 0; return; }
+  *lo = j == 1 ? 0.0 : -L->cf[j - 1];
+  *di = L->cf[j] + L->cf[j - 1];
+  *up = j == N - 1 ? 0.0 : -L->cf[j];
+  *rhs = L->b[j];
+}
+
 size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const double *src,
                                 int *act, double *p_out, double *work)
 {
   const size_t N = R->N, s = R->supply;
   const double aK = fabs(R->K), dth = R->dth, sg = R->sg;
   const int update = R->cavitation == VEHL_CAV_REYNOLDS;
-  double *lo = work, *di = work + N, *up = work + 2 * N, *rhs = work + 3 * N, *p = work + 4 * N;
-  double *cpr = work + 5 * N; /* Thomas scratch */
+  /* cf_j: the conductance of the face between opened rows j and j + 1 (j = N - 1: the face to
+     the supply); b_j the right-hand side of row j */
+  double *cf = work, *b = work + N, *fc = work + 2 * N, *fg = work + 3 * N;
+  double *be = work + 4 * N, *bh = work + 5 * N, *p = work + 6 * N;
+  /* arc indices stepped, not taken modulo N (three integer divisions an arc cost more than
+     its arithmetic: measured 13 % of a 1024-arc cold solve) */
+  for (size_t j = 0, i = s; j < N; j++, i = i + 1 == N ? 0 : i + 1) {
+    const size_t ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
+    const double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
+    cf[j] = aK * hp * hp * hp / dth;
+    b[j] = -sg * (hp - hm) - (src ? src[i] : 0.0);
+  }
+  const lcp_rows L = {cf, b, act, N, s};
+  size_t fv = 0, bv = N - 1, k = N - 1; /* forward valid below fv, backward beyond bv */
   size_t sweeps = 0;
   for (; sweeps < 4 * N; sweeps++) {
-    /* system in the opened order j = 0..N-1, i = (s + j) % N; j = 0 is the supply (p = 0) */
-    /* arc indices stepped, not taken modulo N (three integer divisions an arc cost more than
-       its arithmetic: measured 13 % of a 1024-arc cold solve) */
-    for (size_t j = 0, i = s; j < N; j++, i = i + 1 == N ? 0 : i + 1) {
-      const size_t ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
-      if (j == 0 || act[i]) { lo[j] = 0; di[j] = 1; up[j] = 0; rhs[j] = 0; continue; }
-      double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
-      double cp = aK * hp * hp * hp / dth, cm = aK * hm * hm * hm / dth;
-      lo[j] = -cm; di[j] = cp + cm; up[j] = -cp;
-      rhs[j] = -sg * (hp - hm) - (src ? src[i] : 0.0);
-      if (j == N - 1) up[j] = 0; /* neighbour j+1 is the supply, p = 0 */
-      if (j == 1) lo[j] = 0;
+    double lo, di, up, rhs;
+    for (size_t j = fv; j < k; j++) { /* forward elimination, rows fv .. k - 1 */
+      lcp_row(&L, j, &lo, &di, &up, &rhs);
+      const double cprev = j ? fc[j - 1] : 0.0, gprev = j ? fg[j - 1] : 0.0;
+      const double m = di - lo * cprev;
+      fc[j] = up / m;
+      fg[j] = (rhs - lo * gprev) / m;
     }
-    /* Thomas */
-    cpr[0] = up[0] / di[0];
-    rhs[0] = rhs[0] / di[0];
-    for (size_t j = 1; j < N; j++) {
-      double m = di[j] - lo[j] * cpr[j - 1];
-      cpr[j] = up[j] / m;
-      rhs[j] = (rhs[j] - lo[j] * rhs[j - 1]) / m;
+    for (size_t j = bv; j > k; j--) { /* backward elimination, rows bv .. k + 1 */
+      lcp_row(&L, j, &lo, &di, &up, &rhs);
+      const double enext = j + 1 < N ? be[j + 1] : 0.0, hnext = j + 1 < N ? bh[j + 1] : 0.0;
+      const double m = di - up * enext;
+      be[j] = lo / m;
+      bh[j] = (rhs - up * hnext) / m;
     }
-    p[N - 1] = rhs[N - 1];
-    for (size_t j = N - 1; j-- > 0;) p[j] = rhs[j] - cpr[j] * p[j + 1];
+    lcp_row(&L, k, &lo, &di, &up, &rhs); /* the meeting row */
+    {
+      const double cprev = k ? fc[k - 1] : 0.0, gprev = k ? fg[k - 1] : 0.0;
+      const double enext = k + 1 < N ? be[k + 1] : 0.0, hnext = k + 1 < N ? bh[k + 1] : 0.0;
+      p[k] = (rhs - lo * gprev - up * hnext) / (di - lo * cprev - up * enext);
+    }
+    for (size_t j = k; j-- > 0;) p[j] = fg[j] - fc[j] * p[j + 1];
+    for (size_t j = k + 1; j < N; j++) p[j] = bh[j] - be[j] * p[j - 1];
+    fv = bv = k;
     if (!update) break;
     /* update the set: inactive arcs with p < 0 become active, active arcs with r < 0 inactive */
-    int changed = 0;
+    size_t jmin = N, jmax = 0;
     for (size_t j = 1, i = s + 1 == N ? 0 : s + 1; j < N; j++, i = i + 1 == N ? 0 : i + 1) {
-      const size_t ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
-      double pi = p[j], pp = j + 1 < N ? p[j + 1] : 0.0, pm = p[j - 1];
-      if (!act[i]) {
-        if (pi < 0) { act[i] = 1; changed = 1; }
-      } else {
-        double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
-        double r = aK / dth * (-hp * hp * hp * pp - hm * hm * hm * pm) + sg * (hp - hm) +
-                   (src ? src[i] : 0.0);
-        if (r < 0) { act[i] = 0; changed = 1; }
+      const double pi = p[j], pp = j + 1 < N ? p[j + 1] : 0.0, pm = p[j - 1];
+      int flip;
+      if (!act[i]) flip = pi < 0;
+      else flip = -(cf[j] * pp + cf[j - 1] * pm) - b[j] < 0; /* r < 0 */
+      if (flip) {
+        act[i] = !act[i];
+        if (j < jmin) jmin = j;
+        jmax = j;
       }
     }
-    if (!changed) break;
+    if (jmin == N) break;
+    if (jmin < fv) fv = jmin;
+    if (jmax > bv) bv = jmax;
+    k = jmin;
   }
   if (p_out)
-    for (size_t j = 0; j < N; j++) p_out[(s + j) % N] = p[j];
+    for (size_t j = 0, i = s; j < N; j++, i = i + 1 == N ? 0 : i + 1) p_out[i] = p[j];
   return sweeps + 1;
 }
 

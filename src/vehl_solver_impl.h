@@ -59,14 +59,17 @@ struct vehl_workspace {
   struct vehl_workspace *keep; /* the next coarser level, kept for the preconditioner (owned) */
   struct vehl_workspace *pc;   /* the dense level at the bottom (not owned); NULL: dense steps */
   size_t last_m;           /* size of the last dense system factorised (for the LU's reuse) */
-  double *kc;              /* Krylov: per-row stencil coefficients (9 per row) */
+  double *kc;              /* Krylov: per-row stencil coefficients and transfer weights
+                              (KRYLOV_ROW per row, vehl_krylov.c) */
   double *kz, *kMz;        /* Krylov: full-grid scratch */
   double *kV;              /* Krylov: Arnoldi basis */
   double *kx, *kw, *kt;    /* Krylov: solution, product and preconditioned vectors (N + 2) */
-  long *cpos;              /* preconditioner: position of a coarse arc in the coarse system */
+  long *cpos;              /* preconditioner: position of a coarse arc in the coarse system (N),
+                              then the two coarse rows of each fine row (2 N) */
   size_t kn;               /* Krylov: pressurised arcs of the last Krylov system (its rows) */
   double *kB;              /* Krylov smoother: banded part of the last reduced Jacobian (LU) */
   lapack_int *kBpiv;
+  size_t kBu;              /* its LU's upper bandwidth (KRYLOV_BW plus the pivoting's fill) */
   size_t krylov_its;       /* total GMRES iterations */
   size_t dense_max;        /* sequencing: largest level solved densely (0: decided here) */
 #define VEHL_NM_MEMORY 8
