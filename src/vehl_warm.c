@@ -17,10 +17,12 @@ whose Newton systems precondition its Newton-Krylov steps (w->keep, w->pc; vehl_
 warm solve keeps them: its plan rebuilds only the operators whose inputs changed (vehl_workspace.c)
 and re-plans the levels without solving them, so its Newton steps are Krylov steps (measured at
 N = 1024: about 1 ms a step, against 26 ms for the dense reduced LU of the ~600 pressurised arcs).
-The levels' systems are of an earlier point: still a good preconditioner nearby (HS sweep: 12-16
-GMRES iterations a step instead of 7). When GMRES does not converge with them (that step is
-dense), the levels are refreshed at the current state (each level's state the restriction of the
-finer one, one Newton system per level, bottom up) and the Newton-Krylov steps go on.
+The levels' systems would be of an earlier point; they are refreshed at the predicted state (each
+level's state the restriction of the finer one, one Newton system per level, bottom up) and again
+after a Newton step that changed the active set (measured, HS sweep at N = 1024: 19-22 GMRES
+iterations a warm point instead of 27-47 with the previous point's systems). When GMRES does not
+converge with them (that step is dense), they are refreshed at the current state and the
+Newton-Krylov steps go on.
 
 *Fallbacks.* A warm Newton-Krylov that has not gone below its start residual in
 VEHL_WARM_PROGRESS iterations, or does not converge in VEHL_STEP_ITER, stops; a dense warm
@@ -83,28 +85,6 @@ double vehl_ws_secant_step(const vehl_params *a, const vehl_params *b, const veh
   return s > 0 && s <= VEHL_SECANT_MAX ? s : 0.0;
 }
 
-/* Newton at the current load as vehl_ws_newton, but stops after a step whose GMRES failed (the
-   step then went dense, and so would the following ones: w->pc is cleared; *lost = 1 then), and
-   when VEHL_WARM_PROGRESS iterations have not brought the residual below the start's (a warm
-   start that converges gains orders of magnitude in as many: measured at N = 1024, HS sweep; one
-   that does not, diverges: the first step of the sweep, |F| 2.6e-2 -> 8.6) */
-#define VEHL_WARM_PROGRESS 4
-static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
-{
-  *lost = 0;
-  const double r0 = w->resid;
-  vehl_ws_reset_watch(w);
-  for (size_t it = 0; it < max_iter; it++) {
-    if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
-    if (it == VEHL_WARM_PROGRESS && !(w->resid < r0)) return VEHL_ESTALL;
-    int st = vehl_solver_iterate(w);
-    if (st) return st;
-    if (!w->pc) { *lost = 1; return VEHL_CONTINUE; }
-  }
-  return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
-}
-
-
 /* the kept levels below w, finest first; their number */
 static size_t levels(vehl_workspace *w, vehl_workspace **lv)
 {
@@ -161,6 +141,34 @@ static int refresh_levels(vehl_workspace *w)
   }
   return VEHL_SUCCESS;
 }
+
+/* Newton at the current load as vehl_ws_newton, but stops after a step whose GMRES failed (the
+   step then went dense, and so would the following ones: w->pc is cleared; *lost = 1 then), and
+   when VEHL_WARM_PROGRESS iterations have not brought the residual below the start's (a warm
+   start that converges gains orders of magnitude in as many: measured at N = 1024, HS sweep; one
+   that does not, diverges: the first step of the sweep, |F| 2.6e-2 -> 8.6). After a step that
+   changed the active set, the levels are refreshed at the new iterate (refresh_levels): the
+   fine system's rows changed, and the coarse ones should follow (measured, HS sweep at N = 1024:
+   GMRES iterations a warm point 27-47 with the previous point's levels, 19-22 so; their cost,
+   one Newton system a level, is that of about one GMRES iteration). A refresh that fails leaves
+   the step to the fallbacks (GMRES fails: *lost). */
+#define VEHL_WARM_PROGRESS 4
+static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
+{
+  *lost = 0;
+  const double r0 = w->resid;
+  vehl_ws_reset_watch(w);
+  for (size_t it = 0; it < max_iter; it++) {
+    if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
+    if (it == VEHL_WARM_PROGRESS && !(w->resid < r0)) return VEHL_ESTALL;
+    if (it > 0 && w->set_changed) refresh_levels(w);
+    int st = vehl_solver_iterate(w);
+    if (st) return st;
+    if (!w->pc) { *lost = 1; return VEHL_CONTINUE; }
+  }
+  return vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS ? VEHL_SUCCESS : VEHL_EMAXITER;
+}
+
 
 /* the warm start's state in w->x (planned for the new parameters): the secant predictor through
    a (older) and b (the previous solution, at load Wb) with step s > 0, else b rescaled to the new
@@ -227,6 +235,9 @@ static int warm_step(vehl_workspace *w, const vehl_params *par, const vehl_solve
     w->pc = pc;
     const double r0 = w->resid;
     int lost = 0;
+    /* the levels' systems at the predicted state (they were the previous point's, or older) */
+    refresh_levels(w);
+    w->pc = pc;
     st = newton_levels(w, VEHL_STEP_ITER, &lost);
     for (int k = 0; k < VEHL_WARM_REFRESH && lost && w->resid < r0; k++) {
       /* GMRES did not converge with the previous point's systems (while Newton was on its way):
