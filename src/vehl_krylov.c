@@ -24,6 +24,8 @@ J v costs one FFT product with the film compliance (O(N log N)) and the 3-point 
    Newton residual (below). */
 #define KRYLOV_M 40
 #define KRYLOV_RESTARTS 8
+#define KRYLOV_Z 8 /* preconditioned basis vectors kept (the first of a cycle): the update needs
+                       no V-cycle of its own when GMRES converges within them */
 #define KRYLOV_BW 3 /* half-bandwidth of the smoother */
 #define KRYLOV_ROW 11 /* kc per row: stencils (0..5), load columns (6, 7), diagonal (8), transfer
                          weights (9, 10) */
@@ -270,13 +272,13 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
         !w->kBpiv)
       VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
-  /* the Arnoldi basis (KRYLOV_M + 4 vectors, the largest piece): a coarser level's is free once
+  /* the Arnoldi basis (KRYLOV_M + 4 vectors and KRYLOV_Z preconditioned ones, the largest piece): a coarser level's is free once
      this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
      the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 0.92 GB) */
   for (vehl_workspace *k = w->keep; k && k != c->keep; k = k->keep)
     if (k->kV) { free(k->kV); k->kV = NULL; }
   if (!w->kV) {
-    w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
+    w->kV = malloc((size_t)(KRYLOV_M + 4 + KRYLOV_Z) * (N + 2) * sizeof(double));
     if (!w->kV) VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
   /* position of each coarse arc in the coarse system */
@@ -284,9 +286,15 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (size_t jj = 0; jj + 2 < level_m(c); jj++) w->cpos[c->idx[jj]] = (long)jj;
   /* right-hand side (as in the dense path) and the row coefficients */
   double *dA = w->tmp, *MdA = w->tmp2;
-  for (size_t i = 0; i < N; i++) dA[i] = w->act[i] ? -w->x[i] : 0.0;
-  vehl_operator_apply(w->opM, dA, MdA);
-  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  int any = 0;
+  for (size_t i = 0; i < N; i++) {
+    dA[i] = w->act[i] ? -w->x[i] : 0.0;
+    any |= dA[i] != 0.0;
+  }
+  if (any) { /* (none: every cavitated arc already at pt = 0, the product is 0) */
+    vehl_operator_apply(w->opM, dA, MdA);
+    for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  } else memset(MdA, 0, N * sizeof(double));
   double *b = w->kV + (size_t)(KRYLOV_M + 1) * m; /* basis: columns 0..M; rhs: M+1; spare: M+2 */
   const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
   for (size_t ii = 0; ii < n; ii++) {
@@ -309,7 +317,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   transfer_setup(w, c, n);
   if (band_factor(w, n)) return VEHL_EFAILED;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
-  double *xs = w->kx, *wv = w->kw, *zt = w->kt;
+  double *xs = w->kx, *wv = w->kw, *zt = w->kt, *Z = w->kV + (size_t)(KRYLOV_M + 4) * m;
   memset(xs, 0, m * sizeof(double));
   double H[(KRYLOV_M + 1) * KRYLOV_M], cs[KRYLOV_M], sn[KRYLOV_M], g[KRYLOV_M + 1];
   double bn = 0;
@@ -326,9 +334,10 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   double gres = bn;
   int st = VEHL_EMAXITER;
   for (int rs = 0; rs < KRYLOV_RESTARTS && bn > 0; rs++) {
-    /* r = b - J xs */
+    /* r = b - J xs (the first cycle: xs = 0, r = b) */
     double *V0 = w->kV;
-    scaled_matvec(w, n, xs, wv);
+    if (rs > 0) scaled_matvec(w, n, xs, wv);
+    else memset(wv, 0, m * sizeof(double));
     double beta = 0;
     for (size_t i = 0; i < m; i++) { V0[i] = b[i] - wv[i]; beta += V0[i] * V0[i]; }
     beta = sqrt(beta);
@@ -340,8 +349,9 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     int j = 0;
     for (; j < KRYLOV_M; j++) {
       double *Vj = w->kV + (size_t)j * m, *Vn = w->kV + (size_t)(j + 1) * m;
-      scaled_precond(w, n, Vj, zt);
-      scaled_matvec(w, n, zt, Vn);
+      double *Zj = j < KRYLOV_Z ? Z + (size_t)j * m : zt; /* M^{-1} V_j, kept if it fits */
+      scaled_precond(w, n, Vj, Zj);
+      scaled_matvec(w, n, Zj, Vn);
       w->krylov_its++;
       for (int i = 0; i <= j; i++) {
         const double *Vi = w->kV + (size_t)i * m;
@@ -370,20 +380,27 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
       gres = fabs(g[j + 1]);
       if (fabs(g[j + 1]) <= rtol * bn) { j++; st = VEHL_SUCCESS; break; }
     }
-    /* y = H^{-1} g, xs += M^{-1} (V y) */
+    /* y = H^{-1} g, xs += M^{-1} (V y): the kept M^{-1} V_i directly, the V-cycle (linear) for
+       the others */
     double y[KRYLOV_M];
     for (int i = j - 1; i >= 0; i--) {
       double s = g[i];
       for (int k2 = i + 1; k2 < j; k2++) s -= H[i * KRYLOV_M + k2] * y[k2];
       y[i] = s / H[i * KRYLOV_M + i];
     }
-    memset(wv, 0, m * sizeof(double));
-    for (int i = 0; i < j; i++) {
-      const double *Vi = w->kV + (size_t)i * m;
-      for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
+    for (int i = 0; i < j && i < KRYLOV_Z; i++) {
+      const double *Zi = Z + (size_t)i * m;
+      for (size_t q = 0; q < m; q++) xs[q] += y[i] * Zi[q];
     }
-    scaled_precond(w, n, wv, zt);
-    for (size_t q = 0; q < m; q++) xs[q] += zt[q];
+    if (j > KRYLOV_Z) {
+      memset(wv, 0, m * sizeof(double));
+      for (int i = KRYLOV_Z; i < j; i++) {
+        const double *Vi = w->kV + (size_t)i * m;
+        for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
+      }
+      scaled_precond(w, n, wv, zt);
+      for (size_t q = 0; q < m; q++) xs[q] += zt[q];
+    }
     if (st == VEHL_SUCCESS) break;
   }
   w->stats.linear_solves++;

@@ -154,14 +154,16 @@ solve:;
 
 #define VEHL_WATCHDOG 8
 #define VEHL_ALPHA_COLLAPSE (1.0 / 16)
+/* the trial state xt, its film ht computed (vehl_ws_film), becomes the state */
 static void accept_trial(vehl_workspace *w, double alpha)
 {
   w->ls_collapsed = alpha < VEHL_ALPHA_COLLAPSE ? w->ls_collapsed + 1 : 0;
   double *t = w->x; w->x = w->xt; w->xt = t;
+  t = w->h; w->h = w->ht; w->ht = t; /* the trial's film (line_search) is the new state's */
   w->mem[w->imem] = w->merit;
   w->imem = (w->imem + 1) % VEHL_NM_MEMORY;
   if (w->nmem < VEHL_NM_MEMORY) w->nmem++;
-  vehl_ws_refresh(w);
+  w->merit = vehl_ws_residual(w, w->x, w->h, w->phi, 1, &w->resid);
   w->stats.iterations++;
   if (w->stats.nhistory < VEHL_HISTORY_MAX) w->stats.history[w->stats.nhistory++] = w->resid;
   w->stats.residual = w->resid;
