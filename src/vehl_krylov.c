@@ -43,7 +43,7 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
   double lx = 0, ly = 0;
   for (size_t ii = 0; ii < n; ii++) {
     const double *k = w->kc + KRYLOV_ROW * ii;
-    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
     y[ii] = k[0] * z[ip] + k[1] * z[i] + k[2] * z[im] +
             f * (2 * k[4] * Mz[i] + k[3] * dMz[i] - k[5] * dMz[im]) + k[6] * x[n] + k[7] * x[n + 1];
     lx += w->cs[i] * x[ii];
@@ -237,7 +237,7 @@ static int band_factor(vehl_workspace *w, size_t n)
   memset(w->kB, 0, ld * n * sizeof(double));
   for (size_t ii = 0; ii < n; ii++) {
     const double *k = w->kc + KRYLOV_ROW * ii;
-    const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
     const size_t k0 = ii > KRYLOV_BW ? ii - KRYLOV_BW : 0, k1 = ii + KRYLOV_BW < n ? ii + KRYLOV_BW : n - 1;
     for (size_t kk = k0; kk <= k1; kk++) {
       const size_t j = w->idx[kk];
@@ -298,7 +298,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   double *b = w->kV + (size_t)(KRYLOV_M + 1) * m; /* basis: columns 0..M; rhs: M+1; spare: M+2 */
   const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
   for (size_t ii = 0; ii < n; ii++) {
-    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
     double *k = w->kc + KRYLOV_ROW * ii;
     vehl_reynolds_row(&w->rey, h, x, i, k, k + 3);
     k[6] = -(k[3] * w->cs[ip] + k[4] * w->cs[i] + k[5] * w->cs[im]);

@@ -57,7 +57,7 @@ vehl_reynolds vehl_reynolds_make(size_t N, double c, double R_B, double eta, dou
 static inline void vehl_reynolds_arc(const vehl_reynolds *R, const double *h, const double *p,
                                      size_t i, double *r, double *d)
 {
-  const size_t N = R->N, ip = (i + 1) % N, im = (i + N - 1) % N;
+  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
   const double K = R->K, dth = R->dth;
   double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
   double qp = -K * hp * hp * hp * (p[ip] - p[i]) / dth + hp;
@@ -79,7 +79,7 @@ static inline double vehl_reynolds_phi(const vehl_reynolds *R, size_t i, double 
 static inline void vehl_reynolds_row(const vehl_reynolds *R, const double *h, const double *p,
                                      size_t i, double dp[3], double dh[3])
 {
-  const size_t N = R->N, ip = (i + 1) % N, im = (i + N - 1) % N;
+  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
   const double K = R->K, sg = R->sg, dth = R->dth;
   double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
   double cp = sg * K * hp * hp * hp / dth, cm = sg * K * hm * hm * hm / dth; /* > 0 */
@@ -117,7 +117,7 @@ static inline int vehl_reynolds_in_groove(const vehl_reynolds *R, size_t i)
 static inline void vehl_reynolds_jfo_arc(const vehl_reynolds *R, const double *h, const double *x,
                                          size_t i, double *r, double *d)
 {
-  const size_t N = R->N, ip = (i + 1) % N, im = (i + N - 1) % N;
+  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
   const double K = R->K, dth = R->dth;
   double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
   double pp = vehl_jfo_p(x[ip]), p0 = vehl_jfo_p(x[i]), pm = vehl_jfo_p(x[im]);
@@ -141,7 +141,7 @@ static inline double vehl_reynolds_jfo_phi(const vehl_reynolds *R, size_t i, dou
 static inline void vehl_reynolds_jfo_row(const vehl_reynolds *R, const double *h, const double *x,
                                          size_t i, double dx[3], double dh[3])
 {
-  const size_t N = R->N, ip = (i + 1) % N, im = (i + N - 1) % N;
+  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
   const double K = R->K, sg = R->sg, dth = R->dth;
   double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
   double pp = vehl_jfo_p(x[ip]), p0 = vehl_jfo_p(x[i]), pm = vehl_jfo_p(x[im]);
