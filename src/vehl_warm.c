@@ -19,7 +19,7 @@ and re-plans the levels without solving them, so its Newton steps are Krylov ste
 N = 1024: about 1 ms a step, against 26 ms for the dense reduced LU of the ~600 pressurised arcs).
 The levels' systems would be of an earlier point; they are refreshed at the predicted state (each
 level's state the restriction of the finer one, one Newton system per level, bottom up) and again
-after a Newton step that changed the active set (measured, HS sweep at N = 1024: 19-22 GMRES
+after the first Newton step (newton_levels; measured, HS sweep at N = 1024: 12-17 GMRES
 iterations a warm point instead of 27-47 with the previous point's systems). When GMRES does not
 converge with them (that step is dense), they are refreshed at the current state and the
 Newton-Krylov steps go on.
@@ -146,12 +146,15 @@ static int refresh_levels(vehl_workspace *w)
    step then went dense, and so would the following ones: w->pc is cleared; *lost = 1 then), and
    when VEHL_WARM_PROGRESS iterations have not brought the residual below the start's (a warm
    start that converges gains orders of magnitude in as many: measured at N = 1024, HS sweep; one
-   that does not, diverges: the first step of the sweep, |F| 2.6e-2 -> 8.6). After a step that
-   changed the active set, the levels are refreshed at the new iterate (refresh_levels): the
-   fine system's rows changed, and the coarse ones should follow (measured, HS sweep at N = 1024:
-   GMRES iterations a warm point 27-47 with the previous point's levels, 19-22 so; their cost,
-   one Newton system a level, is that of about one GMRES iteration). A refresh that fails leaves
-   the step to the fallbacks (GMRES fails: *lost). */
+   that does not, diverges: the first step of the sweep, |F| 2.6e-2 -> 8.6). After the first
+   step (the one that absorbs the predictor's error: it moves the state, and the active set, the
+   most) the levels are refreshed at the new iterate (refresh_levels), so that the coarse systems
+   follow the fine one. Measured, HS sweep at N = 1024: GMRES iterations a warm point 27-47 with
+   the previous point's levels, 19-22 refreshed at the predicted state only, 12-17 refreshed
+   again after the first step; a refresh costs about two GMRES iterations (the dense LU of the
+   bottom level, ~80 rows, is half of it), so refreshing after every step that changes the active
+   set was no faster. A refresh that fails leaves the step to the fallbacks (GMRES fails:
+   *lost). */
 #define VEHL_WARM_PROGRESS 4
 static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
 {
@@ -161,7 +164,7 @@ static int newton_levels(vehl_workspace *w, size_t max_iter, int *lost)
   for (size_t it = 0; it < max_iter; it++) {
     if (vehl_solver_test(w, w->opt.tol) == VEHL_SUCCESS) return VEHL_SUCCESS;
     if (it == VEHL_WARM_PROGRESS && !(w->resid < r0)) return VEHL_ESTALL;
-    if (it > 0 && w->set_changed) refresh_levels(w);
+    if (it == 1) refresh_levels(w);
     int st = vehl_solver_iterate(w);
     if (st) return st;
     if (!w->pc) { *lost = 1; return VEHL_CONTINUE; }
