@@ -3,8 +3,9 @@
 # vehl_reynolds.c: Reynolds with cavitation on a prescribed film (paper Eqs. 14-15)
 
 The fixed-film problem is the linear, tridiagonal M-matrix complementarity problem of the
-Swift-Stieber conditions. It is solved by primal-dual active-set sweeps, each one Thomas solve on
-the ring opened at the supply arc. The coupled Newton solver predicts its active set from it: the
+Swift-Stieber conditions. It is solved by primal-dual active-set sweeps, each a tridiagonal solve
+on the ring opened at the supply arc (a twisted factorisation: a sweep re-eliminates only the rows
+whose set changed, see vehl_reynolds_lcp_source). The coupled Newton solver predicts its active set from it: the
 plain semismooth step moves a cavitation front by one arc per iteration (the arc beyond the front
 only sees the pressure once its neighbour has it), which costs O(front travel) coupled solves;
 here the front travel costs O(N) per sweep.
@@ -61,7 +62,7 @@ size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, doub
    jmin and the backward ones beyond jmax and meets at k = jmin, so the eliminations cost the rows
    between the old meeting row and the changed ones (a front moving an arc a sweep: one or two),
    the substitution O(N). (Before: a whole Thomas solve a sweep, and the sweeps are as many as the
-   arcs the front travels: measured 3-20 a Newton step of the HS warm sweep at N = 1024.) */
+   arcs the front travels: measured 1-68 a Newton step of the HS warm sweep at N = 1024.) */
 typedef struct {
   const double *cf, *b;
   const int *act;
