@@ -272,9 +272,11 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
         !w->kBpiv)
       VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
-  /* the Arnoldi basis (KRYLOV_M + 4 vectors and KRYLOV_Z preconditioned ones, the largest piece): a coarser level's is free once
-     this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
-     the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 0.92 GB) */
+  /* the Arnoldi basis (KRYLOV_M + 4 vectors, and KRYLOV_Z preconditioned ones: the largest
+     piece): a coarser level's is free once this level's steps begin (its V-cycle needs its
+     stencils and band LU, not its basis); so the levels' bases are not all alive at once
+     (measured peak RSS, N = 2^20: 0.92 GB with the basis alone; KRYLOV_Z adds 8 (N + 2)
+     doubles, 67 MB there) */
   for (vehl_workspace *k = w->keep; k && k != c->keep; k = k->keep)
     if (k->kV) { free(k->kV); k->kV = NULL; }
   if (!w->kV) {

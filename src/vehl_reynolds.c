@@ -5,10 +5,10 @@
 The fixed-film problem is the linear, tridiagonal M-matrix complementarity problem of the
 Swift-Stieber conditions. It is solved by primal-dual active-set sweeps, each a tridiagonal solve
 on the ring opened at the supply arc (a twisted factorisation: a sweep re-eliminates only the rows
-whose set changed, see vehl_reynolds_lcp_source). The coupled Newton solver predicts its active set from it: the
-plain semismooth step moves a cavitation front by one arc per iteration (the arc beyond the front
-only sees the pressure once its neighbour has it), which costs O(front travel) coupled solves;
-here the front travel costs O(N) per sweep.
+whose set changed, see vehl_reynolds_lcp_source). The coupled Newton solver predicts its active
+set from it: the plain semismooth step moves a cavitation front by one arc per iteration (the arc
+beyond the front only sees the pressure once its neighbour has it), which costs O(front travel)
+coupled solves; here the front travel costs O(N) per sweep.
 */
 #include "vehl_reynolds.h"
 #include "vehl_error.h"

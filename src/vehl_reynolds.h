@@ -191,9 +191,9 @@ double vehl_reynolds_residual(const vehl_reynolds *R, const double *h, const dou
 
 /* The fixed-film problem: the pressure on the film h (Reynolds cavitation: the linear
    complementarity problem, an M-matrix one, by primal-dual active-set sweeps, each a tridiagonal
-   solve on the ring opened at the supply arc; no cavitation: one linear solve). `act` (length N, 1 =
-   cavitated, pt = 0) is the starting set and receives the final one; the pressure goes to p_out
-   when it is not NULL. Returns the number of sweeps (at most 4 N + 1). */
+   solve on the ring opened at the supply arc; no cavitation: one linear solve). `act` (length N,
+   1 = cavitated, pt = 0) is the starting set and receives the final one; the pressure goes to
+   p_out when it is not NULL. Returns the number of sweeps (at most 4 N + 1). */
 size_t vehl_reynolds_lcp(const vehl_reynolds *R, const double *h, int *act, double *p_out,
                          double *work);
 
