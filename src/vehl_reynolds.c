@@ -80,6 +80,34 @@ static inline void lcp_row(const lcp_rows *L, size_t j, double *lo, double *di, 
   *rhs = L->b[j];
 }
 
+/* the eliminations up to the meeting row k (forward rows fv .. k - 1, backward bv .. k + 1; then
+   both are valid up to k: *fv = *bv = k) and p_k from row k */
+static double lcp_meet(const lcp_rows *L, double *fc, double *fg, double *be, double *bh,
+                       size_t *fv, size_t *bv, size_t k)
+{
+  const size_t N = L->N;
+  double lo, di, up, rhs;
+  for (size_t j = *fv; j < k; j++) { /* forward elimination */
+    lcp_row(L, j, &lo, &di, &up, &rhs);
+    const double cprev = j ? fc[j - 1] : 0.0, gprev = j ? fg[j - 1] : 0.0;
+    const double m = di - lo * cprev;
+    fc[j] = up / m;
+    fg[j] = (rhs - lo * gprev) / m;
+  }
+  for (size_t j = *bv; j > k; j--) { /* backward elimination */
+    lcp_row(L, j, &lo, &di, &up, &rhs);
+    const double enext = j + 1 < N ? be[j + 1] : 0.0, hnext = j + 1 < N ? bh[j + 1] : 0.0;
+    const double m = di - up * enext;
+    be[j] = lo / m;
+    bh[j] = (rhs - up * hnext) / m;
+  }
+  *fv = *bv = k;
+  lcp_row(L, k, &lo, &di, &up, &rhs);
+  const double cprev = k ? fc[k - 1] : 0.0, gprev = k ? fg[k - 1] : 0.0;
+  const double enext = k + 1 < N ? be[k + 1] : 0.0, hnext = k + 1 < N ? bh[k + 1] : 0.0;
+  return (rhs - lo * gprev - up * hnext) / (di - lo * cprev - up * enext);
+}
+
 size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const double *src,
                                 int *act, double *p_out, double *work)
 {
@@ -102,30 +130,9 @@ size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const d
   size_t fv = 0, bv = N - 1, k = N - 1; /* forward valid below fv, backward beyond bv */
   size_t sweeps = 0;
   for (; sweeps < 4 * N; sweeps++) {
-    double lo, di, up, rhs;
-    for (size_t j = fv; j < k; j++) { /* forward elimination, rows fv .. k - 1 */
-      lcp_row(&L, j, &lo, &di, &up, &rhs);
-      const double cprev = j ? fc[j - 1] : 0.0, gprev = j ? fg[j - 1] : 0.0;
-      const double m = di - lo * cprev;
-      fc[j] = up / m;
-      fg[j] = (rhs - lo * gprev) / m;
-    }
-    for (size_t j = bv; j > k; j--) { /* backward elimination, rows bv .. k + 1 */
-      lcp_row(&L, j, &lo, &di, &up, &rhs);
-      const double enext = j + 1 < N ? be[j + 1] : 0.0, hnext = j + 1 < N ? bh[j + 1] : 0.0;
-      const double m = di - up * enext;
-      be[j] = lo / m;
-      bh[j] = (rhs - up * hnext) / m;
-    }
-    lcp_row(&L, k, &lo, &di, &up, &rhs); /* the meeting row */
-    {
-      const double cprev = k ? fc[k - 1] : 0.0, gprev = k ? fg[k - 1] : 0.0;
-      const double enext = k + 1 < N ? be[k + 1] : 0.0, hnext = k + 1 < N ? bh[k + 1] : 0.0;
-      p[k] = (rhs - lo * gprev - up * hnext) / (di - lo * cprev - up * enext);
-    }
+    p[k] = lcp_meet(&L, fc, fg, be, bh, &fv, &bv, k);
     for (size_t j = k; j-- > 0;) p[j] = fg[j] - fc[j] * p[j + 1];
     for (size_t j = k + 1; j < N; j++) p[j] = bh[j] - be[j] * p[j - 1];
-    fv = bv = k;
     if (!update) break;
     /* update the set: inactive arcs with p < 0 become active, active arcs with r < 0 inactive */
     size_t jmin = N, jmax = 0;
@@ -144,6 +151,29 @@ size_t vehl_reynolds_lcp_source(const vehl_reynolds *R, const double *h, const d
     if (jmin < fv) fv = jmin;
     if (jmax > bv) bv = jmax;
     k = jmin;
+    /* one arc joined the pressurised set (a front moving, the common case): march the front
+       while the cavitated arc next to it has r < 0, each step O(1) (the meeting row at the
+       front: p there, and its neighbours', from the eliminations); the full sweep that follows
+       checks every arc, so the set at the end is the same fixed point of the update rule */
+    while (jmin == jmax && !act[s + k < N ? s + k : s + k - N] && sweeps + 1 < 4 * N) {
+      const double pk = lcp_meet(&L, fc, fg, be, bh, &fv, &bv, k);
+      if (!(pk >= 0)) break;
+      size_t c = N; /* the next arc in: a cavitated neighbour with r < 0 */
+      if (k >= 2 && act[s + k - 1 < N ? s + k - 1 : s + k - 1 - N]) {
+        const double pm = fg[k - 2]; /* p_{k-2}, its neighbour p_{k-1} being 0 */
+        if (-(cf[k - 1] * pk + cf[k - 2] * pm) - b[k - 1] < 0) c = k - 1;
+      }
+      if (c == N && k + 1 < N && act[s + k + 1 < N ? s + k + 1 : s + k + 1 - N]) {
+        const double pp = k + 2 < N ? bh[k + 2] : 0.0; /* p_{k+2} */
+        if (-(cf[k + 1] * pp + cf[k] * pk) - b[k + 1] < 0) c = k + 1;
+      }
+      if (c == N) break;
+      act[s + c < N ? s + c : s + c - N] = 0;
+      if (c < fv) fv = c;
+      if (c > bv) bv = c;
+      k = c;
+      sweeps++;
+    }
   }
   if (p_out)
     for (size_t j = 0, i = s; j < N; j++, i = i + 1 == N ? 0 : i + 1) p_out[i] = p[j];
