@@ -24,7 +24,11 @@ J v costs one FFT product with the film compliance (O(N log N)) and the 3-point 
    Newton residual (below). */
 #define KRYLOV_M 40
 #define KRYLOV_RESTARTS 8
+#define KRYLOV_Z 8 /* preconditioned basis vectors kept (the first of a cycle): the update needs
+                       no V-cycle of its own when GMRES converges within them */
 #define KRYLOV_BW 3 /* half-bandwidth of the smoother */
+#define KRYLOV_ROW 11 /* kc per row: stencils (0..5), load columns (6, 7), diagonal (8), transfer
+                         weights (9, 10) */
 static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
 {
   const size_t N = w->N;
@@ -38,8 +42,8 @@ static void kry_matvec(vehl_workspace *w, size_t n, const double *x, double *y)
   vehl_operator_apply_fdiff(w->opM, z, Mz, dMz);
   double lx = 0, ly = 0;
   for (size_t ii = 0; ii < n; ii++) {
-    const double *k = w->kc + 9 * ii;
-    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const double *k = w->kc + KRYLOV_ROW * ii;
+    size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
     y[ii] = k[0] * z[ip] + k[1] * z[i] + k[2] * z[im] +
             f * (2 * k[4] * Mz[i] + k[3] * dMz[i] - k[5] * dMz[im]) + k[6] * x[n] + k[7] * x[n + 1];
     lx += w->cs[i] * x[ii];
@@ -77,9 +81,11 @@ static vehl_workspace *coarse_of(const vehl_workspace *w)
   return c;
 }
 
-/* solve with the band LU of dgbtrf (LAPACK storage, kl = ku = KRYLOV_BW): dgbtrs's algorithm
-   written out (the BLAS calls of dgbtrs on vectors of length 3 cost more than the arithmetic) */
-static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, double *b)
+/* solve with the band LU of band_lu (LAPACK dgbtrf storage, kl = ku = KRYLOV_BW, the diagonal
+   of U stored inverted): dgbtrs's algorithm written out (the BLAS calls of dgbtrs on vectors of
+   length 3 cost more than the arithmetic), U's columns only as long as the pivoting filled them
+   (kBu: KRYLOV_BW when no row was interchanged) */
+static void band_solve(const double *AB, const lapack_int *ipiv, size_t ku, size_t n, double *b)
 {
   const size_t kl = KRYLOV_BW, kv = 2 * KRYLOV_BW, ld = 3 * KRYLOV_BW + 1;
   for (size_t j = 0; j + 1 < n; j++) { /* L: row interchanges and the multipliers */
@@ -88,32 +94,73 @@ static void band_solve(const double *AB, const lapack_int *ipiv, size_t n, doubl
     const double bj = b[j], *c = AB + j * ld + kv + 1;
     for (size_t i = 0; i < lm; i++) b[j + 1 + i] -= c[i] * bj;
   }
-  for (size_t j = n; j-- > 0;) { /* U: upper band of width kl + ku, by columns */
+  for (size_t j = n; j-- > 0;) { /* U: upper band of width ku (at most kl + ku), by columns */
     const double *c = AB + j * ld;
-    b[j] /= c[kv];
+    b[j] *= c[kv];
     const double bj = b[j];
-    const size_t lm = kv < j ? kv : j;
+    const size_t lm = ku < j ? ku : j;
     for (size_t i = 1; i <= lm; i++) b[j - i] -= c[kv - i] * bj;
   }
 }
 
+/* band LU with partial pivoting, dgbtf2's algorithm written out (dgbtrf's BLAS calls per column
+   on vectors of length 3 dominated the smoother's setup), the diagonal of U inverted; *ku the
+   upper bandwidth reached (KRYLOV_BW plus the rows' interchanges' fill). The fill rows of AB
+   (the first KRYLOV_BW of each column) must be 0 on entry. 0, or VEHL_ESING at a zero pivot. */
+static int band_lu(double *AB, lapack_int *ipiv, size_t n, size_t *ku)
+{
+  const size_t kl = KRYLOV_BW, kv = 2 * KRYLOV_BW, ld = 3 * KRYLOV_BW + 1;
+  size_t ju = 0, kmax = KRYLOV_BW;
+  for (size_t j = 0; j < n; j++) {
+    double *cj = AB + j * ld + kv; /* cj[i] = A(j + i, j) */
+    const size_t km = kl < n - 1 - j ? kl : n - 1 - j;
+    size_t jp = 0;
+    double amax = fabs(cj[0]);
+    for (size_t i = 1; i <= km; i++)
+      if (fabs(cj[i]) > amax) { amax = fabs(cj[i]); jp = i; }
+    ipiv[j] = (lapack_int)(j + jp + 1);
+    if (!(amax > 0)) return VEHL_ESING;
+    const size_t jl = j + KRYLOV_BW + jp < n - 1 ? j + KRYLOV_BW + jp : n - 1;
+    if (jl > ju) ju = jl;
+    if (ju - j > kmax) kmax = ju - j;
+    if (jp != 0) /* interchange rows j and j + jp in columns j .. ju */
+      for (size_t q = j; q <= ju; q++) {
+        double *a = AB + q * ld + kv + j - q, tmp = a[0];
+        a[0] = a[jp];
+        a[jp] = tmp;
+      }
+    const double r = 1 / cj[0];
+    for (size_t i = 1; i <= km; i++) cj[i] *= r;
+    for (size_t q = j + 1; q <= ju; q++) { /* rank-1 update of the trailing band */
+      double *a = AB + q * ld + kv + j - q; /* a[i] = A(j + i, q) */
+      const double ajq = a[0];
+      if (ajq != 0)
+        for (size_t i = 1; i <= km; i++) a[i] -= cj[i] * ajq;
+    }
+    cj[0] = r;
+  }
+  *ku = kmax;
+  return VEHL_SUCCESS;
+}
+
 static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t);
 
-/* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows) */
+/* u += P Jc^{-1} R r: the coarse-grid correction of the residual r (n + 2 rows); the transfer's
+   coarse rows and weights per fine row are those of the system's setup (transfer_setup) */
 static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double *u)
 {
   vehl_workspace *c = coarse_of(w);
-  const size_t N = w->N, Nc = c->N, mc = level_m(c), nc = mc - 2;
+  const size_t mc = level_m(c), nc = mc - 2;
   const int kry = level_krylov(c);
   double *rc = kry ? c->kx : c->b, *uc = kry ? c->kw : c->b;
+  const long *q = w->cpos + w->N;
+  const double *k = w->kc;
   memset(rc, 0, mc * sizeof(double));
   for (size_t kk = 0; kk < n; kk++) {
-    size_t j0, j1;
-    double t1;
-    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
-    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
-    if (p0 >= 0) rc[p0] += (1 - t1) * r[kk];
-    if (p1 >= 0) rc[p1] += t1 * r[kk];
+    const long p0 = q[2 * kk], p1 = q[2 * kk + 1];
+    const double *t = k + KRYLOV_ROW * kk + 9;
+    if (p0 >= 0) rc[p0] += t[0] * r[kk];
+    if (p1 >= 0) rc[p1] += t[1] * r[kk];
   }
   rc[nc] = r[n];
   rc[nc + 1] = r[n + 1];
@@ -121,14 +168,30 @@ static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double 
   else LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)mc, 1, c->A, (lapack_int)mc,
                            c->ipiv, rc, (lapack_int)mc);
   for (size_t kk = 0; kk < n; kk++) {
-    size_t j0, j1;
-    double t1;
-    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
-    const long p0 = w->cpos[j0], p1 = w->cpos[j1];
-    u[kk] += (p0 >= 0 ? (1 - t1) * uc[p0] : 0.0) + (p1 >= 0 ? t1 * uc[p1] : 0.0);
+    const long p0 = q[2 * kk], p1 = q[2 * kk + 1];
+    const double *t = k + KRYLOV_ROW * kk + 9;
+    u[kk] += (p0 >= 0 ? t[0] * uc[p0] : 0.0) + (p1 >= 0 ? t[1] * uc[p1] : 0.0);
   }
   u[n] += uc[nc];
   u[n + 1] += uc[nc + 1];
+}
+
+/* the transfer of the system's rows (setup): each fine row's two coarse rows (cpos + N; -1 where
+   the coarse arc is cavitated, no row) and linear weights (kc, entries 9 and 10 of a row) */
+static void transfer_setup(vehl_workspace *w, const vehl_workspace *c, size_t n)
+{
+  const size_t N = w->N, Nc = c->N;
+  long *q = w->cpos + N;
+  for (size_t kk = 0; kk < n; kk++) {
+    size_t j0, j1;
+    double t1;
+    lin_weights(w->idx[kk], N, Nc, &j0, &j1, &t1);
+    double *t = w->kc + KRYLOV_ROW * kk + 9;
+    q[2 * kk] = w->cpos[j0];
+    q[2 * kk + 1] = w->cpos[j1];
+    t[0] = 1 - t1;
+    t[1] = t1;
+  }
 }
 
 /* one V-cycle at level w (system of n + 2 rows): u = P(v); t is scratch of n + 2. Smoothing
@@ -140,7 +203,7 @@ static void coarse_correct(vehl_workspace *w, size_t n, const double *r, double 
 static void vcycle(vehl_workspace *w, size_t n, const double *v, double *u, double *t)
 {
   memcpy(u, v, n * sizeof(double));
-  band_solve(w->kB, w->kBpiv, n, u);
+  band_solve(w->kB, w->kBpiv, w->kBu, n, u);
   u[n] = u[n + 1] = 0;
   kry_matvec(w, n, u, t);
   for (size_t ii = 0; ii < n + 2; ii++) t[ii] = v[ii] - t[ii];
@@ -173,8 +236,8 @@ static int band_factor(vehl_workspace *w, size_t n)
   const double f = w->ps / w->par.c;
   memset(w->kB, 0, ld * n * sizeof(double));
   for (size_t ii = 0; ii < n; ii++) {
-    const double *k = w->kc + 9 * ii;
-    const size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
+    const double *k = w->kc + KRYLOV_ROW * ii;
+    const size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
     const size_t k0 = ii > KRYLOV_BW ? ii - KRYLOV_BW : 0, k1 = ii + KRYLOV_BW < n ? ii + KRYLOV_BW : n - 1;
     for (size_t kk = k0; kk <= k1; kk++) {
       const size_t j = w->idx[kk];
@@ -186,9 +249,7 @@ static int band_factor(vehl_workspace *w, size_t n)
       w->kB[kk * ld + 2 * KRYLOV_BW + ii - kk] = v; /* AB(kl + ku + i - j, j) */
     }
   }
-  lapack_int info = LAPACKE_dgbtrf_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, KRYLOV_BW,
-                                        KRYLOV_BW, w->kB, (lapack_int)ld, w->kBpiv);
-  return info == 0 ? VEHL_SUCCESS : VEHL_ESING;
+  return band_lu(w->kB, w->kBpiv, n, &w->kBu);
 }
 
 int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
@@ -198,10 +259,10 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   vehl_workspace *c = coarse_of(w);
   if (!c || level_m(c) < 3) return VEHL_EFAILED;
   if (!w->kc) {
-    w->kc = malloc(9 * N * sizeof(double));
+    w->kc = malloc(KRYLOV_ROW * N * sizeof(double));
     w->kz = malloc(N * sizeof(double));
     w->kMz = malloc((N + 2) * sizeof(double));
-    w->cpos = malloc(N * sizeof(long));
+    w->cpos = malloc(3 * N * sizeof(long));
     w->kx = malloc((N + 2) * sizeof(double));
     w->kw = malloc((N + 2) * sizeof(double));
     w->kt = malloc((N + 2) * sizeof(double));
@@ -211,13 +272,15 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
         !w->kBpiv)
       VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
-  /* the Arnoldi basis (KRYLOV_M + 4 vectors, the largest piece): a coarser level's is free once
-     this level's steps begin (its V-cycle needs its stencils and band LU, not its basis); so
-     the levels' bases are not all alive at once (measured peak RSS, N = 2^20: 0.92 GB) */
+  /* the Arnoldi basis (KRYLOV_M + 4 vectors, and KRYLOV_Z preconditioned ones: the largest
+     piece): a coarser level's is free once this level's steps begin (its V-cycle needs its
+     stencils and band LU, not its basis); so the levels' bases are not all alive at once
+     (measured peak RSS, N = 2^20: 0.92 GB with the basis alone; KRYLOV_Z adds 8 (N + 2)
+     doubles, 67 MB there) */
   for (vehl_workspace *k = w->keep; k && k != c->keep; k = k->keep)
     if (k->kV) { free(k->kV); k->kV = NULL; }
   if (!w->kV) {
-    w->kV = malloc((size_t)(KRYLOV_M + 4) * (N + 2) * sizeof(double));
+    w->kV = malloc((size_t)(KRYLOV_M + 4 + KRYLOV_Z) * (N + 2) * sizeof(double));
     if (!w->kV) VEHL_ERROR("Krylov: out of memory", VEHL_ENOMEM);
   }
   /* position of each coarse arc in the coarse system */
@@ -225,14 +288,20 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (size_t jj = 0; jj + 2 < level_m(c); jj++) w->cpos[c->idx[jj]] = (long)jj;
   /* right-hand side (as in the dense path) and the row coefficients */
   double *dA = w->tmp, *MdA = w->tmp2;
-  for (size_t i = 0; i < N; i++) dA[i] = w->act[i] ? -w->x[i] : 0.0;
-  vehl_operator_apply(w->opM, dA, MdA);
-  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  int any = 0;
+  for (size_t i = 0; i < N; i++) {
+    dA[i] = w->act[i] ? -w->x[i] : 0.0;
+    any |= dA[i] != 0.0;
+  }
+  if (any) { /* (none: every cavitated arc already at pt = 0, the product is 0) */
+    vehl_operator_apply(w->opM, dA, MdA);
+    for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  } else memset(MdA, 0, N * sizeof(double));
   double *b = w->kV + (size_t)(KRYLOV_M + 1) * m; /* basis: columns 0..M; rhs: M+1; spare: M+2 */
   const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
   for (size_t ii = 0; ii < n; ii++) {
-    size_t i = w->idx[ii], ip = (i + 1) % N, im = (i + N - 1) % N;
-    double *k = w->kc + 9 * ii;
+    size_t i = w->idx[ii], ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
+    double *k = w->kc + KRYLOV_ROW * ii;
     vehl_reynolds_row(&w->rey, h, x, i, k, k + 3);
     k[6] = -(k[3] * w->cs[ip] + k[4] * w->cs[i] + k[5] * w->cs[im]);
     k[7] = -(k[3] * w->sn[ip] + k[4] * w->sn[i] + k[5] * w->sn[im]);
@@ -247,9 +316,10 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   b[n + 1] = by;
   for (size_t ii = 0; ii < n; ii++) b[ii] /= w->d[w->idx[ii]];
   w->kn = 0;
+  transfer_setup(w, c, n);
   if (band_factor(w, n)) return VEHL_EFAILED;
   /* GMRES(KRYLOV_M), right preconditioning, modified Gram-Schmidt, Givens rotations */
-  double *xs = w->kx, *wv = w->kw, *zt = w->kt;
+  double *xs = w->kx, *wv = w->kw, *zt = w->kt, *Z = w->kV + (size_t)(KRYLOV_M + 4) * m;
   memset(xs, 0, m * sizeof(double));
   double H[(KRYLOV_M + 1) * KRYLOV_M], cs[KRYLOV_M], sn[KRYLOV_M], g[KRYLOV_M + 1];
   double bn = 0;
@@ -266,9 +336,10 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   double gres = bn;
   int st = VEHL_EMAXITER;
   for (int rs = 0; rs < KRYLOV_RESTARTS && bn > 0; rs++) {
-    /* r = b - J xs */
+    /* r = b - J xs (the first cycle: xs = 0, r = b) */
     double *V0 = w->kV;
-    scaled_matvec(w, n, xs, wv);
+    if (rs > 0) scaled_matvec(w, n, xs, wv);
+    else memset(wv, 0, m * sizeof(double));
     double beta = 0;
     for (size_t i = 0; i < m; i++) { V0[i] = b[i] - wv[i]; beta += V0[i] * V0[i]; }
     beta = sqrt(beta);
@@ -280,8 +351,9 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
     int j = 0;
     for (; j < KRYLOV_M; j++) {
       double *Vj = w->kV + (size_t)j * m, *Vn = w->kV + (size_t)(j + 1) * m;
-      scaled_precond(w, n, Vj, zt);
-      scaled_matvec(w, n, zt, Vn);
+      double *Zj = j < KRYLOV_Z ? Z + (size_t)j * m : zt; /* M^{-1} V_j, kept if it fits */
+      scaled_precond(w, n, Vj, Zj);
+      scaled_matvec(w, n, Zj, Vn);
       w->krylov_its++;
       for (int i = 0; i <= j; i++) {
         const double *Vi = w->kV + (size_t)i * m;
@@ -310,20 +382,27 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
       gres = fabs(g[j + 1]);
       if (fabs(g[j + 1]) <= rtol * bn) { j++; st = VEHL_SUCCESS; break; }
     }
-    /* y = H^{-1} g, xs += M^{-1} (V y) */
+    /* y = H^{-1} g, xs += M^{-1} (V y): the kept M^{-1} V_i directly, the V-cycle (linear) for
+       the others */
     double y[KRYLOV_M];
     for (int i = j - 1; i >= 0; i--) {
       double s = g[i];
       for (int k2 = i + 1; k2 < j; k2++) s -= H[i * KRYLOV_M + k2] * y[k2];
       y[i] = s / H[i * KRYLOV_M + i];
     }
-    memset(wv, 0, m * sizeof(double));
-    for (int i = 0; i < j; i++) {
-      const double *Vi = w->kV + (size_t)i * m;
-      for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
+    for (int i = 0; i < j && i < KRYLOV_Z; i++) {
+      const double *Zi = Z + (size_t)i * m;
+      for (size_t q = 0; q < m; q++) xs[q] += y[i] * Zi[q];
     }
-    scaled_precond(w, n, wv, zt);
-    for (size_t q = 0; q < m; q++) xs[q] += zt[q];
+    if (j > KRYLOV_Z) {
+      memset(wv, 0, m * sizeof(double));
+      for (int i = KRYLOV_Z; i < j; i++) {
+        const double *Vi = w->kV + (size_t)i * m;
+        for (size_t q = 0; q < m; q++) wv[q] += y[i] * Vi[q];
+      }
+      scaled_precond(w, n, wv, zt);
+      for (size_t q = 0; q < m; q++) xs[q] += zt[q];
+    }
     if (st == VEHL_SUCCESS) break;
   }
   w->stats.linear_solves++;
