@@ -317,7 +317,7 @@ band_solve(const double complex *AB, const lapack_int *ipiv, size_t n, size_t bw
   }
 }
 #ifdef DYN_AVX2
-/* half-bandwidth 2, two right-hand sides: the rows the elimination is working on carried in
+/* two right-hand sides: the rows the elimination is working on carried in
    registers (each step's product depends on the last: through memory it waited for the store),
    the two right-hand sides' row j as one AVX2 register (b re, im, e re, im), the interchanges
    within that window: the same products in the same order as band_solve, so the same values */
@@ -343,55 +343,8 @@ static inline __attribute__((always_inline, target("avx2"))) v4d bs_mul(double c
   const v4d C1 = {cr, cr, cr, cr}, C2 = {-ci, ci, -ci, ci};
   return C1 * X + C2 * __builtin_shuffle(X, (v4i){1, 0, 3, 2});
 }
-__attribute__((target("avx2"))) static void band_solve2_avx2(const double complex *AB,
-                                                             const lapack_int *ipiv, size_t n,
-                                                             double complex *b, double complex *e)
-{
-  enum { kv = 4, ld = 7 };
-  v4d w0 = bs_ld(b, e, 0), w1 = bs_ld(b, e, 1), w2 = bs_ld(b, e, 2);
-  for (size_t j = 0; j + 3 < n; j++) {
-    const size_t d = (size_t)ipiv[j] - 1 - j;
-    if (d == 1) { const v4d t = w0; w0 = w1; w1 = t; }
-    else if (d == 2) { const v4d t = w0; w0 = w2; w2 = t; }
-    const double complex *c = AB + j * ld + kv + 1;
-    const v4d x = w0;
-    bs_st(b, e, j, x);
-    w0 = w1 - bs_mul(c[0], x);
-    w1 = w2 - bs_mul(c[1], x);
-    w2 = bs_ld(b, e, j + 3);
-  }
-  bs_st(b, e, n - 3, w0); bs_st(b, e, n - 2, w1); bs_st(b, e, n - 1, w2);
-  for (size_t j = n - 3; j + 1 < n; j++) {
-    const size_t l = (size_t)ipiv[j] - 1, lm = 2 < n - 1 - j ? 2 : n - 1 - j;
-    const v4d t = bs_ld(b, e, l);
-    bs_st(b, e, l, bs_ld(b, e, j));
-    bs_st(b, e, j, t);
-    const double complex *c = AB + j * ld + kv + 1;
-    for (size_t i = 0; i < lm; i++) bs_st(b, e, j + 1 + i, bs_ld(b, e, j + 1 + i) - bs_mul(c[i], t));
-  }
-  v4d u0 = bs_ld(b, e, n - 1), u1 = bs_ld(b, e, n - 2), u2 = bs_ld(b, e, n - 3);
-  v4d u3 = bs_ld(b, e, n - 4), u4 = bs_ld(b, e, n - 5);
-  size_t j = n - 1;
-  for (;; j--) {
-    const double complex *c = AB + j * ld;
-    const v4d x = u0;
-    bs_st(b, e, j, bs_mul(c[kv], x));
-    u0 = u1 - bs_mul(c[kv - 1], x);
-    u1 = u2 - bs_mul(c[kv - 2], x);
-    u2 = u3 - bs_mul(c[kv - 3], x);
-    u3 = u4 - bs_mul(c[kv - 4], x);
-    if (j == 5) break;
-    u4 = bs_ld(b, e, j - 5);
-  }
-  bs_st(b, e, 4, u0); bs_st(b, e, 3, u1); bs_st(b, e, 2, u2); bs_st(b, e, 1, u3);
-  for (j = 5; j-- > 0;) {
-    const double complex *c = AB + j * ld;
-    const v4d x = bs_ld(b, e, j);
-    bs_st(b, e, j, bs_mul(c[kv], x));
-    for (size_t i = 1; i <= j; i++) bs_st(b, e, j - i, bs_ld(b, e, j - i) - bs_mul(c[kv - i], x));
-  }
-}
-/* the same for half-bandwidth 1 (rows j, j + 1 in L; j, j - 1, j - 2 in U) */
+/* half-bandwidth 1 (DYN_BW, the default: rows j, j + 1 in L; j, j - 1, j - 2 in U); other widths
+   take band_solve */
 __attribute__((target("avx2"))) static void band_solve1_avx2(const double complex *AB,
                                                              const lapack_int *ipiv, size_t n,
                                                              double complex *b, double complex *e)
@@ -449,8 +402,8 @@ void vehl_dyn_band_solve(const double complex *AB, const lapack_int *ipiv, size_
                          double complex *b0, double complex *b1)
 {
 #ifdef DYN_AVX2
-  if (bw <= 2 && bw >= 1 && b1 && n >= 8 && __builtin_cpu_supports("avx2")) {
-    (bw == 2 ? band_solve2_avx2 : band_solve1_avx2)(AB, ipiv, n, b0, b1);
+  if (bw == 1 && b1 && n >= 8 && __builtin_cpu_supports("avx2")) {
+    band_solve1_avx2(AB, ipiv, n, b0, b1);
     return;
   }
 #endif
