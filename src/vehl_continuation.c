@@ -69,11 +69,12 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0, double eps0)
 }
 
 #define VEHL_SEQ_MIN 128
-/* the continuation of the VEHL_SEQ_MIN level (when it starts a finer grid) runs on VEHL_SEQ_FLOOR
-   arcs up to VEHL_FLOOR_FRAC of the load, then on its own arcs: a dense step on half the arcs
-   costs a third (measured: 17 against 50 us). Not up to the full load: the 64-arc film at the
-   full load of a soft bearing starts the 128-arc Newton at |F| = 9, and it fails (HS, SS), while
-   at half the load the 128-arc Newton converges in 3 iterations. */
+/* the continuation of the VEHL_SEQ_MIN level (the coarsest level of a sequenced solve, or the
+   target grid) runs on VEHL_SEQ_FLOOR arcs up to VEHL_FLOOR_FRAC of the load, then on its own
+   arcs: a dense step on half the arcs costs a third (measured: 17 against 50 us). Not up to the
+   full load: the 64-arc film at the full load of a soft bearing starts the 128-arc Newton at |F| =
+   9, and it fails (HS, SS); from 0.35, 0.5, 0.6, 0.71, 0.8 of the load the 128-arc level took
+   15-22, 11-17, 10-12, 8-9, 8-9 Newton iterations at the paper points (N = 724) */
 #define VEHL_FLOOR_FRAC M_SQRT1_2
 #define VEHL_SEQ_CONT_MAX 512 /* inner sequencing levels up to here may run their own continuation */
 #define VEHL_NK_MIN 1024 /* grids up to here start straight from the coarsest level */
