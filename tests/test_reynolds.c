@@ -8,6 +8,12 @@
 - Reynolds cavitation: the fixed-film LCP equals the coupled semismooth Newton solve of the same
   discrete problem (rigid bodies, prescribed eccentricity): two independent solution paths.
 - Mass conservation: the flux is constant over the full film to round-off.
+- The fixed-film LCP from any start set (the Newton solver's active-set predictor starts from the
+  min-rule set of its state, and vehl_reynolds.c re-eliminates only the rows a sweep changed, a
+  joining arc marching the front): 300 random films (three Fourier modes, h >= 0.05, random flow
+  direction and supply arc) from random start sets give the set and pressures of the empty start
+  (an M-matrix LCP has one solution) and satisfy complementarity to round-off; a perturbed pressure
+  fails that test.
 - Bad input is refused.
 */
 #include "check.h"
@@ -49,8 +55,82 @@ static double sommerfeld_error(size_t N, double eps, double *qdev)
   return err / pmax;
 }
 
+static double urand(unsigned long long *s)
+{
+  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*s >> 11) / 9007199254740992.0;
+}
+
+static void lcp_random(void)
+{
+  const size_t Ns[3] = {64, 257, 1024};
+  unsigned long long seed = 20261219;
+  double worst_dp = 0, worst_res = 0, neg_res = INFINITY;
+  size_t set_diff = 0, unconverged = 0, cases = 0, cav = 0;
+  for (int a = 0; a < 3; a++) {
+    const size_t N = Ns[a];
+    double *h = malloc(N * sizeof(double)), *p0 = malloc(N * sizeof(double));
+    double *p1 = malloc(N * sizeof(double)), *phi = malloc(N * sizeof(double));
+    double *wk = malloc(VEHL_REYNOLDS_WORK(N) * sizeof(double));
+    int *a0 = malloc(N * sizeof(int)), *a1 = malloc(N * sizeof(int));
+    if (!h || !p0 || !p1 || !phi || !wk || !a0 || !a1) {
+      check_true("LCP from random start sets: allocation", 0, "out of memory");
+      free(h); free(p0); free(p1); free(phi); free(wk); free(a0); free(a1);
+      return;
+    }
+    for (int k = 0; k < 100; k++, cases++) {
+      const double sg = urand(&seed) < 0.5 ? -1.0 : 1.0;
+      const size_t sup = (size_t)(urand(&seed) * N) % N;
+      vehl_reynolds R = {N, 2 * M_PI / N, sg * (0.05 + urand(&seed)), sg, sup, VEHL_CAV_REYNOLDS,
+                         1, 0.0};
+      double amp[3], ph[3], tot = 0;
+      for (int m = 0; m < 3; m++) { amp[m] = urand(&seed); ph[m] = 2 * M_PI * urand(&seed); tot += amp[m]; }
+      const double scale = 0.95 * urand(&seed) / tot; /* h >= 0.05 */
+      for (size_t i = 0; i < N; i++) {
+        const double t = (i + 0.5) * R.dth;
+        h[i] = 1 + scale * (amp[0] * cos(t - ph[0]) + amp[1] * cos(2 * t - ph[1]) +
+                            amp[2] * cos(5 * t - ph[2]));
+      }
+      for (size_t i = 0; i < N; i++) { a0[i] = 0; a1[i] = urand(&seed) < 0.5; }
+      a0[sup] = a1[sup] = 1;
+      const size_t s0 = vehl_reynolds_lcp(&R, h, a0, p0, wk);
+      const size_t s1 = vehl_reynolds_lcp(&R, h, a1, p1, wk);
+      if (s0 > 4 * N || s1 > 4 * N) unconverged++;
+      double pm = 0, dp = 0;
+      for (size_t i = 0; i < N; i++) {
+        pm = fmax(pm, fabs(p0[i]));
+        dp = fmax(dp, fabs(p0[i] - p1[i]));
+        if (i != sup && a0[i] != a1[i]) { set_diff++; break; }
+      }
+      for (size_t i = 0; i < N; i++) cav += a0[i] && i != sup;
+      worst_dp = fmax(worst_dp, dp / pm);
+      worst_res = fmax(worst_res, vehl_reynolds_residual(&R, h, p1, NULL, NULL, phi) / pm);
+      /* negative: one pressurised arc off by 1e-6 of p_max */
+      size_t imax = 0;
+      for (size_t i = 0; i < N; i++) if (p1[i] > p1[imax]) imax = i;
+      p1[imax] += 1e-6 * pm;
+      neg_res = fmin(neg_res, vehl_reynolds_residual(&R, h, p1, NULL, NULL, phi) / pm);
+    }
+    free(h); free(p0); free(p1); free(phi); free(wk); free(a0); free(a1);
+  }
+  check_true("LCP from random start sets: every solve ends within its 4N sweeps, and films "
+             "cavitate", unconverged == 0 && cav > 0, "%zu of %zu not converged, %zu cavitated "
+             "arcs in all", unconverged, 2 * cases, cav);
+  check_true("LCP from random start sets: the same cavitated set as from the empty start",
+             set_diff == 0, "%zu of %zu films end on another set", set_diff, cases);
+  /* the two starts end on the same set but eliminate in other orders: round-off of tridiagonal
+     systems whose conductances span (1.95/0.05)^3 = 6e4, about 1e-12 seen; 1e-10 */
+  check_close("LCP from random start sets: max |p - p(empty start)| / p_max", worst_dp, 0, 0,
+              1e-10, "the unique solution of the M-matrix LCP; 300 random films, N = 64, 257, 1024");
+  check_close("LCP from random start sets: complementarity residual / p_max", worst_res, 0, 0,
+              1e-12, "exact solution of the discrete problem (round-off)");
+  check_true("LCP from random start sets (negative): a pressure off by 1e-6 p_max fails the "
+             "complementarity test", neg_res > 1e-12, "smallest residual / p_max %.2e", neg_res);
+}
+
 void test_reynolds(void)
 {
+  lcp_random();
   /* 1. full Sommerfeld closed form, second order */
   double q1, q2;
   double e1 = sommerfeld_error(256, 0.6, &q1), e2 = sommerfeld_error(512, 0.6, &q2);
