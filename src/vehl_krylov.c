@@ -288,15 +288,7 @@ int vehl_ws_krylov_direction(vehl_workspace *w, size_t n)
   for (size_t jj = 0; jj + 2 < level_m(c); jj++) w->cpos[c->idx[jj]] = (long)jj;
   /* right-hand side (as in the dense path) and the row coefficients */
   double *dA = w->tmp, *MdA = w->tmp2;
-  int any = 0;
-  for (size_t i = 0; i < N; i++) {
-    dA[i] = w->act[i] ? -w->x[i] : 0.0;
-    any |= dA[i] != 0.0;
-  }
-  if (any) { /* (none: every cavitated arc already at pt = 0, the product is 0) */
-    vehl_operator_apply(w->opM, dA, MdA);
-    for (size_t i = 0; i < N; i++) MdA[i] *= f;
-  } else memset(MdA, 0, N * sizeof(double));
+  vehl_ws_active_shift(w, dA, MdA);
   double *b = w->kV + (size_t)(KRYLOV_M + 1) * m; /* basis: columns 0..M; rhs: M+1; spare: M+2 */
   const double *h = w->h, *x = w->x, *col = vehl_operator_column(w->opM);
   for (size_t ii = 0; ii < n; ii++) {

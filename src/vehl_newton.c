@@ -16,6 +16,25 @@ N x N product). Large grids solve the same system by GMRES (vehl_krylov.c).
 #include <stdlib.h>
 #include <string.h>
 
+/* The step's part on the active (cavitated) arcs, delta_A = -x there (0 elsewhere), into dA, and
+   the film change it makes, f M delta_A (f = p_s / c), into MdA: 0 without a soft body or without a
+   cavitated arc off pt = 0 (no product then). Both Newton paths (dense, Krylov) move it to their
+   right-hand sides. */
+void vehl_ws_active_shift(vehl_workspace *w, double *dA, double *MdA)
+{
+  const size_t N = w->N;
+  const double f = w->ps / w->par.c;
+  int any = 0;
+  for (size_t i = 0; i < N; i++) {
+    dA[i] = w->act[i] ? -w->x[i] : 0.0;
+    any |= dA[i] != 0.0;
+  }
+  if (any && !vehl_operator_is_zero(w->opM)) {
+    vehl_operator_apply(w->opM, dA, MdA);
+    for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  } else memset(MdA, 0, N * sizeof(double));
+}
+
 /* Assemble and solve the reduced Newton system at w->x; the full step goes to w->dx. */
 int vehl_ws_newton_direction(vehl_workspace *w)
 {
@@ -56,14 +75,7 @@ int vehl_ws_newton_direction(vehl_workspace *w)
   if (!pe) A[n * m + n] = A[n * m + n + 1] = A[(n + 1) * m + n] = A[(n + 1) * m + n + 1] = 0;
   /* delta_A = -x on active arcs: its effect goes to the right-hand side */
   double *dA = w->tmp, *MdA = w->tmp2;
-  int any = 0;
-  for (size_t i = 0; i < N; i++) {
-    dA[i] = w->act[i] ? -w->x[i] : 0.0;
-    any |= dA[i] != 0.0;
-  }
-  if (any && soft) vehl_operator_apply(w->opM, dA, MdA);
-  else memset(MdA, 0, N * sizeof(double));
-  for (size_t i = 0; i < N; i++) MdA[i] *= f;
+  vehl_ws_active_shift(w, dA, MdA);
 
   if (ehl) {
     const double *h = w->h, *x = w->x;

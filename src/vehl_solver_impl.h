@@ -141,6 +141,8 @@ int vehl_ws_ensure_dense(vehl_workspace *w, size_t n);
 /* vehl_newton.c, vehl_krylov.c */
 int vehl_ws_newton_direction(vehl_workspace *w);
 int vehl_ws_krylov_direction(vehl_workspace *w, size_t n);
+/* delta_A = -x on the cavitated arcs and the film change f M delta_A it makes (vehl_newton.c) */
+void vehl_ws_active_shift(vehl_workspace *w, double *dA, double *MdA);
 /* Newton to tolerance at the current load; returns 0, VEHL_EMAXITER or VEHL_ESTALL. */
 int vehl_ws_newton(vehl_workspace *w, size_t max_iter);
 

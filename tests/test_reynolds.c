@@ -119,9 +119,9 @@ static void lcp_random(void)
   check_true("LCP from random start sets: the same cavitated set as from the empty start",
              set_diff == 0, "%zu of %zu films end on another set", set_diff, cases);
   /* the two starts end on the same set but eliminate in other orders: round-off of tridiagonal
-     systems whose conductances span (1.95/0.05)^3 = 6e4, about 1e-12 seen; 1e-10 */
+     systems whose conductances span (1.95/0.05)^3 = 6e4 (measured 8.5e-13; tol 1e-11) */
   check_close("LCP from random start sets: max |p - p(empty start)| / p_max", worst_dp, 0, 0,
-              1e-10, "the unique solution of the M-matrix LCP; 300 random films, N = 64, 257, 1024");
+              1e-11, "the unique solution of the M-matrix LCP; 300 random films, N = 64, 257, 1024");
   check_close("LCP from random start sets: complementarity residual / p_max", worst_res, 0, 0,
               1e-12, "exact solution of the discrete problem (round-off)");
   check_true("LCP from random start sets (negative): a pressure off by 1e-6 p_max fails the "
