@@ -20,7 +20,7 @@ set xlabel "|w_J|"; set ylabel "F"
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 6.4in,5in font ",7"; ps = 1.9; lf = ",5" } else { set terminal pngcairo size 1500,1050 font ",12"; ps = 3.6; lf = ",8" }
   set output sprintf("%s.%s.tmp", out, fmt)
-  set multiplot layout 2,3 title sprintf("Stability map (N = %.0f): status per method and pairing (number: iterations)\n\n", Nv)
+  set multiplot layout 2,3 title sprintf("Stability map (N = %.0f): status per method and pairing (number: iterations)\nboth: the same start (rigid, eps 0.8; 0.95 on the 64-arc level) and final test (1e-10); each its own continuation and sequencing (README)\n\n", Nv)
   unset key
   do for [m=0:1] {
     do for [g in "HS SH SS"] {
@@ -33,7 +33,7 @@ do for [fmt in "pdf png"] {
   # one key for all panels, in a strip under the title: an empty plot spanning the page
   unset border; unset xtics; unset ytics; unset logscale xy; set xrange [0:1]; set yrange [0:1]
   set xlabel ""; set ylabel ""; set title ""
-  set lmargin at screen 0.02; set rmargin at screen 0.98; set tmargin at screen 0.965; set bmargin at screen 0.94
+  set lmargin at screen 0.02; set rmargin at screen 0.98; set tmargin at screen 0.95; set bmargin at screen 0.925
   set key center center horizontal maxrows 1 samplen 1 width -1
   plot NaN w p pt 5 ps 1.5 lc rgb "#0072B2" t "converged", NaN w p pt 9 ps 1.5 lc rgb "#E69F00" t "iteration limit", \
        NaN w p pt 7 ps 1.5 lc rgb "#D55E00" t "stalled", NaN w p pt 13 ps 1.5 lc rgb "#999999" t "film collapse (out of model)", \

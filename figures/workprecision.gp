@@ -14,7 +14,7 @@ cols = "#1f77b4 #d62728 #2ca02c #9467bd"
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 10in,4in font ",9" } else { set terminal pngcairo size 1400,560 font ",10" }
   set output sprintf("%s.%s.tmp", out, fmt)
-  set multiplot layout 1,2 title "Speed against accuracy: same discretisation, start, continuation, sequencing and stopping test (1e-10)"
+  set multiplot layout 1,2 title "Speed against accuracy: the same discretisation, start and final stopping test (1e-10); each method its own measured-best continuation, sequencing and intermediate tolerance (README)"
   set logscale xy
   set xlabel "wall time [s]"; set ylabel "max relative error vs Richardson limit (eps, h_{min}, p_{max}, {/Symbol c}_B, {/Symbol c}_J)"
   set key bottom right
