@@ -135,6 +135,8 @@ typedef struct {
 } sweep;
 
 #define DYN_KRYLOV_MIN 512 /* N from which GMRES (vehl_dynamics_krylov.c) replaces the dense LU */
+#define DYN_DENSE_FALLBACK_MAX 4096 /* pressurised arcs up to which a GMRES that did not converge
+                                       falls back to the dense LU (0.27 GB, about 5 s) */
 
 /* The response at Omega; with dZ != NULL also dZ/dOmega by the same LU (one more pair of
    back-substitutions: A dX = dB - dA X). */
@@ -192,9 +194,11 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       for (size_t i = 0; i < 2 * n; i++)
         X0[i] = sw->X[0][i] + (t != 0 ? t * (sw->X[0][i] - sw->X[1][i]) : 0);
     }
+    double rr = 0;
     if (!sk) sk = vehl_dyn_krylov(w, idx, n, s, ds, col + N, dlam, B, dZ ? B + 2 * nn : NULL, X0,
-                                  &kits);
+                                  &kits, &rr);
     if (its) *its = kits;
+    if (!sk) w->dyn_rres = fmax(w->dyn_rres, rr);
     if (sw) {
       if (!sk) { /* the responses at Omega become the last */
         double complex *t = sw->X[1];
@@ -219,7 +223,13 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       free(idx); free(col); free(A); free(B); free(piv);
       return VEHL_SUCCESS;
     }
-    st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
+    if (sk == VEHL_ENOMEM) st = sk;
+    else if (n > DYN_DENSE_FALLBACK_MAX) /* n^2 complex: 0.27 GB at the cap, O(n^3) time */
+      VEHL_ERRORF(st = VEHL_EMAXITER, "dynamics: GMRES did not converge at Omega = %g rad/s (N = "
+                  "%zu, %zu pressurised arcs; relative residual %.2e after %zu iterations, "
+                  "tolerance %g) and the dense fallback is limited to %d arcs", Omega, N, n, rr,
+                  kits, VEHL_DYN_RTOL, DYN_DENSE_FALLBACK_MAX);
+    else st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
     if (!st && !(A = malloc(nn * nn * sizeof *A))) {
       free(idx); free(col); free(B); free(piv);
       VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
@@ -275,6 +285,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
 int vehl_dynamics_impedance(vehl_workspace *w, double Omega, double complex Z[4])
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  w->dyn_rres = 0;
   return respond(w, Omega, Z, NULL, NULL, NULL, NULL);
 }
 
@@ -282,6 +293,7 @@ int vehl_dyn_impedance_its(vehl_workspace *w, double Omega, double complex Z[4],
 {
   if (!w || !Z || !its) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
   *its = 0;
+  w->dyn_rres = 0;
   return respond(w, Omega, Z, NULL, NULL, its, NULL);
 }
 
@@ -289,6 +301,7 @@ int vehl_dynamics_response(vehl_workspace *w, double Omega, double complex Z[4],
                            double complex *dp)
 {
   if (!w || !Z) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  w->dyn_rres = 0;
   return respond(w, Omega, Z, NULL, dp, NULL, NULL);
 }
 
@@ -296,6 +309,7 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
                                vehl_coefficients *out)
 {
   if (!w || (!Omega && n) || (!out && n)) VEHL_ERROR("dynamics: NULL argument", VEHL_EINVAL);
+  w->dyn_rres = 0;
   /* GMRES grids: each frequency's solve starts from the responses extrapolated from the last two
      (the same tolerance on the true residual decides) */
   sweep sw = {{NULL, NULL}, NULL, {0, 0}, 0, 0};
@@ -317,6 +331,8 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
   free(sw.mem);
   return VEHL_SUCCESS;
 }
+
+double vehl_dynamics_residual(const vehl_workspace *w) { return w ? w->dyn_rres : NAN; }
 
 int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, double *K_eq,
                        double *gamma, double *omega_th)

@@ -49,6 +49,13 @@ int vehl_dynamics_impedance(vehl_workspace *ws, double Omega, double complex Z[4
 int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4],
                            double complex *dp);
 
+/* The largest relative residual ||b - A x|| / ||b|| of the GMRES solves of the last
+   vehl_dynamics_coefficients / _impedance / _response call on `ws` (0: all by the dense LU, N < 512).
+   Each solve stops at 1e-11, or where its residual stalls at the round-off floor of the FFT
+   products, if that is at most 1e-7 (fine grids: the floor rises about linearly with N, ~5e-10 at
+   N = 16384); the coefficients' error from the solve is about 0.02-0.2 of it relative to max |Z|. */
+double vehl_dynamics_residual(const vehl_workspace *ws);
+
 /* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's
    coefficients (one set, taken at one frequency): the equivalent stiffness K_eq [N/m^2], the whirl
    frequency ratio gamma [-] (whirl frequency at the threshold / omega_ref) and the threshold speed

@@ -44,7 +44,9 @@ frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper
 #define DYN_BW 1           /* half-bandwidth of the two-grid smoother (2: 15-17 iterations, 1: 14-16) */
 #define DYN_M 40           /* GMRES restart length */
 #define DYN_RESTARTS 8
-#define DYN_RTOL 1e-11     /* relative residual of each solve (round-off stalls near 1e-13) */
+#define DYN_RTOL VEHL_DYN_RTOL /* relative residual of each solve */
+#define DYN_FLOOR_MAX 1e-7 /* a stalled true residual accepted as the round-off floor up to this
+                              (relative; the coefficients' solve error is 0.02-0.2 of it, measured) */
 
 enum { PC_LU, PC_TWOGRID, PC_AGG };
 
@@ -57,9 +59,10 @@ typedef struct {
   int tq;                            /* include the pressure stencil (0: the Omega-derivative) */
   double *row;                       /* per row: tq[3], Dq[3] */
   size_t *nb;                        /* per row: the arcs i + 1, i - 1 */
-  double complex *z, *zh, *t, *M1, *M2, *col, *diag, *V, *Zv, *u, *wv;
+  double complex *z, *zh, *t, *M1, *M2, *dM, *dfac, *col, *diag, *V, *Zv, *u, *wv;
   fftw_plan fw, bw;
   int pc;
+  double rres; /* the largest relative true residual of the solves since kry_setup */
   /* PC_LU, PC_TWOGRID: the steady level L's LU (m0 rows, n0 arcs), our arc -> its row */
   const vehl_workspace *L;
   size_t m0, n0;
@@ -85,8 +88,14 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
   fftw_execute_dft(k->fw, k->z, k->zh);
   vehl_dyn_zmul(N, k->zh, k->lam1, k->t);
   fftw_execute_dft(k->bw, k->t, k->M1);
+  /* the differences M_{i+1} - M_i from Fourier space (as vehl_krylov.c's product): the stencil
+     Dp M_{i+1} + D0 M_i + Dm M_{i-1} = 2 D0 M_i + Dp dM_i - Dm dM_{i-1} (Dp + Dm = D0), summed
+     directly, cancels to a part in N of M and leaves a round-off floor above the tolerance on
+     fine grids */
+  vehl_dyn_zmul(N, k->t, k->dfac, k->t);
+  fftw_execute_dft(k->bw, k->t, k->dM);
   const double complex sf = k->s * f;
-  const double complex *M1 = k->M1, *z = k->z;
+  const double complex *M1 = k->M1, *dM = k->dM, *z = k->z;
   if (k->lam2 != k->lam1) {
     vehl_dyn_zmul(N, k->zh, k->lam2, k->t);
     fftw_execute_dft(k->bw, k->t, k->M2);
@@ -94,18 +103,18 @@ static void kry_matvec(kry *k, const double complex *x, double complex *y)
     for (size_t ii = 0; ii < n; ii++) {
       const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
       const double *r = k->row + 6 * ii;
-      double complex v = f * (r[3] * M1[ip] + r[4] * M1[i] + r[5] * M1[im]) +
+      double complex v = f * (r[3] * dM[i] + 2 * r[4] * M1[i] - r[5] * dM[im]) +
                          vehl_dyn_cmul(sf, M2[i]);
-      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      if (k->tq) v += r[0] * (z[ip] - z[i]) + r[2] * (z[im] - z[i]); /* r[1] = -r[0] - r[2] */
       y[ii] = v;
     }
   } else /* the squeeze term on the diagonal of the film stencil */
     for (size_t ii = 0; ii < n; ii++) {
       const size_t i = k->idx[ii], ip = k->nb[2 * ii], im = k->nb[2 * ii + 1];
       const double *r = k->row + 6 * ii;
-      const double complex c0 = CMPLX(f * r[4] + creal(sf), cimag(sf));
-      double complex v = f * (r[3] * M1[ip] + r[5] * M1[im]) + vehl_dyn_cmul(c0, M1[i]);
-      if (k->tq) v += r[0] * z[ip] + r[1] * z[i] + r[2] * z[im];
+      const double complex c0 = CMPLX(2 * f * r[4] + creal(sf), cimag(sf));
+      double complex v = f * (r[3] * dM[i] - r[5] * dM[im]) + vehl_dyn_cmul(c0, M1[i]);
+      if (k->tq) v += r[0] * (z[ip] - z[i]) + r[2] * (z[im] - z[i]); /* r[1] = -r[0] - r[2] */
       y[ii] = v;
     }
 }
@@ -331,7 +340,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
   const size_t n = k->n, M = DYN_M, ld = DYN_M + 2;
   const size_t nl = n + (n & 1); /* the basis vectors' stride: 32-byte multiples (AVX2) */
   double complex H[(DYN_M + 2) * DYN_M], G[2 * (DYN_M + 2)], sn[2 * DYN_M], Y[2 * DYN_M];
-  double cs[2 * DYN_M], bn[2], rn[2];
+  double cs[2 * DYN_M], bn[2], rn[2], rprev[2] = {INFINITY, INFINITY};
   double complex *R = k->V; /* the residuals become the first basis vectors */
   if (!warm) memset(X, 0, (size_t)nb * n * sizeof *X); /* warm: X holds the start */
   for (int c = 0; c < nb; c++) bn[c] = vehl_dyn_znorm(n, B + c * n);
@@ -341,9 +350,21 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       for (int c = 0; c < nb; c++) memcpy(R + c * nl, B + c * n, n * sizeof *R);
       for (int c = 0; c < nb; c++) rn[c] = bn[c];
     }
+    /* converged: each true residual at the tolerance (10 DYN_RTOL after a restart: the
+       recursive estimate runs ahead of the true residual by round-off), or stalled at the
+       round-off floor of the products: a whole cycle did not halve it, and it is at most
+       DYN_FLOOR_MAX (on fine grids the floor rises about linearly with N: measured at the Fig. 3
+       point 8e-12 at N = 1024, 1e-10 at 4096, 3e-10 at 8192, 5e-10 at 16384, 2e-9 at 32768) */
     int conv = 1;
-    for (int c = 0; c < nb; c++) conv &= rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c];
-    if (conv) return VEHL_SUCCESS;
+    double rr = 0;
+    for (int c = 0; c < nb; c++) {
+      const int ok = rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c] ||
+                     (rs >= 2 && rn[c] > 0.5 * rprev[c] && rn[c] <= DYN_FLOOR_MAX * bn[c]);
+      conv &= ok;
+      rr = fmax(rr, bn[c] > 0 ? rn[c] / bn[c] : 0);
+      rprev[c] = rn[c];
+    }
+    if (conv) { k->rres = fmax(k->rres, rr); return VEHL_SUCCESS; }
     /* QR of the residuals: R = V_0..nb-1 S, G = [S; 0] */
     memset(G, 0, sizeof G);
     int q = nb;
@@ -423,6 +444,9 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
     }
   }
   residuals(k, B, X, nb, R, nl, rn); /* the true residuals decide */
+  double rr = 0;
+  for (int c = 0; c < nb; c++) rr = fmax(rr, bn[c] > 0 ? rn[c] / bn[c] : 0);
+  k->rres = fmax(k->rres, rr);
   for (int c = 0; c < nb; c++)
     if (!(rn[c] <= 10 * DYN_RTOL * bn[c])) return VEHL_EMAXITER;
   return VEHL_SUCCESS;
@@ -433,6 +457,7 @@ static void kry_free(kry *k)
   if (k->fw) fftw_destroy_plan(k->fw);
   if (k->bw) fftw_destroy_plan(k->bw);
   fftw_free(k->z); fftw_free(k->zh); fftw_free(k->t); fftw_free(k->M1); fftw_free(k->M2);
+  fftw_free(k->dM); fftw_free(k->dfac);
   fftw_free(k->col);
   free(k->row); free(k->nb); free(k->diag); free(k->V); free(k->Zv); free(k->u); free(k->wv);
   free(k->lpos); free(k->Y); free(k->rr); free(k->AB); free(k->bpiv); free(k->lp1); free(k->lt);
@@ -448,6 +473,7 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
   k->w = w; k->idx = idx; k->N = N;
   k->z = fftw_alloc_complex(N); k->zh = fftw_alloc_complex(N); k->t = fftw_alloc_complex(N);
   k->M1 = fftw_alloc_complex(N); k->M2 = fftw_alloc_complex(N); k->col = fftw_alloc_complex(N);
+  k->dM = fftw_alloc_complex(N); k->dfac = fftw_alloc_complex(N);
   k->row = malloc(6 * n * sizeof *k->row);
   k->nb = malloc(2 * n * sizeof *k->nb);
   k->diag = malloc(n * sizeof *k->diag);
@@ -455,9 +481,15 @@ static int kry_alloc(kry *k, const vehl_workspace *w, const size_t *idx)
   k->Zv = aligned_alloc(32, DYN_M * (n + 1) * sizeof *k->Zv);
   k->u = malloc(n * sizeof *k->u);
   k->wv = malloc(2 * n * sizeof *k->wv);
-  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->col || !k->row || !k->nb ||
+  if (!k->z || !k->zh || !k->t || !k->M1 || !k->M2 || !k->dM || !k->dfac || !k->col || !k->row ||
+      !k->nb ||
       !k->diag || !k->V || !k->Zv || !k->u || !k->wv)
     return VEHL_ENOMEM;
+  for (size_t j = 0; j < N; j++) { /* e^{i phi} - 1 = -2 sin^2(phi/2) + i sin(phi): u_{i+1} - u_i */
+    const double ph = 2 * M_PI * (double)j / (double)N, s2 = sin(0.5 * ph);
+    k->dfac[j] = CMPLX(-2 * s2 * s2, sin(ph));
+  }
+  if (N % 2 == 0) k->dfac[N / 2] = -2.0;
   k->fw = fftw_plan_dft_1d((int)N, k->z, k->zh, FFTW_FORWARD, FFTW_ESTIMATE);
   k->bw = fftw_plan_dft_1d((int)N, k->t, k->M1, FFTW_BACKWARD, FFTW_ESTIMATE);
   if (!k->fw || !k->bw) return VEHL_EFAILED;
@@ -541,7 +573,7 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, const double complex *X0,
-                    size_t *its)
+                    size_t *its, double *rres)
 {
   kry *kp = NULL;
   int st = cache_get(w, idx, n, &kp);
@@ -555,6 +587,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   k.lam1 = k.lam2 = lam;
   k.s = s;
   k.tq = 1;
+  k.rres = 0;
   if (!st) st = kry_setup(&k);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
@@ -576,6 +609,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
     free(D);
   }
   if (!st) memcpy(B, X, 2 * n * sizeof *X);
+  if (rres) *rres = k.rres;
   free(X);
   *kp = k; /* band, aggregate allocations */
   kp->pc = pc_state;

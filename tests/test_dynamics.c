@@ -17,6 +17,10 @@
    the dense assembly); Z is continuous at Omega = 0; C(0) from the LU derivative equals the
    central difference of two solves.
 6. On fine grids (N >= 512) the GMRES solve equals the dense LU's.
+7. Very fine grids (N = 16384): GMRES converges (its true residual stalls at the products'
+   round-off floor, ~5e-10, above the 1e-11 tolerance: the floor is accepted up to 1e-7, and the
+   dense fallback, 10^4 arcs here, 1.6 GB and a minute, is not run), and its impedance equals the
+   dense LU's, frozen from one run of that LU at revision c288c90 (the fallback then ran).
 */
 #include "check.h"
 #include "vehl.h"
@@ -357,6 +361,37 @@ void test_dynamics(void)
     /* a dense fallback (GMRES not converged) would reproduce the dense answers bit for bit */
     snprintf(nm, sizeof nm, "dynamics SS N = %zu: the fallback's answers are GMRES's", N);
     check_true(nm, ea > 0, "max deviation from the dense LU %.2e (0: the dense fallback ran)", ea);
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 7. N = 16384, HS, the Fig. 3 point: GMRES at its round-off floor against the dense LU */
+  {
+    const size_t N = 16384;
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    double complex Z[4] = {0, 0, 0, 0};
+    if (!st) st = vehl_dynamics_impedance(w, p.omega_J, Z);
+    const double rres = vehl_dynamics_residual(w);
+    check_true("dynamics N = 16384: GMRES converged (no dense fallback)", st == 0 && rres > 0,
+               "status %d, relative residual %.2e", st, rres);
+    check_true("dynamics N = 16384: GMRES relative residual at most 1e-7 (the floor's limit)",
+               rres <= 1e-7, "%.2e (tolerance 1e-11; measured 4.6e-10, the products' round-off "
+               "floor)", rres);
+    /* the dense LU (zgetrf, 9.8e3 arcs, 60 s), revision c288c90: Re, Im Z_xx, Re Z_yy, Im Z_xy */
+    const double ref[4] = {2.8635782762e+05, -1.0308854664e+05, 8.7969787228e+05, 4.1285050637e+04};
+    const double got[4] = {creal(Z[0]), cimag(Z[0]), creal(Z[3]), cimag(Z[1])};
+    double e = 0;
+    for (int j = 0; j < 4; j++) e = fmax(e, fabs(got[j] - ref[j]) / ref[2]);
+    check_close("dynamics N = 16384: impedance vs the dense LU (rel. to max |Z|)", e, 0, 0, 1e-8,
+                "independent solution: dense zgetrf of the same system (frozen, 11 digits)");
+    vehl_coefficients c0;
+    const double zero = 0;
+    st = vehl_dynamics_coefficients(w, &zero, 1, &c0);
+    check_true("dynamics N = 16384: K(0), C(0) (the derivative solve too) converged", st == 0,
+               "status %d, relative residual %.2e", st, vehl_dynamics_residual(w));
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
