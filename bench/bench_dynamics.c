@@ -20,7 +20,11 @@
    frequencies 0.5 ... 1.5 omega_J (each solve starting from the last two frequencies'
    responses), and K,C(0) the pair at Omega = 0 (the solve plus the derivative solve); ratios
    are against the Newton step.
-2. The cavitation boundary: K(0), computed with the boundary held, against central finite
+2. Work against precision: one frequency at each GMRES tolerance rtol 1e-11 (the default) ...
+   1e-4, side by side with the Newton step as in 1: time, ratio, iterations, the true relative
+   residual, the error of Z against a solve at 1e-12 (relative to max |Z|) and that error over
+   rtol; and for scale the discretisation error, |Z(N) - Z(2N)| / max |Z|.
+3. The cavitation boundary: K(0), computed with the boundary held, against central finite
    differences of steady solutions (prescribed eccentricity) at de/c = 1e-7 ... 1e-2, which move
    the boundary: the number of arcs whose state (pressurised or cavitated) differs between the +de
    and -de solutions, and the deviation from K(0) relative to max |K|.
@@ -136,6 +140,61 @@ int main(int argc, char **argv)
       free(xs);
       vehl_result_free(r);
       vehl_workspace_free(w);
+    }
+
+  /* 3. work against precision: the GMRES tolerance (vehl_dynamics_set_tolerance), one frequency
+     at Omega = omega_J; the error of Z against a solve at 1e-12, relative to max |Z|; for scale,
+     the discretisation: |Z(N) - Z(2N)| / max |Z| at the default tolerance */
+  printf("# work against precision (Omega = omega_J): the GMRES tolerance rtol; err = |Z - Z(1e-12)| / "
+         "max |Z|; disc = |Z(N) - Z(2N)| / max |Z|\n");
+  printf("%-4s %5s %8s | %8s %5s %3s %9s %9s %7s | %9s\n", "case", "N", "rtol", "time s", "ratio",
+         "its", "residual", "err", "err/rtol", "disc");
+  for (size_t N = 512; N <= 1024; N *= 2)
+    for (int q = 0; q < 3; q++) {
+      double complex Zr[4], Z2[4];
+      vehl_workspace *w = vehl_workspace_alloc(N), *w2 = vehl_workspace_alloc(2 * N);
+      vehl_result *r = vehl_result_alloc(N), *r2 = vehl_result_alloc(2 * N);
+      vehl_params p = vehl_params_paper(pair[q], 2.2e-3, 0.2, -0.4, N), p2 = p;
+      p2.N = 2 * N;
+      vehl_solver_opts o = vehl_solver_opts_default();
+      if (vehl_solve(w, &p, &o, r) || vehl_solve(w2, &p2, &o, r2) ||
+          vehl_dynamics_impedance(w2, p.omega_J, Z2) || vehl_dynamics_set_tolerance(w, 1e-12) ||
+          vehl_dynamics_impedance(w, p.omega_J, Zr)) {
+        printf("%s N = %zu: reference solves failed\n", pn[q], N);
+        continue;
+      }
+      double zm = 0, disc = 0;
+      for (int j = 0; j < 4; j++) zm = fmax(zm, cabs(Zr[j]));
+      for (int j = 0; j < 4; j++) disc = fmax(disc, cabs(Z2[j] - Zr[j]) / zm);
+      double *xs = malloc((N + 2) * sizeof(double));
+      memcpy(xs, w->x, (N + 2) * sizeof(double));
+      const double rts[5] = {1e-11, 1e-9, 1e-8, 1e-6, 1e-4};
+      for (int t = 0; t < 5; t++) {
+        double tn = INFINITY, td = INFINITY, res = 0;
+        size_t its = 0;
+        double complex Z[4];
+        int sd = vehl_dynamics_set_tolerance(w, rts[t]);
+        for (int k = 0; k < REPEAT && !sd; k++) {
+          w->x[N] += 1e-4;
+          vehl_ws_refresh(w);
+          double t0 = now();
+          vehl_ws_newton_direction(w);
+          tn = fmin(tn, now() - t0);
+          memcpy(w->x, xs, (N + 2) * sizeof(double));
+          vehl_ws_refresh(w);
+          t0 = now();
+          sd |= vehl_dyn_impedance_its(w, p.omega_J, Z, &its);
+          td = fmin(td, now() - t0);
+          res = vehl_dynamics_residual(w);
+        }
+        double e = 0;
+        for (int j = 0; j < 4; j++) e = fmax(e, cabs(Z[j] - Zr[j]) / zm);
+        printf("%-4s %5zu %8.0e | %8.5f %5.2f %3zu %9.2e %9.2e %7.3f | %9.2e%s\n", pn[q], N,
+               rts[t], td, td / tn, its, res, e, e / rts[t], disc, sd ? " (status != 0)" : "");
+      }
+      free(xs);
+      vehl_result_free(r); vehl_result_free(r2);
+      vehl_workspace_free(w); vehl_workspace_free(w2);
     }
 
   printf("# the cavitation boundary held: K(0) vs central differences of steady solutions at de\n");

@@ -228,7 +228,8 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       VEHL_ERRORF(st = VEHL_EMAXITER, "dynamics: GMRES did not converge at Omega = %g rad/s (N = "
                   "%zu, %zu pressurised arcs; relative residual %.2e after %zu iterations, "
                   "tolerance %g) and the dense fallback is limited to %d arcs", Omega, N, n, rr,
-                  kits, VEHL_DYN_RTOL, DYN_DENSE_FALLBACK_MAX);
+                  kits, w->dyn_rtol > 0 ? w->dyn_rtol : VEHL_DYNAMICS_RTOL,
+                  DYN_DENSE_FALLBACK_MAX);
     else st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
     if (!st && !(A = malloc(nn * nn * sizeof *A))) {
       free(idx); free(col); free(B); free(piv);
@@ -333,6 +334,15 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
 }
 
 double vehl_dynamics_residual(const vehl_workspace *w) { return w ? w->dyn_rres : NAN; }
+
+int vehl_dynamics_set_tolerance(vehl_workspace *w, double rtol)
+{
+  if (!w) VEHL_ERROR("dynamics: NULL workspace", VEHL_EINVAL);
+  if (!(rtol >= 1e-12 && rtol <= 1e-3))
+    VEHL_ERRORF(VEHL_EINVAL, "dynamics tolerance rtol = %g: must be in [1e-12, 1e-3]", rtol);
+  w->dyn_rtol = rtol;
+  return VEHL_SUCCESS;
+}
 
 int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, double *K_eq,
                        double *gamma, double *omega_th)

@@ -49,11 +49,20 @@ int vehl_dynamics_impedance(vehl_workspace *ws, double Omega, double complex Z[4
 int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4],
                            double complex *dp);
 
+/* The relative residual at which each GMRES solve (N >= 512) stops, rtol in [1e-12, 1e-3]
+   (default VEHL_DYNAMICS_RTOL; kept by the workspace for its later calls): the solve ends when
+   GMRES's estimate is below rtol and the true residual below 10 rtol (or at the round-off floor,
+   below). The coefficients' error from the solve is at most about 0.4 rtol relative to max |Z|
+   (measured, make bench-dynamics); the dense LU (N < 512) is exact and ignores it. Returns
+   VEHL_EINVAL (and changes nothing) outside that range. */
+#define VEHL_DYNAMICS_RTOL 1e-11
+int vehl_dynamics_set_tolerance(vehl_workspace *ws, double rtol);
+
 /* The largest relative residual ||b - A x|| / ||b|| of the GMRES solves of the last
    vehl_dynamics_coefficients / _impedance / _response call on `ws` (0: all by the dense LU, N < 512).
-   Each solve stops at 1e-11, or where its residual stalls at the round-off floor of the FFT
-   products, if that is at most 1e-7 (fine grids: the floor rises about linearly with N, ~5e-10 at
-   N = 16384); the coefficients' error from the solve is about 0.02-0.2 of it relative to max |Z|. */
+   Each solve stops at its tolerance, or where its residual stalls at the round-off floor of the FFT
+   products, if that is at most 1e-7 (the floor rises with N: at the Fig. 3 point ~1e-10 at N = 4096,
+   5e-10 at 16384, 1e-8 at 65536, above 1e-7 at 2^18, refused there); the coefficients' error from the solve is at most about 0.4 of it relative to max |Z|. */
 double vehl_dynamics_residual(const vehl_workspace *ws);
 
 /* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's

@@ -30,7 +30,6 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
    dlam their derivative (or NULL); s, ds the squeeze factor and its derivative; X0 (n x 2) a
    start for the solve (a nearby frequency's responses) or NULL (zero). *its counts the
    GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
-#define VEHL_DYN_RTOL 1e-11 /* relative residual at which each GMRES solve stops */
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, const double complex *X0,

@@ -33,6 +33,7 @@ LU's rank-2 correction and transfer (rebuilt when a fingerprint of the steady st
 frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
+#include "vehl_dynamics.h"
 #include "vehl_error.h"
 #include <fftw3.h>
 #include <lapacke.h>
@@ -44,9 +45,9 @@ frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper
 #define DYN_BW 1           /* half-bandwidth of the two-grid smoother (2: 15-17 iterations, 1: 14-16) */
 #define DYN_M 40           /* GMRES restart length */
 #define DYN_RESTARTS 8
-#define DYN_RTOL VEHL_DYN_RTOL /* relative residual of each solve */
 #define DYN_FLOOR_MAX 1e-7 /* a stalled true residual accepted as the round-off floor up to this
-                              (relative; the coefficients' solve error is 0.02-0.2 of it, measured) */
+                              (relative; the coefficients' solve error is at most about 0.4 of
+                              it, measured) */
 
 enum { PC_LU, PC_TWOGRID, PC_AGG };
 
@@ -62,6 +63,7 @@ typedef struct {
   double complex *z, *zh, *t, *M1, *M2, *dM, *dfac, *col, *diag, *V, *Zv, *u, *wv;
   fftw_plan fw, bw;
   int pc;
+  double rtol;  /* the relative residual at which each solve stops (vehl_dynamics_set_tolerance) */
   double rres; /* the largest relative true residual of the solves since kry_setup */
   /* PC_LU, PC_TWOGRID: the steady level L's LU (m0 rows, n0 arcs), our arc -> its row */
   const vehl_workspace *L;
@@ -350,15 +352,16 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       for (int c = 0; c < nb; c++) memcpy(R + c * nl, B + c * n, n * sizeof *R);
       for (int c = 0; c < nb; c++) rn[c] = bn[c];
     }
-    /* converged: each true residual at the tolerance (10 DYN_RTOL after a restart: the
+    /* converged: each true residual at the tolerance (10 k->rtol after a restart: the
        recursive estimate runs ahead of the true residual by round-off), or stalled at the
        round-off floor of the products: a whole cycle did not halve it, and it is at most
-       DYN_FLOOR_MAX (on fine grids the floor rises about linearly with N: measured at the Fig. 3
-       point 8e-12 at N = 1024, 1e-10 at 4096, 3e-10 at 8192, 5e-10 at 16384, 2e-9 at 32768) */
+       DYN_FLOOR_MAX (the floor rises with N: measured at the Fig. 3 point 8e-12 at N = 1024,
+       1e-10 at 4096, 3e-10 at 8192, 5e-10 at 16384, 2e-9 at 32768, 1e-8 at 65536, 1.3e-7 at
+       2^18, where the solve is refused) */
     int conv = 1;
     double rr = 0;
     for (int c = 0; c < nb; c++) {
-      const int ok = rn[c] <= (rs ? 10 : 1) * DYN_RTOL * bn[c] ||
+      const int ok = rn[c] <= (rs ? 10 : 1) * k->rtol * bn[c] ||
                      (rs >= 2 && rn[c] > 0.5 * rprev[c] && rn[c] <= DYN_FLOOR_MAX * bn[c]);
       conv &= ok;
       rr = fmax(rr, bn[c] > 0 ? rn[c] / bn[c] : 0);
@@ -427,7 +430,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
       for (int c = 0; c < nb; c++) {
         double e = 0;
         for (int b = 1; b <= nb; b++) e += creal(G[c * ld + j + b] * conj(G[c * ld + j + b]));
-        done &= sqrt(e) <= DYN_RTOL * bn[c];
+        done &= sqrt(e) <= k->rtol * bn[c];
       }
       if (!(hn > 1e-14 * cabs(h[j]))) { j++; break; } /* the space is exhausted */
     }
@@ -448,7 +451,7 @@ static int kry_block(kry *k, const double complex *B, double complex *X, int nb,
   for (int c = 0; c < nb; c++) rr = fmax(rr, bn[c] > 0 ? rn[c] / bn[c] : 0);
   k->rres = fmax(k->rres, rr);
   for (int c = 0; c < nb; c++)
-    if (!(rn[c] <= 10 * DYN_RTOL * bn[c])) return VEHL_EMAXITER;
+    if (!(rn[c] <= 10 * k->rtol * bn[c])) return VEHL_EMAXITER;
   return VEHL_SUCCESS;
 }
 
@@ -588,6 +591,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   k.s = s;
   k.tq = 1;
   k.rres = 0;
+  k.rtol = w->dyn_rtol > 0 ? w->dyn_rtol : VEHL_DYNAMICS_RTOL;
   if (!st) st = kry_setup(&k);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;

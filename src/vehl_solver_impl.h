@@ -98,6 +98,7 @@ struct vehl_workspace {
   int seq_halve;           /* 1: sequencing halves N level by level (no jump to the coarsest) */
   struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
   struct vehl_dyn_cache *dyn; /* vehl_dynamics_krylov.c: the GMRES setup of this steady state */
+  double dyn_rtol; /* GMRES tolerance of the dynamics (0: VEHL_DYNAMICS_RTOL) */
   double dyn_rres; /* the largest relative true residual of the last vehl_dynamics_* call's GMRES
                       solves (0: dense LU only) */
 };

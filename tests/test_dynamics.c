@@ -17,6 +17,9 @@
    the dense assembly); Z is continuous at Omega = 0; C(0) from the LU derivative equals the
    central difference of two solves.
 6. On fine grids (N >= 512) the GMRES solve equals the dense LU's.
+8. The GMRES tolerance (vehl_dynamics_set_tolerance): out of range refused, unchanged; at 1e-6
+   fewer iterations, the residual within 10 rtol, the coefficients within 0.5 rtol of max |Z| of
+   the default 1e-11's (make bench-dynamics: 0.003-0.39 rtol over HS, SH, SS, N = 512, 1024).
 7. Very fine grids (N = 16384): GMRES converges (its true residual stalls at the products'
    round-off floor, ~5e-10, above the 1e-11 tolerance: the floor is accepted up to 1e-7, and the
    dense fallback, 10^4 arcs here, 1.6 GB and a minute, is not run), and its impedance equals the
@@ -25,6 +28,7 @@
 #include "check.h"
 #include "vehl.h"
 #include "vehl_dynamics.h"
+#include "vehl_dynamics_impl.h"
 #include "vehl_solver_impl.h"
 #include <complex.h>
 #include <fftw3.h>
@@ -392,6 +396,37 @@ void test_dynamics(void)
     st = vehl_dynamics_coefficients(w, &zero, 1, &c0);
     check_true("dynamics N = 16384: K(0), C(0) (the derivative solve too) converged", st == 0,
                "status %d, relative residual %.2e", st, vehl_dynamics_residual(w));
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 8. the tolerance: SS, N = 1024, Omega = omega_J */
+  {
+    const size_t N = 1024;
+    vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, N);
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    const int bad = vehl_dynamics_set_tolerance(w, 0) | vehl_dynamics_set_tolerance(w, 2e-3) |
+                    vehl_dynamics_set_tolerance(w, NAN) | vehl_dynamics_set_tolerance(w, 1e-13);
+    vehl_clear_error();
+    check_true("dynamics tolerance: 0, 2e-3, nan, 1e-13 refused (range [1e-12, 1e-3])",
+               bad == VEHL_EINVAL && w->dyn_rtol == 0, "status %d, tolerance kept %g", bad,
+               w->dyn_rtol);
+    double complex Z0[4], Z1[4];
+    size_t i0 = 0, i1 = 0;
+    st |= vehl_dyn_impedance_its(w, p.omega_J, Z0, &i0);
+    const double r0 = vehl_dynamics_residual(w);
+    st |= vehl_dynamics_set_tolerance(w, 1e-6);
+    st |= vehl_dyn_impedance_its(w, p.omega_J, Z1, &i1);
+    const double r1 = vehl_dynamics_residual(w);
+    double m = 0, d = 0;
+    for (int j = 0; j < 4; j++) { m = fmax(m, cabs(Z0[j])); d = fmax(d, cabs(Z1[j] - Z0[j])); }
+    check_true("dynamics tolerance 1e-6 vs 1e-11: solved, fewer iterations, residual <= 1e-5",
+               st == 0 && i1 < i0 && r1 <= 1e-5 && r0 <= 1e-10,
+               "status %d, iterations %zu vs %zu, residuals %.2e vs %.2e", st, i1, i0, r1, r0);
+    check_close("dynamics tolerance 1e-6: impedance vs 1e-11's (rel. to max |Z|)", d / m, 0, 0,
+                5e-7, "the same system at the default tolerance; bound 0.5 rtol (bench-dynamics: 0.003-0.39)");
     vehl_result_free(r);
     vehl_workspace_free(w);
   }

@@ -9,6 +9,7 @@ replace one key per point and re-resolve the whole configuration: a swept `F` or
 means exactly what it means in the file (W = F E_ref R_B, omega = w / tau), point by point.
 */
 #include "vehl_config.h"
+#include "vehl_dynamics.h"
 #include <ini.h>
 #include <ctype.h>
 #include <errno.h>
@@ -101,6 +102,9 @@ static const keydef dynamics_keys[] = {
    "perturbation (whirl) frequencies Omega; synchronous: Omega = omega_J"},
   {"rotor_mass", T_NUM, "kg/m", "", "> 0",
    "rotor mass per unit length: Lund's stability threshold speed"},
+  {"rtol", T_NUM, "-", "1e-11", "[1e-12, 1e-3]",
+   "relative residual at which each GMRES solve stops (N >= 512; smaller grids: exact LU); the "
+   "coefficients' solve error is at most about 0.4 rtol of max |Z|"},
   {0, 0, 0, 0, 0, 0}};
 
 /* [study]: any number key of [case], [bearing], [journal] (vehl_config_study.c) */
@@ -948,7 +952,8 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   if (given && several)
     return fail(c, "%s: [dynamics] applies to a single solve, not to a [sweep] or [study]",
                 where_of(c, lookup(c, "dynamics.frequencies") ? "dynamics.frequencies"
-                                                               : "dynamics.rotor_mass"));
+                            : lookup(c, "dynamics.rotor_mass") ? "dynamics.rotor_mass"
+                                                               : "dynamics.rtol"));
   if (several) return 0;
   if (given && run->par.mode != VEHL_MODE_EHL)
     return fail(c, "%s: [dynamics] needs a lubricated contact (mode = ehl)",
@@ -958,6 +963,11 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   if (get_num(c, "dynamics.rotor_mass", NAN, &m, &gm)) return VEHL_EINVAL;
   if (gm) NEED(m > 0, "dynamics.rotor_mass", m, "> 0 (kg/m)");
   run->rotor_mass = m;
+  double rt;
+  int gr;
+  if (get_num(c, "dynamics.rtol", VEHL_DYNAMICS_RTOL, &rt, &gr)) return VEHL_EINVAL;
+  if (gr) NEED(rt >= 1e-12 && rt <= 1e-3, "dynamics.rtol", rt, "in [1e-12, 1e-3]");
+  run->dyn_rtol = rt;
   const entry *e = lookup(c, "dynamics.frequencies");
   if (!e || !strcmp(e->val, "synchronous")) {
     run->freq = malloc(sizeof *run->freq);

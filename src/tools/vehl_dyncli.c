@@ -25,7 +25,9 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
   d->c = malloc((run->nfreq ? run->nfreq : 1) * sizeof *d->c);
   if (!d->c) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   d->n = run->nfreq;
-  int st = vehl_dynamics_coefficients(ws, run->freq, run->nfreq, d->c);
+  d->rtol = run->dyn_rtol > 0 ? run->dyn_rtol : VEHL_DYNAMICS_RTOL;
+  int st = vehl_dynamics_set_tolerance(ws, d->rtol);
+  if (!st) st = vehl_dynamics_coefficients(ws, run->freq, run->nfreq, d->c);
   if (st) return st;
   d->residual = vehl_dynamics_residual(ws);
   d->omega_ref = fabs(run->par.omega_J);
@@ -66,8 +68,8 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   }
   if (show < d->n) fprintf(out, "# ... %zu more frequencies in the output files\n", d->n - show);
   if (d->residual > 0)
-    fprintf(out, "# linear solves: GMRES, largest relative residual %.2g (tolerance 1e-11; on fine "
-                 "grids the round-off floor, accepted to 1e-7)\n", d->residual);
+    fprintf(out, "# linear solves: GMRES, largest relative residual %.2g (tolerance rtol = %g; on "
+                 "fine grids the round-off floor, accepted to 1e-7)\n", d->residual, d->rtol);
   else fprintf(out, "# linear solves: dense LU\n");
   if (d->lund_status < 0) {
     fprintf(out, "# Lund's analysis: not run (omega_J = 0: no rotor speed)\n");
@@ -114,6 +116,7 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
   st |= vehl_io_attr_string(f, g, "frequencies", d->synchronous ? "synchronous" : "given");
   st |= vehl_io_attr_double(f, g, "omega_ref", d->omega_ref, "rad/s");
   st |= vehl_io_attr_double(f, g, "gmres_relative_residual", d->residual, "1");
+  st |= vehl_io_attr_double(f, g, "gmres_tolerance", d->rtol, "1");
   st |= vehl_io_attr_string(f, g, "linear_solver", d->residual > 0 ? "GMRES" : "dense LU");
   if (d->lund_status == 0) {
     st |= vehl_io_attr_double(f, g, "lund_frequency", d->c[0].Omega, "rad/s");

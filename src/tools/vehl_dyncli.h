@@ -27,6 +27,7 @@ typedef struct {
   double K_eq, gamma, omega_th; /* Lund at the first frequency ([N/m^2], [-], [rad/s]) */
   int synchronous;         /* the frequency is the synchronous one (omega_J) */
   double residual;         /* the largest relative residual of the GMRES solves (0: dense LU) */
+  double rtol;             /* their tolerance */
 } vehl_dyncli;
 
 /* The coefficients about the converged state of `ws` at run->freq. Returns a status (the
