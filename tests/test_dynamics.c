@@ -407,11 +407,12 @@ void test_dynamics(void)
     vehl_workspace *w = vehl_workspace_alloc(N);
     vehl_result *r = vehl_result_alloc(N);
     int st = vehl_solve(w, &p, &o, r);
-    const int bad = vehl_dynamics_set_tolerance(w, 0) | vehl_dynamics_set_tolerance(w, 2e-3) |
-                    vehl_dynamics_set_tolerance(w, NAN) | vehl_dynamics_set_tolerance(w, 1e-13);
+    const double badv[4] = {0, 2e-3, NAN, 1e-13};
+    int refused = 0;
+    for (int j = 0; j < 4; j++) refused += vehl_dynamics_set_tolerance(w, badv[j]) == VEHL_EINVAL;
     vehl_clear_error();
     check_true("dynamics tolerance: 0, 2e-3, nan, 1e-13 refused (range [1e-12, 1e-3])",
-               bad == VEHL_EINVAL && w->dyn_rtol == 0, "status %d, tolerance kept %g", bad,
+               refused == 4 && w->dyn_rtol == 0, "%d of 4 refused, tolerance kept %g", refused,
                w->dyn_rtol);
     double complex Z0[4], Z1[4];
     size_t i0 = 0, i1 = 0;
