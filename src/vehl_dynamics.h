@@ -59,12 +59,12 @@ int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4]
 int vehl_dynamics_set_tolerance(vehl_workspace *ws, double rtol);
 
 /* The largest relative residual ||b - A x|| / ||b|| of the GMRES solves of the last
-   vehl_dynamics_coefficients / _impedance / _response call on `ws` (0: all by the dense LU: N < 512,
-   or the fallback of a GMRES solve that did not converge, up to 4096 pressurised arcs).
-   Each solve stops at its tolerance, or where its residual stalls at the round-off floor of the FFT
-   products, if that is at most 1e-7 (the floor rises with N: at the Fig. 3 point ~1e-10 at N = 4096,
-   5e-10 at 16384, 1e-8 at 65536, above 1e-7 at 2^18, refused there); the coefficients' error from
-   the solve is at most about 0.4 of it relative to max |Z|. */
+   vehl_dynamics_coefficients / _impedance / _response call on `ws` (0: all by the dense LU:
+   N < 512, or the fallback of a GMRES solve that did not converge, up to 4096 pressurised arcs).
+   Each solve stops at its tolerance, or where its residual stalls at the round-off floor of the
+   FFT products, if that is at most 1e-7 (the floor rises with N: at the Fig. 3 point ~1e-10 at
+   N = 4096, 5e-10 at 16384, 1e-8 at 65536, above 1e-7 at 2^18, refused there); the coefficients'
+   error from the solve is at most about 0.4 of it relative to max |Z|. */
 double vehl_dynamics_residual(const vehl_workspace *ws);
 
 /* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's
