@@ -382,7 +382,7 @@ void test_dynamics(void)
     check_true("dynamics N = 16384: GMRES converged (no dense fallback)", st == 0 && rres > 0,
                "status %d, relative residual %.2e", st, rres);
     check_true("dynamics N = 16384: GMRES relative residual at most 1e-7 (the floor's limit)",
-               rres <= 1e-7, "%.2e (tolerance 1e-11; measured 4.6e-10, the products' round-off "
+               rres <= 1e-7, "%.2e (tolerance 1e-11; measured 4.6-5.0e-10, the products' round-off "
                "floor)", rres);
     /* the dense LU (zgetrf, 9.8e3 arcs, 60 s), revision c288c90: Re, Im Z_xx, Re Z_yy, Im Z_xy */
     const double ref[4] = {2.8635782762e+05, -1.0308854664e+05, 8.7969787228e+05, 4.1285050637e+04};
