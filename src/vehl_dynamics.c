@@ -228,8 +228,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       VEHL_ERRORF(st = VEHL_EMAXITER, "dynamics: GMRES did not converge at Omega = %g rad/s (N = "
                   "%zu, %zu pressurised arcs; relative residual %.2e after %zu iterations, "
                   "tolerance %g) and the dense fallback is limited to %d arcs", Omega, N, n, rr,
-                  kits, w->dyn_rtol > 0 ? w->dyn_rtol : VEHL_DYNAMICS_RTOL,
-                  DYN_DENSE_FALLBACK_MAX);
+                  kits, vehl_dyn_rtol(w), DYN_DENSE_FALLBACK_MAX);
     else st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
     if (!st && !(A = malloc(nn * nn * sizeof *A))) {
       free(idx); free(col); free(B); free(piv);

@@ -9,6 +9,7 @@ eigenvalues at a frequency), vehl_dynamics_krylov.c (the GMRES solves on fine gr
 #define VEHL_DYNAMICS_IMPL_H
 #include "vehl_solver_impl.h"
 #include "vehl_operator.h"
+#include "vehl_dynamics.h"
 #include <complex.h>
 /* C11's CMPLX: glibc defines it for GCC only; clang (the fuzzing build) gets the builtin */
 #ifndef CMPLX
@@ -30,6 +31,11 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
    dlam their derivative (or NULL); s, ds the squeeze factor and its derivative; X0 (n x 2) a
    start for the solve (a nearby frequency's responses) or NULL (zero). *its counts the
    GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
+/* the GMRES tolerance in force on w (vehl_dynamics_set_tolerance; 0: the default) */
+static inline double vehl_dyn_rtol(const vehl_workspace *w)
+{
+  return w->dyn_rtol > 0 ? w->dyn_rtol : VEHL_DYNAMICS_RTOL;
+}
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, const double complex *X0,

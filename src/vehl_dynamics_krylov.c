@@ -33,7 +33,6 @@ LU's rank-2 correction and transfer (rebuilt when a fingerprint of the steady st
 frequency: the eigenvalues, column, diagonal, band LU. Tried and not kept: paper/MODEL.md s. 8.
 */
 #include "vehl_dynamics_impl.h"
-#include "vehl_dynamics.h"
 #include "vehl_error.h"
 #include <fftw3.h>
 #include <lapacke.h>
@@ -581,7 +580,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, double compl
   k.s = s;
   k.tq = 1;
   k.rres = 0;
-  k.rtol = w->dyn_rtol > 0 ? w->dyn_rtol : VEHL_DYNAMICS_RTOL;
+  k.rtol = vehl_dyn_rtol(w);
   if (!st) st = kry_setup(&k);
   double complex *X = st ? NULL : malloc(2 * n * sizeof *X);
   if (!st && !X) st = VEHL_ENOMEM;
