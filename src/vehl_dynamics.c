@@ -30,6 +30,8 @@ the damping (vehl_dynamics_coefficients).
 #include <fftw3.h>
 #include <lapacke.h>
 #include <cblas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -450,6 +452,20 @@ int vehl_dynamics_set_tolerance(vehl_workspace *w, double rtol)
   return VEHL_SUCCESS;
 }
 
+/* Lund's two conditions on one set of coefficients: K_eq and the whirl frequency squared nu^2
+   (its sign decides whether a whirl solution exists) */
+static int lund_terms(const vehl_coefficients *c, double *keq, double *w2)
+{
+  const double *K = c->K, *C = c->C;
+  const double trC = C[0] + C[3], detC = C[0] * C[3] - C[1] * C[2];
+  if (!(trC != 0) || !(detC != 0) || !isfinite(trC) || !isfinite(detC))
+    VEHL_ERRORF(VEHL_ESING, "lund: the damping matrix at Omega = %g rad/s is singular (tr C = %g, "
+                "det C = %g N^2 s^2/m^4)", c->Omega, trC, detC);
+  *keq = (K[0] * C[3] + K[3] * C[0] - K[1] * C[2] - K[2] * C[1]) / trC;
+  *w2 = ((*keq - K[0]) * (*keq - K[3]) - K[1] * K[2]) / detC;
+  return VEHL_SUCCESS;
+}
+
 int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, double *K_eq,
                        double *gamma, double *omega_th)
 {
@@ -457,16 +473,124 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
   if (!(m > 0) || !isfinite(m)) VEHL_ERRORF(VEHL_EINVAL, "rotor mass m = %g kg/m: must be > 0", m);
   if (!(omega_ref != 0) || !isfinite(omega_ref))
     VEHL_ERRORF(VEHL_EINVAL, "omega_ref = %g rad/s: must be finite and non-zero", omega_ref);
-  const double *K = c->K, *C = c->C;
-  const double trC = C[0] + C[3], detC = C[0] * C[3] - C[1] * C[2];
-  if (!(trC != 0) || !(detC != 0))
-    VEHL_ERROR("lund: the damping matrix is singular", VEHL_ESING);
-  const double keq = (K[0] * C[3] + K[3] * C[0] - K[1] * C[2] - K[2] * C[1]) / trC;
-  const double w2 = ((keq - K[0]) * (keq - K[3]) - K[1] * K[2]) / detC; /* whirl frequency^2 */
+  double keq, w2;
+  int st = lund_terms(c, &keq, &w2);
+  if (st) return st;
   *K_eq = keq;
   *gamma = w2 > 0 ? sqrt(w2) / fabs(omega_ref) : NAN;
   if (!(w2 > 0)) *omega_th = INFINITY;     /* no whirl at the threshold: stable at any mass */
   else if (!(keq > 0)) *omega_th = 0.0;   /* threshold mass K_eq / nu^2 <= 0: unstable at any */
   else *omega_th = sqrt(keq / m) / *gamma;
+  return VEHL_SUCCESS;
+}
+
+/* ------------------------------------------------- Lund's threshold at its own whirl frequency */
+
+#define WHIRL_SCAN 32    /* intervals of the scan of [0, Omega_hi] */
+#define WHIRL_RTOL 1e-10 /* Brent's bracket: |dOmega| <= WHIRL_RTOL Omega + 1e-12 Omega_hi */
+#define WHIRL_MAXIT 100
+
+typedef struct {
+  vehl_workspace *w;
+  int st;           /* the first failure of an evaluation */
+  size_t nev;       /* frequency solves */
+  double rres;      /* the largest GMRES residual of them */
+} whirl_ctx;
+
+/* g(Omega) = nu^2(K(Omega), C(Omega)) - Omega^2 [rad^2/s^2], the coefficients into c */
+static int whirl_g(whirl_ctx *x, double Om, vehl_coefficients *c, double *g, double *keq)
+{
+  int st = vehl_dynamics_coefficients(x->w, &Om, 1, c);
+  x->nev++;
+  x->rres = fmax(x->rres, vehl_dynamics_residual(x->w));
+  double w2 = NAN;
+  if (!st) st = lund_terms(c, keq, &w2);
+  *g = w2 - Om * Om;
+  return st;
+}
+
+static double whirl_gsl(double Om, void *p)
+{
+  whirl_ctx *x = p;
+  vehl_coefficients c;
+  double g, keq;
+  const int st = whirl_g(x, Om, &c, &g, &keq);
+  if (st && !x->st) x->st = st;
+  return st ? NAN : g;
+}
+
+int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, vehl_whirl *roots,
+                        size_t max_roots, size_t *nroots, vehl_whirl_scan *scan)
+{
+  if (!w || !nroots || (!roots && max_roots)) VEHL_ERROR("whirl: NULL argument", VEHL_EINVAL);
+  if (!(omega_ref != 0) || !isfinite(omega_ref))
+    VEHL_ERRORF(VEHL_EINVAL, "whirl: omega_ref = %g rad/s: must be finite and non-zero", omega_ref);
+  if (!(Omega_hi >= 0) || !isfinite(Omega_hi))
+    VEHL_ERRORF(VEHL_EINVAL, "whirl: Omega_hi = %g rad/s: must be finite and >= 0 (0: the default)",
+                Omega_hi);
+  *nroots = 0;
+  whirl_ctx x = {w, 0, 0, 0};
+  vehl_coefficients c0;
+  double g0, k0;
+  int st = whirl_g(&x, 0.0, &c0, &g0, &k0);
+  if (st) return st;
+  if (Omega_hi == 0) /* twice the largest of the speeds and the whirl frequency at Omega = 0 */
+    Omega_hi = 2 * fmax(fmax(fabs(w->par.omega_J), fabs(w->par.omega_B)), g0 > 0 ? sqrt(g0) : 0);
+  if (!(Omega_hi > 0))
+    VEHL_ERROR("whirl: no scale for the scan (both speeds 0 and no whirl at Omega = 0): give Omega_hi",
+               VEHL_EINVAL);
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!rs) { gsl_set_error_handler(old); VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM); }
+  gsl_function F = {whirl_gsl, &x};
+  size_t nr = 0;
+  double a = 0, ga = g0;
+  for (int j = 1; j <= WHIRL_SCAN && !st; j++) {
+    const double b = Omega_hi * j / WHIRL_SCAN;
+    vehl_coefficients cb;
+    double gb, kb;
+    if ((st = whirl_g(&x, b, &cb, &gb, &kb))) break;
+    double root = NAN;
+    if (ga == 0 && j == 1) root = 0; /* g(0) = 0: whirl at zero frequency */
+    else if (gb == 0) root = b;
+    else if ((ga < 0) != (gb < 0) && ga != 0) { /* a sign change: Brent on [a, b] */
+      if (gsl_root_fsolver_set(rs, &F, a, b)) { st = x.st ? x.st : VEHL_EFAILED; break; }
+      int conv = 0, it = 0;
+      double lo = a, hi = b;
+      for (; it < WHIRL_MAXIT && !conv; it++) {
+        if (gsl_root_fsolver_iterate(rs) || x.st) break;
+        lo = gsl_root_fsolver_x_lower(rs); hi = gsl_root_fsolver_x_upper(rs);
+        conv = gsl_root_test_interval(lo, hi, 1e-12 * Omega_hi, WHIRL_RTOL) == GSL_SUCCESS;
+      }
+      if (!conv) {
+        st = x.st ? x.st : VEHL_EMAXITER;
+        if (!x.st)
+          vehl_errorf(__FILE__, __LINE__, st, "whirl: Brent's method stopped after %d iterations with the root in "
+                      "[%.10g, %.10g] rad/s (width %.2g, wanted %.2g)", it, lo, hi, hi - lo,
+                      WHIRL_RTOL * fabs(lo) + 1e-12 * Omega_hi);
+        break;
+      }
+      root = gsl_root_fsolver_root(rs);
+    }
+    if (root == root) { /* the coefficients and Lund at the root itself */
+      vehl_whirl r;
+      double g, keq;
+      if ((st = whirl_g(&x, root, &r.c, &g, &keq))) break;
+      r.nu = root;
+      r.gamma = root / fabs(omega_ref);
+      r.K_eq = keq;
+      r.m_th = root > 0 ? keq / (root * root) : (keq > 0 ? INFINITY : 0);
+      r.defect = fabs(sqrt(fmax(g + root * root, 0)) - root); /* |nu(root) - root| */
+      if (nr < max_roots) roots[nr] = r;
+      nr++;
+    }
+    a = b; ga = gb;
+  }
+  gsl_root_fsolver_free(rs);
+  gsl_set_error_handler(old);
+  if (scan) { scan->Omega_hi = Omega_hi; scan->points = WHIRL_SCAN + 1; scan->solves = x.nev;
+              scan->residual = x.rres; }
+  if (st) return st;
+  *nroots = nr;
   return VEHL_SUCCESS;
 }

@@ -81,4 +81,33 @@ double vehl_dynamics_residual(const vehl_workspace *ws);
 int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, double *K_eq,
                        double *gamma, double *omega_th);
 
+/* Lund's threshold at its own whirl frequency. The rotor at the threshold whirls at nu, and with
+   frequency-dependent coefficients (a viscoelastic body) those that decide it are the ones at
+   Omega = nu: the thresholds are the roots of g(Omega) = nu^2(K(Omega), C(Omega)) - Omega^2 (nu^2
+   of vehl_dynamics_lund's formula; K, C are even in Omega, so Omega >= 0). They are bracketed by
+   a scan of [0, Omega_hi] at 33 equally spaced frequencies (Omega_hi = 0: twice the largest of
+   |omega_J|, |omega_B| and the whirl frequency at Omega = 0) and refined by Brent's method (GSL)
+   to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi; two roots within one scan step of each other can
+   be missed, and roots above Omega_hi are not looked for. About 33 + 10 per root frequency solves.
+   Up to max_roots of the *nroots roots into roots[] in increasing nu; none: stable at any rotor
+   mass in that range. A coefficient solve's failure is returned with its message. For a rigid
+   bearing (coefficients independent of Omega) the root is vehl_dynamics_lund's nu. */
+typedef struct {
+  double nu;      /* the whirl frequency at the threshold [rad/s] (the coefficients' Omega) */
+  double gamma;   /* nu / |omega_ref| */
+  double K_eq;    /* [N/m^2] at Omega = nu */
+  double m_th;    /* threshold rotor mass per unit length K_eq / nu^2 [kg/m] (<= 0: unstable at
+                     any mass); the threshold speed of a rotor of mass m: sqrt(K_eq / m) / gamma */
+  double defect;  /* |nu(K(nu), C(nu)) - nu| [rad/s]: how exactly the root is one */
+  vehl_coefficients c; /* the coefficients at Omega = nu */
+} vehl_whirl;
+typedef struct {
+  double Omega_hi;  /* the upper end of the scan [rad/s] */
+  size_t points;    /* scan points */
+  size_t solves;    /* frequency solves in all */
+  double residual;  /* the largest relative GMRES residual of them (0: dense LU) */
+} vehl_whirl_scan;
+int vehl_dynamics_whirl(vehl_workspace *ws, double omega_ref, double Omega_hi, vehl_whirl *roots,
+                        size_t max_roots, size_t *nroots, vehl_whirl_scan *scan);
+
 #endif

@@ -25,6 +25,7 @@ void test_badinput(void);
 void test_adapt(void);
 void test_dyncli(void);
 void test_warm(void);
+void test_whirl(void);
 const test_entry vehl_tests[] = {
   {"operator", test_operator},
   {"reynolds", test_reynolds},
@@ -48,6 +49,7 @@ const test_entry vehl_tests[] = {
   {"study", test_study},
   {"adapt", test_adapt},
   {"dyncli", test_dyncli},
+  {"whirl", test_whirl},
   {"warm", test_warm},
   {"examples", test_examples},
   {0, 0}

@@ -6,8 +6,9 @@ The binary (`$VEHL_BIN`, default build/vehl) is run as a user would:
 
 - the CSV (header, rows) and the HDF5 group /solution/dynamics hold what the library gives when
   called directly with the same parameters (vehl_params_paper + vehl_solve +
-  vehl_dynamics_coefficients in-process), and the summary's whirl ratio, K_eq and threshold
-  speed are vehl_dynamics_lund on the first frequency's coefficients;
+  vehl_dynamics_coefficients in-process), and the summary's whirl frequency, ratio, K_eq and
+  threshold speed are vehl_dynamics_whirl's (Lund at the whirl frequency itself), the same
+  whatever frequencies are listed (a light load, where the rotor whirls);
 - the default frequency is the synchronous one (omega_J); a range gives its points;
 - K and C are even in Omega (a real linear system: Z(-Omega) = conj Z(Omega)), computed
   independently at +-Omega;
@@ -163,18 +164,17 @@ static void test_good(void)
               "vehl_params_paper + vehl_solve + vehl_dynamics_coefficients, HS, N = 128");
   check_close("dyncli HDF5 /solution/dynamics vs the CSV (every entry, rel.)", worst_h5, 0, 0,
               1e-15, "the same numbers (%.17g in the CSV)");
-  /* Lund on the first frequency's coefficients */
-  double Keq, gam, wth;
-  st = vehl_dynamics_lund(&c[0], fabs(p.omega_J), 5.0, &Keq, &gam, &wth);
-  check_true("dyncli: Lund in-process", st == 0, "status %d", st);
-  check_close("dyncli summary: K_eq", stdout_value("K_eq"), Keq, 1e-8, 0,
-              "vehl_dynamics_lund on the coefficients at the first frequency");
+  /* Lund at the whirl frequency (vehl_dynamics_whirl in-process): the paper's point has none */
+  vehl_whirl wr[2];
+  size_t nwr = 9;
+  st = vehl_dynamics_whirl(w, p.omega_J, 0, wr, 2, &nwr, NULL);
+  check_true("dyncli: Lund in-process: the Fig. 3 point has no whirl solution", st == 0 && nwr == 0,
+             "status %d, %zu roots", st, nwr);
   const double g = stdout_value("whirl_ratio"), t = stdout_value("threshold_speed");
-  check_true("dyncli summary: whirl_ratio, threshold_speed (rotor_mass = 5 kg/m)",
-             (isnan(gam) ? isnan(g) : fabs(g - gam) <= 1e-8 * gam) &&
-             (isinf(wth) ? isinf(t) : fabs(t - wth) <= 1e-8 * fabs(wth)) &&
-             stdout_value("rotor_mass") == 5, "whirl_ratio %g (%g), threshold %g (%g)", g, gam,
-             t, wth);
+  check_true("dyncli summary: no whirl solution: whirl_ratio nan, threshold_speed inf "
+             "(rotor_mass = 5 kg/m)", isnan(g) && isinf(t) && stdout_value("rotor_mass") == 5 &&
+             strstr(out, "no whirl solution for Omega in [0, 0.8] rad/s"),
+             "whirl_ratio %g, threshold %g", g, t);
   snprintf(args, sizeof args, "h5dump -a /solution/dynamics/kxx/unit -a /solution/dynamics/cyy/unit "
            "-a /solution/dynamics/frequency/unit %s", h5);
   rc = sh(args);
@@ -208,10 +208,45 @@ static void test_good(void)
              rc == 0 && n == 5 && v[2][0] == 0 && v[4][0] == 0.4, "exit %d, %d rows", rc, n);
   rc = vehl("examples/ss.ini --N=128 --frequencies=0");
   check_true("dyncli [dynamics] without a file: the table and Lund on stdout",
-             rc == 0 && strstr(out, "kxx") && strstr(out, "K_eq = ") && !strstr(out, "threshold"),
-             "exit %d: %s", rc, oneline(err, 200));
-  /* a rigid bearing at a light load: a finite threshold; the summary is vehl_dynamics_lund on the
-     CSV's own numbers, and the whirl ratio is the classic half-frequency whirl of the mean film
+             rc == 0 && strstr(out, "kxx") && strstr(out, "whirl_ratio = ") &&
+             !strstr(out, "threshold_speed"), "exit %d: %s", rc, oneline(err, 200));
+  /* a light load (HS, F = 2e-5), where the rotor whirls: the threshold is at the whirl frequency,
+     whatever frequencies are listed (before, the first one decided: 0 gave "unstable at any
+     speed", the synchronous default a threshold speed 6 times too high) */
+  {
+    vehl_params pl = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, N);
+    vehl_workspace *wl = vehl_workspace_alloc(N);
+    vehl_result *rl = vehl_result_alloc(N);
+    int sl = vehl_solve(wl, &pl, &o, rl);
+    size_t nl = 0;
+    if (!sl) sl = vehl_dynamics_whirl(wl, pl.omega_J, 0, wr, 2, &nl, NULL);
+    check_true("dyncli light load: in-process, one whirl solution", sl == 0 && nl == 1,
+               "status %d, %zu roots", sl, nl);
+    const char *lists[3] = {"0", "-0.4", "0.3, 0"};
+    double nu[3], th[3], keq[3];
+    for (int k = 0; k < 3; k++) {
+      snprintf(args, sizeof args, "examples/hs.ini --N=%zu --F=2e-5 --frequencies=\"%s\" "
+               "--rotor_mass=5", N, lists[k]);
+      rc = vehl(args);
+      nu[k] = rc == 0 ? stdout_value("whirl_frequency") : NAN;
+      th[k] = rc == 0 ? stdout_value("threshold_speed") : NAN;
+      keq[k] = rc == 0 ? stdout_value("K_eq") : NAN;
+    }
+    if (sl == 0 && nl == 1) {
+      const double ths = sqrt(wr[0].K_eq / 5.0) / wr[0].gamma;
+      double e = 0;
+      for (int k = 0; k < 3; k++)
+        e = fmax(e, fmax(fmax(fabs(nu[k] - wr[0].nu) / wr[0].nu, fabs(th[k] - ths) / ths),
+                         fabs(keq[k] - wr[0].K_eq) / wr[0].K_eq));
+      check_close("dyncli light load: whirl_frequency, K_eq, threshold_speed for frequencies 0 | "
+                  "-0.4 | 0.3, 0 vs vehl_dynamics_whirl (rel.)", isnan(e) ? INFINITY : e, 0, 0,
+                  1e-9, "the in-process root; the printed %.10g");
+    }
+    vehl_result_free(rl);
+    vehl_workspace_free(wl);
+  }
+  /* a rigid bearing at a light load: a finite threshold; the summary (at the whirl frequency) is
+     vehl_dynamics_lund on the CSV's own numbers at Omega = 0 (rigid: K, C independent of Omega), and the whirl ratio is the classic half-frequency whirl of the mean film
      speed omega_eff = 2 |u_bar| / R_B at small eccentricity */
   char ini[300];
   snprintf(ini, sizeof ini, "%s/rigid.ini", tmp);
@@ -225,6 +260,7 @@ static void test_good(void)
   if (n == 1) {
     vehl_coefficients cc = {.Omega = v[0][0]};
     for (int j = 0; j < 4; j++) { cc.K[j] = v[0][1 + j]; cc.C[j] = v[0][5 + j]; }
+    double Keq, gam, wth;
     st = vehl_dynamics_lund(&cc, 0.4, 5.0, &Keq, &gam, &wth);
     check_close("dyncli rigid: summary whirl_ratio vs Lund on the CSV's coefficients",
                 stdout_value("whirl_ratio"), gam, 1e-8, 0, "vehl_dynamics_lund, omega_ref = |omega_J|");

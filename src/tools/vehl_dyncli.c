@@ -3,8 +3,9 @@
 # vehl_dyncli.c: K(Omega), C(Omega) and Lund's threshold for the command line (vehl_dyncli.h)
 
 The coefficients come from vehl_dynamics_coefficients (one complex solve per frequency, paper
-MODEL.md s. 8), Lund's analysis from vehl_dynamics_lund with the journal's speed |omega_J| as the
-reference (the rotor is the journal). Nothing here computes physics: it formats and writes.
+MODEL.md s. 8), Lund's analysis at the whirl frequency from vehl_dynamics_whirl with the
+journal's speed |omega_J| as the reference (the rotor is the journal). Nothing here computes
+physics: it formats and writes.
 */
 #include "vehl_dyncli.h"
 #include <errno.h>
@@ -32,13 +33,33 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
   d->residual = vehl_dynamics_residual(ws);
   d->omega_ref = fabs(run->par.omega_J);
   if (d->n && d->omega_ref > 0) {
-    /* the mass only scales the threshold speed: without one, 1 kg/m gives K_eq and gamma */
-    const double m = run->rotor_mass == run->rotor_mass ? run->rotor_mass : 1.0;
+    /* Lund at the whirl frequency: with a viscoelastic body the coefficients depend on Omega and
+       those at a listed frequency (the synchronous one by default) can put the threshold a factor
+       7 off or call an unstable rotor stable (paper/MODEL.md s. 8); the library's scan refuses
+       nothing it cannot solve */
     vehl_clear_error();
-    d->lund_status = vehl_dynamics_lund(&d->c[0], d->omega_ref, m, &d->K_eq, &d->gamma,
-                                        &d->omega_th);
+    d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, 0, d->roots, VEHL_DYNCLI_ROOTS,
+                                         &d->nroots, &d->scan);
+    if (d->lund_status) { /* not the input's fault: the search stopped (a solve, a singular C) */
+      char msg[512];
+      snprintf(msg, sizeof msg, "%s", vehl_last_error());
+      const int st2 = d->lund_status == VEHL_EINVAL ? VEHL_EFAILED : d->lund_status;
+      vehl_errorf(__FILE__, __LINE__, st2, "Lund's whirl-frequency search: %s", msg);
+      return st2;
+    }
+    d->residual = fmax(d->residual, d->scan.residual);
+    d->omega_th = INFINITY;
+    const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
+    for (size_t i = 0; i < nk; i++)
+      if (i == 0 || d->roots[i].m_th < d->roots[d->primary].m_th) d->primary = i;
+    if (nk) {
+      const vehl_whirl *r = &d->roots[d->primary];
+      d->K_eq = r->K_eq;
+      d->gamma = r->gamma;
+      d->omega_th = r->K_eq > 0 ? sqrt(r->K_eq / (run->rotor_mass == run->rotor_mass ?
+                                                   run->rotor_mass : 1.0)) / r->gamma : 0.0;
+    }
     if (run->rotor_mass != run->rotor_mass) d->omega_th = NAN;
-    vehl_clear_error();
   }
   return VEHL_SUCCESS;
 }
@@ -75,22 +96,36 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
     fprintf(out, "# Lund's analysis: not run (omega_J = 0: no rotor speed)\n");
     return;
   }
-  if (d->lund_status > 0 || d->lund_status < -1) {
-    fprintf(out, "# Lund's analysis: refused (status %d: the damping matrix is singular)\n",
-            d->lund_status);
+  fprintf(out, "# Lund's stability analysis of a rigid rotor at its whirl frequency nu: the "
+               "coefficients at Omega = nu,\n# the roots of nu(K(Omega), C(Omega)) = Omega in "
+               "[0, %.6g] rad/s (%zu-point scan, Brent; %zu frequency solves),\n# reference "
+               "speed |omega_J| = %.10g rad/s\n", d->scan.Omega_hi, d->scan.points,
+          d->scan.solves, d->omega_ref);
+  if (!d->nroots) {
+    fprintf(out, "whirl_ratio = nan (no whirl solution for Omega in [0, %.6g] rad/s: stable at "
+                 "any rotor mass)\n", d->scan.Omega_hi);
+    if (d->rotor_mass == d->rotor_mass)
+      fprintf(out, "rotor_mass = %.10g kg/m\nthreshold_speed = inf rad/s (stable at any speed)\n",
+              d->rotor_mass);
     return;
   }
-  fprintf(out, "# Lund's stability analysis of a rigid rotor on the coefficients at Omega = %.10g "
-               "rad/s,\n# reference speed |omega_J| = %.10g rad/s\n", d->c[0].Omega, d->omega_ref);
-  fprintf(out, "whirl_ratio = %.10g%s\n", d->gamma,
-          d->gamma == d->gamma ? "" : " (no whirl solution: stable at any rotor mass)");
+  const vehl_whirl *r = &d->roots[d->primary];
+  fprintf(out, "whirl_frequency = %.10g rad/s\n", r->nu);
+  fprintf(out, "whirl_ratio = %.10g\n", d->gamma);
   fprintf(out, "K_eq = %.10g N/m^2\n", d->K_eq);
+  fprintf(out, "threshold_mass = %.10g kg/m%s\n", r->m_th,
+          r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
   if (d->rotor_mass == d->rotor_mass) {
     fprintf(out, "rotor_mass = %.10g kg/m\n", d->rotor_mass);
     fprintf(out, "threshold_speed = %.10g rad/s%s\n", d->omega_th,
-            isinf(d->omega_th) ? " (stable at any speed)"
-            : d->omega_th == 0 ? " (K_eq <= 0: unstable at any speed)" : "");
+            d->omega_th == 0 ? " (K_eq <= 0: unstable at any speed)" : "");
   }
+  const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
+  for (size_t i = 0; i < nk; i++)
+    if (i != d->primary)
+      fprintf(out, "# another whirl solution: nu = %.10g rad/s, K_eq = %.10g N/m^2, threshold "
+                   "mass %.10g kg/m\n", d->roots[i].nu, d->roots[i].K_eq, d->roots[i].m_th);
+  if (d->nroots > nk) fprintf(out, "# ... %zu more whirl solutions\n", d->nroots - nk);
 }
 
 int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
@@ -119,9 +154,19 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
   st |= vehl_io_attr_double(f, g, "gmres_tolerance", d->rtol, "1");
   st |= vehl_io_attr_string(f, g, "linear_solver", d->residual > 0 ? "GMRES" : "dense LU");
   if (d->lund_status == 0) {
-    st |= vehl_io_attr_double(f, g, "lund_frequency", d->c[0].Omega, "rad/s");
-    st |= vehl_io_attr_double(f, g, "whirl_ratio", d->gamma, "1");
-    st |= vehl_io_attr_double(f, g, "K_eq", d->K_eq, "N/m^2");
+    st |= vehl_io_attr_string(f, g, "lund_convention",
+                              "Lund's threshold at the whirl frequency: the coefficients at Omega "
+                              "= nu, the roots of nu(K(Omega), C(Omega)) = Omega in [0, "
+                              "lund_scan_max]; threshold_speed = sqrt(K_eq / rotor_mass) / "
+                              "whirl_ratio assumes the coefficients unchanged at that speed");
+    st |= vehl_io_attr_double(f, g, "lund_scan_max", d->scan.Omega_hi, "rad/s");
+    st |= vehl_io_attr_double(f, g, "whirl_solutions", (double)d->nroots, "1");
+    if (d->nroots) {
+      st |= vehl_io_attr_double(f, g, "lund_frequency", d->roots[d->primary].nu, "rad/s");
+      st |= vehl_io_attr_double(f, g, "whirl_ratio", d->gamma, "1");
+      st |= vehl_io_attr_double(f, g, "K_eq", d->K_eq, "N/m^2");
+      st |= vehl_io_attr_double(f, g, "threshold_mass", d->roots[d->primary].m_th, "kg/m");
+    } else st |= vehl_io_attr_double(f, g, "whirl_ratio", NAN, "1");
     if (d->rotor_mass == d->rotor_mass) {
       st |= vehl_io_attr_double(f, g, "rotor_mass", d->rotor_mass, "kg/m");
       st |= vehl_io_attr_double(f, g, "threshold_speed", d->omega_th, "rad/s");

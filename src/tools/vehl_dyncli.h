@@ -4,8 +4,8 @@
 
 After a converged single solve, `vehl` computes K(Omega), C(Omega) at the frequencies of the
 configuration's [dynamics] section (vehl_dynamics.h; paper/MODEL.md s. 8) when that section or
-`--coefficients FILE.csv` is given, and Lund's stability threshold (vehl_dynamics_lund) from the
-coefficients at the first frequency. It prints them with the summary, writes them to the HDF5
+`--coefficients FILE.csv` is given, and Lund's stability threshold at the whirl frequency itself
+(vehl_dynamics_whirl: the coefficients at Omega = nu, not at a listed frequency). It prints them with the summary, writes them to the HDF5
 output (`/solution/dynamics`, every dataset with its unit) and to the CSV file, whose header
 `frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy` is the layout a ROSS bearing element reads (SI, per
 unit length: multiply by the bearing length L). The CSV is written under a unique temporary
@@ -18,13 +18,20 @@ name and renamed only when the whole run succeeded, as the HDF5 file is.
 #include "vehl_dynamics.h"
 #include "vehl_config.h"
 
+#define VEHL_DYNCLI_ROOTS 4
+
 typedef struct {
   size_t n;                /* frequencies */
   vehl_coefficients *c;    /* the coefficients at each (n) */
   double omega_ref;        /* Lund's reference speed |omega_J| [rad/s] (0: no Lund analysis) */
   double rotor_mass;       /* [kg/m], NAN if not given */
-  int lund_status;         /* of vehl_dynamics_lund at the first frequency (or -1: not run) */
-  double K_eq, gamma, omega_th; /* Lund at the first frequency ([N/m^2], [-], [rad/s]) */
+  int lund_status;         /* of vehl_dynamics_whirl (or -1: not run) */
+  size_t nroots;           /* whirl solutions found (roots; at most VEHL_DYNCLI_ROOTS kept) */
+  vehl_whirl roots[VEHL_DYNCLI_ROOTS];     /* in increasing whirl frequency */
+  size_t primary;          /* the root with the smallest threshold mass (if nroots) */
+  vehl_whirl_scan scan;    /* the frequency range searched and its cost */
+  double K_eq, gamma, omega_th; /* Lund at the primary root ([N/m^2], [-], [rad/s]; NAN, NAN,
+                                   INFINITY without a root) */
   int synchronous;         /* the frequency is the synchronous one (omega_J) */
   double residual;         /* the largest relative residual of the GMRES solves (0: dense LU) */
   double rtol;             /* their tolerance */

@@ -1,0 +1,134 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+# test_whirl.c: Lund's threshold at its own whirl frequency (vehl_dynamics_whirl)
+
+A rigid rotor on the bearing whirls at the stability threshold with the frequency nu of Lund's
+formula; with a viscoelastic body K and C depend on the frequency, and the ones that decide the
+threshold are those at Omega = nu (paper/MODEL.md s. 8). Before this test the command line took
+them at the first listed frequency (the synchronous one by default), which at a light load put the
+threshold speed a factor 7 off, or called the rotor unstable at any speed (the coefficients at 0).
+
+1. Viscoelastic HS and SS at light loads (F = 1e-4, 2e-5, N = 256): the root found by the scan and
+   Brent's method is a fixed point of nu(Omega) (its defect, and nu recomputed at the root by
+   vehl_dynamics_lund on a separate vehl_dynamics_coefficients call, to 1e-9 relative), and equals
+   the limit of the plain fixed-point iteration Omega <- nu(Omega) from Omega = 0 (an independent
+   method: it does not bracket) to 1e-8.
+2. The same points: Lund on the coefficients at omega_J (the command line's old default) puts the
+   threshold speed more than 5 % off (the error the whirl search removes; measured: stable at any
+   speed at F = 1e-4, 6-8 times too high at 2e-5); at Omega = 0 it is off by 1.6-3 % at F = 1e-4
+   and unstable at any speed (K_eq <= 0) at 2e-5 (printed, not checked).
+3. Rigid bearing (coefficients independent of Omega): the root is vehl_dynamics_lund's nu at
+   Omega = 0 to 1e-9; the Fig. 3 point (HS, F = 2.2e-3) has no whirl solution in the scan.
+4. Bad input refused (omega_ref = 0, Omega_hi < 0 or not finite), nothing written.
+*/
+#include "check.h"
+#include "vehl.h"
+#include "vehl_dynamics.h"
+#include "vehl_material.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* nu(Omega) by Lund's formula on the coefficients at Omega (NAN: no whirl solution there) */
+static double nu_at(vehl_workspace *w, double omega_ref, double Om, double *Keq)
+{
+  vehl_coefficients c;
+  double g, th;
+  if (vehl_dynamics_coefficients(w, &Om, 1, &c) || vehl_dynamics_lund(&c, omega_ref, 1.0, Keq, &g, &th))
+    return NAN;
+  return g * fabs(omega_ref);
+}
+
+void test_whirl(void)
+{
+  vehl_solver_opts o = vehl_solver_opts_default();
+  const size_t N = 256;
+  const struct { vehl_pairing q; const char *name; double F; int rigid; } cs[] = {
+    {VEHL_PAIR_HS, "HS", 1e-4, 0}, {VEHL_PAIR_HS, "HS", 2e-5, 0}, {VEHL_PAIR_SS, "SS", 1e-4, 0},
+    {VEHL_PAIR_SS, "SS", 2e-5, 0}, {VEHL_PAIR_HS, "rigid", 2e-5, 1}, {VEHL_PAIR_HS, "HS", 2.2e-3, 0}};
+  char nm[200];
+  for (size_t k = 0; k < sizeof cs / sizeof cs[0]; k++) {
+    vehl_params p = vehl_params_paper(cs[k].q, cs[k].F, 0.2, -0.4, N);
+    if (cs[k].rigid) p.bearing = vehl_material_rigid();
+    vehl_workspace *w = vehl_workspace_alloc(N);
+    vehl_result *r = vehl_result_alloc(N);
+    int st = vehl_solve(w, &p, &o, r);
+    vehl_whirl R[4];
+    size_t nr = 0;
+    vehl_whirl_scan sc;
+    if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 4, &nr, &sc);
+    snprintf(nm, sizeof nm, "whirl %s F = %g: solved and scanned", cs[k].name, cs[k].F);
+    check_true(nm, st == 0, "status %d: %s", st, vehl_last_error());
+    if (st) { vehl_result_free(r); vehl_workspace_free(w); continue; }
+    const double wref = fabs(p.omega_J);
+    if (cs[k].F > 1e-3) { /* 3. the heavily loaded Fig. 3 point: stable */
+      snprintf(nm, sizeof nm, "whirl %s F = %g (Fig. 3 point): no whirl solution in [0, %g] rad/s",
+               cs[k].name, cs[k].F, sc.Omega_hi);
+      check_true(nm, nr == 0 && sc.Omega_hi == 2 * wref, "%zu roots, scan to %g", nr, sc.Omega_hi);
+      vehl_result_free(r); vehl_workspace_free(w);
+      continue;
+    }
+    snprintf(nm, sizeof nm, "whirl %s F = %g: one whirl solution", cs[k].name, cs[k].F);
+    check_true(nm, nr == 1, "%zu roots in [0, %g] rad/s (%zu solves)", nr, sc.Omega_hi, sc.solves);
+    if (nr != 1) { vehl_result_free(r); vehl_workspace_free(w); continue; }
+    const double nu = R[0].nu;
+    /* 1. a fixed point of nu(Omega): its own defect and nu recomputed at the root */
+    double keq;
+    const double nu2 = nu_at(w, p.omega_J, nu, &keq);
+    snprintf(nm, sizeof nm, "whirl %s F = %g: nu(K(nu), C(nu)) at the root (nu = %.6g rad/s)",
+             cs[k].name, cs[k].F, nu);
+    check_close(nm, nu2, nu, 1e-9, 0, "vehl_dynamics_lund on a separate coefficient solve at nu");
+    snprintf(nm, sizeof nm, "whirl %s F = %g: K_eq at the root vs Lund there", cs[k].name, cs[k].F);
+    check_close(nm, R[0].K_eq, keq, 1e-9, 0, "vehl_dynamics_lund at Omega = nu");
+    /* the plain fixed-point iteration from 0: an independent method (no bracket, no Brent) */
+    double Om = 0, fp = NAN;
+    int it = 0;
+    for (; it < 60; it++) {
+      const double nx = nu_at(w, p.omega_J, Om, &keq);
+      if (!(nx == nx)) break;
+      if (fabs(nx - Om) <= 1e-13 * nx) { fp = nx; break; }
+      Om = nx;
+    }
+    snprintf(nm, sizeof nm, "whirl %s F = %g: Brent's root vs the fixed-point iteration from 0 "
+             "(%d steps)", cs[k].name, cs[k].F, it);
+    check_close(nm, nu, fp, 1e-8, 0, "Omega <- nu(Omega) from Omega = 0 to 1e-13");
+    double k0, ks;
+    const double n0 = nu_at(w, p.omega_J, 0, &k0), ns = nu_at(w, p.omega_J, p.omega_J, &ks);
+    if (cs[k].rigid) { /* 3. rigid: the coefficients do not depend on Omega */
+      snprintf(nm, sizeof nm, "whirl rigid F = %g: root vs Lund at Omega = 0", cs[k].F);
+      check_close(nm, nu, n0, 1e-9, 0, "rigid bodies: K, C independent of Omega (test_dynamics 3)");
+    } else { /* 2. the threshold speed sqrt(K_eq/m)/gamma from Omega = 0 or omega_J, against it */
+      const double th = sqrt(R[0].K_eq) / nu;
+      const double t0 = n0 == n0 && k0 > 0 ? sqrt(k0) / n0 : 0, tsy = ns == ns && ks > 0 ? sqrt(ks) / ns : INFINITY;
+      const double e0 = fabs(t0 - th) / th, es = isinf(tsy) ? INFINITY : fabs(tsy - th) / th;
+      snprintf(nm, sizeof nm, "whirl %s F = %g: the threshold from the coefficients at omega_J "
+               "(the old default) is off by > 5 %% (the error removed)", cs[k].name, cs[k].F);
+      check_true(nm, es > 0.05, "threshold speed off by %.3g (at omega_J; inf: called stable), "
+                 "%.3g (at Omega = 0; 1: K_eq <= 0 there, unstable at any speed)", es, e0);
+    }
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 4. bad input */
+  {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, 128);
+    vehl_workspace *w = vehl_workspace_alloc(128);
+    vehl_result *r = vehl_result_alloc(128);
+    int st = vehl_solve(w, &p, &o, r);
+    vehl_whirl R[1];
+    R[0].nu = -1;
+    size_t nr = 99;
+    const double bad[3][2] = {{0, 0}, {-0.4, -1}, {-0.4, NAN}};
+    const char *what[3] = {"omega_ref", "Omega_hi", "Omega_hi"};
+    for (int b = 0; b < 3 && !st; b++) {
+      vehl_clear_error();
+      int sb = vehl_dynamics_whirl(w, bad[b][0], bad[b][1], R, 1, &nr, NULL);
+      snprintf(nm, sizeof nm, "whirl: %s = %g refused, nothing written", what[b], b ? bad[b][1] : bad[b][0]);
+      check_true(nm, sb == VEHL_EINVAL && strstr(vehl_last_error(), what[b]) && R[0].nu == -1,
+                 "status %d: %s", sb, vehl_last_error());
+    }
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+}
