@@ -425,10 +425,17 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
       for (int j = 0; j < 4; j++) { zi = fmax(zi, fabs(cimag(Z[j]))); zm = fmax(zm, cabs(Z[j])); }
       if (!(zi > DYN_DAMPING_MIN * zm)) {
         free(sw.mem); free(sw.base);
-        VEHL_ERRORF(VEHL_EINVAL, "dynamics: Omega = %g rad/s is too small for the damping: Im Z "
-                    "is %.1e of |Z|, and C = Im Z / Omega needs at least %g of it (below, round-off "
-                    "decides C); Omega = 0 gives the limit C(0)", Omega[k], zm > 0 ? zi / zm : 0,
-                    DYN_DAMPING_MIN);
+        const double weff = 2 * fabs(w->ubar) / w->par.R_B;
+        if (fabs(Omega[k]) < weff)
+          VEHL_ERRORF(VEHL_EINVAL, "dynamics: Omega = %g rad/s is too small for the damping: Im Z "
+                      "is %.1e of |Z|, and C = Im Z / Omega needs at least %g of it (below, "
+                      "round-off decides C); Omega = 0 gives the limit C(0)", Omega[k],
+                      zm > 0 ? zi / zm : 0, DYN_DAMPING_MIN);
+        /* high frequencies: the film in series with the glassy solids is a spring */
+        VEHL_ERRORF(VEHL_EINVAL, "dynamics: at Omega = %g rad/s the damping is lost to round-off: "
+                    "Im Z is %.1e of |Z|, and C = Im Z / Omega needs at least %g of it (the film "
+                    "in series with the solids is a spring there); give a lower frequency",
+                    Omega[k], zm > 0 ? zi / zm : 0, DYN_DAMPING_MIN);
       }
     }
     out[k].Omega = Omega[k];

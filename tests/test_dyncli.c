@@ -325,18 +325,24 @@ static void test_bad(void)
     check_true(lab, ok, "exit %d, left %d: %s", rc, left, oneline(err, 240));
   }
   check_true("dyncli bad inputs: all refused", n_ok == (int)n, "%d of %zu", n_ok, n);
-  /* a frequency too small for the damping (found after the steady solve, whose summary is
-     printed): exit 2, the message, no CSV and no HDF5 file */
+  /* a frequency too small, or too large, for the damping (found after the steady solve, whose
+     summary is printed): exit 2, the message, no CSV and no HDF5 file */
   char args[1024], h5[320];
   snprintf(h5, sizeof h5, "%s/t.h5", tmp);
-  snprintf(args, sizeof args, "examples/hs.ini --N=128 --frequencies=\"0 1e-300\" --coefficients "
-           "%s -o %s", x, h5);
-  int rt = vehl(args);
-  check_true("dyncli Omega = 1e-300: refused (exit 2), named, nothing written",
-             rt == 2 && strstr(err, "dynamics.frequencies: dynamics: Omega = 1e-300 rad/s is too "
-                               "small for the damping") && !exists(x) && !tmp_left(x) && !exists(h5) &&
-                 !tmp_left(h5),
-             "exit %d, csv %d, h5 %d: %s", rt, exists(x), exists(h5), oneline(err, 240));
+  const char *fq[2] = {"1e-300", "1e30"};
+  const char *why[2] = {"dynamics.frequencies: dynamics: Omega = 1e-300 rad/s is too small for "
+                        "the damping", "dynamics.frequencies: dynamics: at Omega = 1e+30 rad/s "
+                        "the damping is lost to round-off"};
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 --frequencies=\"0 %s\" --coefficients "
+             "%s -o %s", fq[k], x, h5);
+    int rt = vehl(args);
+    char lab[120];
+    snprintf(lab, sizeof lab, "dyncli Omega = %s: refused (exit 2), named, nothing written", fq[k]);
+    check_true(lab, rt == 2 && strstr(err, why[k]) && !exists(x) && !tmp_left(x) && !exists(h5) &&
+                        !tmp_left(h5),
+               "exit %d, csv %d, h5 %d: %s", rt, exists(x), exists(h5), oneline(err, 240));
+  }
   /* a stopped solve: exit 1, no CSV, no temporary */
   snprintf(args, sizeof args, "examples/hs.ini --N=128 --max_iter=1 --coefficients %s", x);
   int rc = vehl(args);

@@ -98,9 +98,9 @@ static const keydef sweep_keys[] = {
 /* [dynamics]: the dynamic coefficients of the single solve (vehl_dynamics.h; paper/MODEL.md s. 8) */
 static const keydef dynamics_keys[] = {
   {"frequencies", T_LIST, "rad/s", "synchronous",
-   "synchronous | x1, x2, ... | from : to : points [lin|log]; finite, <= 10000",
+   "synchronous | x1, x2, ... | from : to : points [lin|log]; finite, at most 10000 of them",
    "perturbation (whirl) frequencies Omega; synchronous: Omega = omega_J; a non-zero Omega so "
-   "small that Omega C is below 1e-8 of |Z| is refused (0 gives the limit C(0))"},
+   "small, or so large, that Omega C is below 1e-8 of |Z| is refused (0 gives the limit C(0))"},
   {"rotor_mass", T_NUM, "kg/m", "", "> 0",
    "rotor mass per unit length: Lund's stability threshold speed"},
   {"rtol", T_NUM, "-", "1e-11", "[1e-12, 1e-3]",
