@@ -226,12 +226,27 @@ static void test_good(void)
     double nu[3], th[3], keq[3];
     for (int k = 0; k < 3; k++) {
       snprintf(args, sizeof args, "examples/hs.ini --N=%zu --F=2e-5 --frequencies=\"%s\" "
-               "--rotor_mass=5", N, lists[k]);
+               "--rotor_mass=5 -o %s", N, lists[k], h5);
       rc = vehl(args);
       nu[k] = rc == 0 ? stdout_value("whirl_frequency") : NAN;
       th[k] = rc == 0 ? stdout_value("threshold_speed") : NAN;
       keq[k] = rc == 0 ? stdout_value("K_eq") : NAN;
     }
+    /* the HDF5 attributes of the last run: the root at full precision, the convention stated */
+    vehl_h5 *hf = vehl_h5_open(h5);
+    double hnu = NAN, hm = NAN;
+    char *conv = hf ? vehl_h5_string(hf, "/solution/dynamics", "lund_convention") : NULL;
+    if (hf) {
+      vehl_h5_scalar(hf, "/solution/dynamics", "lund_frequency", &hnu);
+      vehl_h5_scalar(hf, "/solution/dynamics", "threshold_mass", &hm);
+    }
+    check_true("dyncli light load HDF5: lund_frequency, threshold_mass = the root's; "
+               "lund_convention 'at the whirl frequency'", sl == 0 && nl == 1 &&
+               fabs(hnu - wr[0].nu) <= 1e-12 * wr[0].nu && fabs(hm - wr[0].m_th) <= 1e-9 * wr[0].m_th
+               && conv && strstr(conv, "at the whirl frequency"), "nu %.12g (%.12g), m_th %.10g "
+               "(%.10g), convention %s", hnu, wr[0].nu, hm, wr[0].m_th, conv ? conv : "-");
+    free(conv);
+    vehl_h5_close(hf);
     if (sl == 0 && nl == 1) {
       const double ths = sqrt(wr[0].K_eq / 5.0) / wr[0].gamma;
       double e = 0;
