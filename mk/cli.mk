@@ -86,7 +86,8 @@ fuzz-solve-cov: $(B)/fuzz_solve_cov
 
 # ---- valgrind: a representative subset of the tests (operators, the coupled EHL solve and its
 # error paths; `dry` alone takes over 10 CPU minutes under memcheck) and the command line on small
-# cases: a solve with output, a sweep, a rejected input
+# cases: a solve with output, a sweep, the dynamic coefficients with Lund's whirl search, a
+# rejected input
 VALGRIND = OPENBLAS_NUM_THREADS=1 valgrind -q --error-exitcode=9 --leak-check=full \
   --errors-for-leak-kinds=definite
 valgrind: $(B)/run_tests $(B)/vehl
@@ -94,6 +95,8 @@ valgrind: $(B)/run_tests $(B)/vehl
 	  exit $$st
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 -o $(B)/valgrind.h5 > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs-sweep.ini --N=128 --points=3 -q > /dev/null
+	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --F=2e-5 --rotor_mass=5 -q \
+	  --coefficients $(B)/valgrind.csv -o $(B)/valgrind.h5 > /dev/null
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --bearing.nu=0.7 2> /dev/null; test $$? -eq 2
 	$(VALGRIND) ./$(B)/vehl examples/hs.ini --N=128 --max_iter=1 -o $(B)/valgrind.h5 \
 	  > /dev/null 2>&1; test $$? -eq 1
