@@ -286,6 +286,17 @@ static void test_good(void)
                 gam, weff / 2 / 0.4, 1e-2, 0, "half-frequency whirl at small eps (Lund 1966; "
                 "Childs 1993): nu -> omega_eff / 2, omega_eff = (U_B + U_J) / R_B");
   }
+  /* the rigid full-Sommerfeld bearing: K_eq = 0 exactly (MODEL.md s. 8), computed as round-off
+     of either sign: the summary says it has none */
+  fi = fopen(ini, "w");
+  if (fi) { fputs("[case]\nW = 1\nN = 128\ncavitation = none\n[bearing]\nmaterial = rigid\n", fi); fclose(fi); }
+  snprintf(args, sizeof args, "%s --frequencies=0 --rotor_mass=5", ini);
+  rc = vehl(args);
+  check_true("dyncli rigid full Sommerfeld: K_eq '0 within the solve's error', unstable",
+             rc == 0 && strstr(out, "0 within the solve's error") &&
+             fabs(stdout_value("K_eq")) <= 1e-8 * 1.0 / 5e-4, "exit %d, K_eq %g (W/c = 2000 "
+             "N/m^2): %s", rc,
+             stdout_value("K_eq"), oneline(err, 200));
   vehl_result_free(r);
   vehl_workspace_free(w);
 }

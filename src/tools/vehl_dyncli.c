@@ -112,7 +112,13 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   const vehl_whirl *r = &d->roots[d->primary];
   fprintf(out, "whirl_frequency = %.10g rad/s\n", r->nu);
   fprintf(out, "whirl_ratio = %.10g\n", d->gamma);
-  fprintf(out, "K_eq = %.10g N/m^2\n", d->K_eq);
+  double kmax = 0;
+  for (int j = 0; j < 4; j++) kmax = fmax(kmax, fabs(r->c.K[j]));
+  /* the solve leaves K an error of about 0.4 rtol of max |Z|: a K_eq below 1e-8 of max |K| has no
+     sign (the full-Sommerfeld bearing's is 0 exactly, MODEL.md s. 8) */
+  fprintf(out, "K_eq = %.10g N/m^2%s\n", d->K_eq, fabs(d->K_eq) <= 1e-8 * kmax ?
+          " (0 within the solve's error, below 1e-8 of max |K|: unstable at any practical mass "
+          "and speed, as the full-Sommerfeld bearing)" : "");
   fprintf(out, "threshold_mass = %.10g kg/m%s\n", r->m_th,
           r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
   if (d->rotor_mass == d->rotor_mass) {
