@@ -34,6 +34,9 @@
    differences of steady solutions (prescribed eccentricity) at de/c = 1e-7 ... 1e-2, which move
    the boundary: the number of arcs whose state (pressurised or cavitated) differs between the +de
    and -de solutions, and the deviation from K(0) relative to max |K|.
+4. Lund at the whirl frequency (vehl_dynamics_whirl: a scan and Brent's method), HS and
+   SS at F = 1e-4 and 2e-5: its time against the cold steady solve of the same point, the root and
+   the number of frequency solves.
 
 Benchmarks are printed, never asserted. Usage: bench_dynamics [REPEAT]
 */
@@ -264,5 +267,38 @@ int main(int argc, char **argv)
     vehl_result_free(r);
     vehl_workspace_free(w);
   }
+
+  printf("# Lund at the whirl frequency (vehl_dynamics_whirl, light loads): its cost against the "
+         "cold steady solve (vehl_solve), best of %d\n", REPEAT);
+  printf("%-4s %5s %7s | %9s %9s %6s | %9s %6s | %10s\n", "case", "N", "F", "solve s", "whirl s",
+         "ratio", "nu rad/s", "solves", "per solve s");
+  for (int q = 0; q < 2; q++)
+    for (size_t N = 256; N <= 1024; N *= 2)
+      for (int f = 0; f < 2; f++) {
+        const double F = f ? 2e-5 : 1e-4;
+        vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, F, 0.2, -0.4, N);
+        vehl_workspace *w = vehl_workspace_alloc(N);
+        vehl_result *r = vehl_result_alloc(N);
+        vehl_solver_opts o = vehl_solver_opts_default();
+        double ts = INFINITY, tw = INFINITY;
+        vehl_whirl R[2];
+        size_t nr = 0;
+        vehl_whirl_scan sc = {0, 0, 0, 0};
+        int st = 0;
+        for (int k = 0; k < REPEAT && !st; k++) {
+          double t0 = now();
+          st = vehl_solve(w, &p, &o, r);
+          ts = fmin(ts, now() - t0);
+          t0 = now();
+          if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 2, &nr, &sc);
+          tw = fmin(tw, now() - t0);
+        }
+        if (st) printf("%-4s %5zu %7.0e | status %d\n", q ? "SS" : "HS", N, F, st);
+        else
+          printf("%-4s %5zu %7.0e | %9.5f %9.5f %6.2f | %9.5f %6zu | %10.6f\n", q ? "SS" : "HS", N,
+                 F, ts, tw, tw / ts, nr ? R[0].nu : NAN, sc.solves, tw / (double)sc.solves);
+        vehl_result_free(r);
+        vehl_workspace_free(w);
+      }
   return 0;
 }

@@ -493,7 +493,8 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
 
 /* ------------------------------------------------- Lund's threshold at its own whirl frequency */
 
-#define WHIRL_SCAN 32    /* intervals of the scan of [0, Omega_hi] */
+#define WHIRL_SCAN 16      /* intervals of the scan of [0, Omega_hi], at least */
+#define WHIRL_SCAN_MAX 256 /* and at most (a step of 1/(4 tau_max) asks for more) */
 #define WHIRL_RTOL 1e-10 /* Brent's bracket: |dOmega| <= WHIRL_RTOL Omega + 1e-12 Omega_hi */
 #define WHIRL_MAXIT 100
 
@@ -550,13 +551,36 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs) { gsl_set_error_handler(old); VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM); }
   gsl_function F = {whirl_gsl, &x};
+  /* the step: a Prony term's compliance 1/(1 + i nu tau) turns over a frequency band of about
+     1/tau, which the scan samples at 4 points at least */
+  double tmax = 0;
+  const vehl_material *ms[2] = {&w->par.bearing, &w->par.journal};
+  for (int b = 0; b < 2; b++)
+    if (ms[b]->kind == VEHL_VISCOELASTIC)
+      for (size_t k = 0; k < ms[b]->nterms; k++) tmax = fmax(tmax, ms[b]->tau[k]);
+  const double want = ceil(4 * Omega_hi * tmax);
+  const int ns = want > WHIRL_SCAN_MAX ? WHIRL_SCAN_MAX : want > WHIRL_SCAN ? (int)want : WHIRL_SCAN;
+  /* the scan as one sweep (each frequency started from the last one's responses) */
+  double *Om = malloc(ns * (2 * sizeof(double) + sizeof(vehl_coefficients))), *gs = Om + ns;
+  vehl_coefficients *cs = (vehl_coefficients *)(gs + ns);
+  if (!Om) {
+    gsl_root_fsolver_free(rs);
+    gsl_set_error_handler(old);
+    VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM);
+  }
+  for (int j = 0; j < ns; j++) Om[j] = Omega_hi * (j + 1) / ns;
+  st = vehl_dynamics_coefficients(w, Om, (size_t)ns, cs);
+  x.nev += (size_t)ns;
+  x.rres = fmax(x.rres, vehl_dynamics_residual(w));
+  for (int j = 0; j < ns && !st; j++) {
+    double kb, w2;
+    st = lund_terms(&cs[j], &kb, &w2);
+    gs[j] = w2 - Om[j] * Om[j];
+  }
   size_t nr = 0;
   double a = 0, ga = g0;
-  for (int j = 1; j <= WHIRL_SCAN && !st; j++) {
-    const double b = Omega_hi * j / WHIRL_SCAN;
-    vehl_coefficients cb;
-    double gb, kb;
-    if ((st = whirl_g(&x, b, &cb, &gb, &kb))) break;
+  for (int j = 1; j <= ns && !st; j++) {
+    const double b = Om[j - 1], gb = gs[j - 1];
     double root = NAN;
     if (ga == 0 && j == 1) root = 0; /* g(0) = 0: whirl at zero frequency */
     else if (gb == 0) root = b;
@@ -593,9 +617,10 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
     }
     a = b; ga = gb;
   }
+  free(Om);
   gsl_root_fsolver_free(rs);
   gsl_set_error_handler(old);
-  if (scan) { scan->Omega_hi = Omega_hi; scan->points = WHIRL_SCAN + 1; scan->solves = x.nev;
+  if (scan) { scan->Omega_hi = Omega_hi; scan->points = (size_t)ns + 1; scan->solves = x.nev;
               scan->residual = x.rres; }
   if (st) return st;
   *nroots = nr;

@@ -85,10 +85,13 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
    frequency-dependent coefficients (a viscoelastic body) those that decide it are the ones at
    Omega = nu: the thresholds are the roots of g(Omega) = nu^2(K(Omega), C(Omega)) - Omega^2 (nu^2
    of vehl_dynamics_lund's formula; K, C are even in Omega, so Omega >= 0). They are bracketed by
-   a scan of [0, Omega_hi] at 33 equally spaced frequencies (Omega_hi = 0: twice the largest of
-   |omega_J|, |omega_B| and the whirl frequency at Omega = 0) and refined by Brent's method (GSL)
-   to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi; two roots within one scan step of each other can
-   be missed, and roots above Omega_hi are not looked for. About 33 + 10 per root frequency solves.
+   a scan of [0, Omega_hi] at equally spaced frequencies (Omega_hi = 0: twice the largest of
+   |omega_J|, |omega_B| and the whirl frequency at Omega = 0), 16 intervals or more, the step at
+   most 1/(4 tau_max) (tau_max the longest retardation time of a viscoelastic body: a Prony
+   term's compliance turns over a band of about 1/tau), at most 256; each sign change is refined
+   by Brent's method (GSL) to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi. Two roots within one scan
+   step of each other can be missed, and roots above Omega_hi are not looked for. 17 + about 8
+   per root frequency solves at the paper's points (3-9 cold steady solves, make bench-dynamics).
    Up to max_roots of the *nroots roots into roots[] in increasing nu; none: stable at any rotor
    mass in that range. A coefficient solve's failure is returned with its message. For a rigid
    bearing (coefficients independent of Omega) the root is vehl_dynamics_lund's nu. */

@@ -20,6 +20,8 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
 3. Rigid bearing (coefficients independent of Omega): the root is vehl_dynamics_lund's nu at
    Omega = 0 to 1e-9; the Fig. 3 point (HS, F = 2.2e-3) has no whirl solution in the scan.
 4. Bad input refused (omega_ref = 0, Omega_hi < 0 or not finite), nothing written.
+5. The scan's step follows the material's longest retardation time (tau = 1 s: the 16-interval
+   minimum; tau = 10 s: 32 intervals), and the root is a fixed point there too.
 */
 #include "check.h"
 #include "vehl.h"
@@ -108,6 +110,33 @@ void test_whirl(void)
     }
     vehl_result_free(r);
     vehl_workspace_free(w);
+  }
+
+  /* 5. the scan's step follows the material: at most 1/(4 tau_max), at least 16 intervals */
+  {
+    const double taus[2] = {1.0, 10.0};
+    const size_t want[2] = {17, 33}; /* Omega_hi = 0.8 rad/s: 16 intervals, ceil(4 0.8 10) = 32 */
+    for (int t = 0; t < 2; t++) {
+      vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, 128);
+      p.bearing.tau[0] = taus[t];
+      vehl_workspace *w = vehl_workspace_alloc(128);
+      vehl_result *r = vehl_result_alloc(128);
+      vehl_whirl R[2];
+      size_t nr = 0;
+      vehl_whirl_scan sc = {0, 0, 0, 0};
+      int st = vehl_solve(w, &p, &o, r);
+      if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 2, &nr, &sc);
+      double keq;
+      const double nu2 = !st && nr ? nu_at(w, p.omega_J, R[0].nu, &keq) : NAN;
+      snprintf(nm, sizeof nm, "whirl HS tau = %g s: %zu scan points over [0, 0.8] rad/s, the root a "
+               "fixed point", taus[t], want[t]);
+      check_true(nm, st == 0 && sc.points == want[t] && sc.Omega_hi == 0.8 && nr >= 1 &&
+                         fabs(nu2 - R[0].nu) <= 1e-9 * R[0].nu,
+                 "status %d, %zu points, scan to %g, %zu roots, nu %.10g, nu(nu) %.10g", st,
+                 sc.points, sc.Omega_hi, nr, nr ? R[0].nu : NAN, nu2);
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+    }
   }
 
   /* 4. bad input */
