@@ -497,6 +497,7 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
 #define WHIRL_SCAN_MAX 256 /* and at most (a step of 1/(4 tau_max) asks for more) */
 #define WHIRL_RTOL 1e-10 /* Brent's bracket: |dOmega| <= WHIRL_RTOL Omega + 1e-12 Omega_hi */
 #define WHIRL_MAXIT 100
+#define WHIRL_EXTEND 4   /* doublings of the scan's range while the whirl frequency is above it */
 
 typedef struct {
   vehl_workspace *w;
@@ -560,7 +561,6 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
       for (size_t k = 0; k < ms[b]->nterms; k++) tmax = fmax(tmax, ms[b]->tau[k]);
   const double want = ceil(4 * Omega_hi * tmax);
   const int ns = want > WHIRL_SCAN_MAX ? WHIRL_SCAN_MAX : want > WHIRL_SCAN ? (int)want : WHIRL_SCAN;
-  /* the scan as one sweep (each frequency started from the last one's responses) */
   double *Om = malloc(ns * (2 * sizeof(double) + sizeof(vehl_coefficients))), *gs = Om + ns;
   vehl_coefficients *cs = (vehl_coefficients *)(gs + ns);
   if (!Om) {
@@ -568,59 +568,75 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
     gsl_set_error_handler(old);
     VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM);
   }
-  for (int j = 0; j < ns; j++) Om[j] = Omega_hi * (j + 1) / ns;
-  st = vehl_dynamics_coefficients(w, Om, (size_t)ns, cs);
-  x.nev += (size_t)ns;
-  x.rres = fmax(x.rres, vehl_dynamics_residual(w));
-  for (int j = 0; j < ns && !st; j++) {
-    double kb, w2;
-    st = lund_terms(&cs[j], &kb, &w2);
-    gs[j] = w2 - Om[j] * Om[j];
-  }
-  size_t nr = 0;
-  double a = 0, ga = g0;
-  for (int j = 1; j <= ns && !st; j++) {
-    const double b = Om[j - 1], gb = gs[j - 1];
-    double root = NAN;
-    if (ga == 0 && j == 1) root = 0; /* g(0) = 0: whirl at zero frequency */
-    else if (gb == 0) root = b;
-    else if ((ga < 0) != (gb < 0) && ga != 0) { /* a sign change: Brent on [a, b] */
-      if (gsl_root_fsolver_set(rs, &F, a, b)) { st = x.st ? x.st : VEHL_EFAILED; break; }
-      int conv = 0, it = 0;
-      double lo = a, hi = b;
-      for (; it < WHIRL_MAXIT && !conv; it++) {
-        if (gsl_root_fsolver_iterate(rs) || x.st) break;
-        lo = gsl_root_fsolver_x_lower(rs); hi = gsl_root_fsolver_x_upper(rs);
-        conv = gsl_root_test_interval(lo, hi, 1e-12 * Omega_hi, WHIRL_RTOL) == GSL_SUCCESS;
-      }
-      if (!conv) {
-        st = x.st ? x.st : VEHL_EMAXITER;
-        if (!x.st)
-          vehl_errorf(__FILE__, __LINE__, st, "whirl: Brent's method stopped after %d iterations with the root in "
-                      "[%.10g, %.10g] rad/s (width %.2g, wanted %.2g)", it, lo, hi, hi - lo,
-                      WHIRL_RTOL * fabs(lo) + 1e-12 * Omega_hi);
-        break;
-      }
-      root = gsl_root_fsolver_root(rs);
+  size_t nr = 0, npts = 1;
+  double a = 0, ga = g0, lo_seg = 0, hi_seg = Omega_hi;
+  /* segments [0, H], then [H, 2H], [2H, 4H], ... while g > 0 at the end: the whirl frequency is
+     above the range (a root beyond it, not "stable"), up to WHIRL_EXTEND doublings */
+  for (int seg = 0; !st; seg++) {
+    /* the segment as one sweep (each frequency started from the last one's responses) */
+    for (int j = 0; j < ns; j++) Om[j] = lo_seg + (hi_seg - lo_seg) * (j + 1) / ns;
+    st = vehl_dynamics_coefficients(w, Om, (size_t)ns, cs);
+    x.nev += (size_t)ns;
+    npts += (size_t)ns;
+    x.rres = fmax(x.rres, vehl_dynamics_residual(w));
+    for (int j = 0; j < ns && !st; j++) {
+      double kb, w2;
+      st = lund_terms(&cs[j], &kb, &w2);
+      gs[j] = w2 - Om[j] * Om[j];
     }
-    if (root == root) { /* the coefficients and Lund at the root itself */
-      vehl_whirl r;
-      double g, keq;
-      if ((st = whirl_g(&x, root, &r.c, &g, &keq))) break;
-      r.nu = root;
-      r.gamma = root / fabs(omega_ref);
-      r.K_eq = keq;
-      r.m_th = root > 0 ? keq / (root * root) : (keq > 0 ? INFINITY : 0);
-      r.defect = fabs(sqrt(fmax(g + root * root, 0)) - root); /* |nu(root) - root| */
-      if (nr < max_roots) roots[nr] = r;
-      nr++;
+    for (int j = 1; j <= ns && !st; j++) {
+      const double b = Om[j - 1], gb = gs[j - 1];
+      double root = NAN;
+      if (ga == 0 && a == 0) root = 0; /* g(0) = 0: whirl at zero frequency */
+      else if (gb == 0) root = b;
+      else if ((ga < 0) != (gb < 0) && ga != 0) { /* a sign change: Brent on [a, b] */
+        if (gsl_root_fsolver_set(rs, &F, a, b)) { st = x.st ? x.st : VEHL_EFAILED; break; }
+        int conv = 0, it = 0;
+        double lo = a, hi = b;
+        for (; it < WHIRL_MAXIT && !conv; it++) {
+          if (gsl_root_fsolver_iterate(rs) || x.st) break;
+          lo = gsl_root_fsolver_x_lower(rs); hi = gsl_root_fsolver_x_upper(rs);
+          conv = gsl_root_test_interval(lo, hi, 1e-12 * Omega_hi, WHIRL_RTOL) == GSL_SUCCESS;
+        }
+        if (!conv) {
+          st = x.st ? x.st : VEHL_EMAXITER;
+          if (!x.st)
+            vehl_errorf(__FILE__, __LINE__, st, "whirl: Brent's method stopped after %d "
+                        "iterations with the root in [%.10g, %.10g] rad/s (width %.2g, wanted "
+                        "%.2g)", it, lo, hi, hi - lo, WHIRL_RTOL * fabs(lo) + 1e-12 * Omega_hi);
+          break;
+        }
+        root = gsl_root_fsolver_root(rs);
+      }
+      if (root == root) { /* the coefficients and Lund at the root itself */
+        vehl_whirl r;
+        double g, keq;
+        if ((st = whirl_g(&x, root, &r.c, &g, &keq))) break;
+        r.nu = root;
+        r.gamma = root / fabs(omega_ref);
+        r.K_eq = keq;
+        r.m_th = root > 0 ? keq / (root * root) : (keq > 0 ? INFINITY : 0);
+        r.defect = fabs(sqrt(fmax(g + root * root, 0)) - root); /* |nu(root) - root| */
+        if (nr < max_roots) roots[nr] = r;
+        nr++;
+      }
+      a = b; ga = gb;
     }
-    a = b; ga = gb;
+    if (st || !(ga > 0)) break;
+    if (seg == WHIRL_EXTEND) {
+      st = VEHL_EMAXITER;
+      vehl_errorf(__FILE__, __LINE__, st, "whirl: the whirl frequency is still above Omega = "
+                  "%.6g rad/s (nu^2 - Omega^2 = %.3g rad^2/s^2 there) after %d doublings of the "
+                  "scan: no threshold found, none excluded", hi_seg, ga, WHIRL_EXTEND);
+      break;
+    }
+    lo_seg = hi_seg;
+    hi_seg *= 2;
   }
   free(Om);
   gsl_root_fsolver_free(rs);
   gsl_set_error_handler(old);
-  if (scan) { scan->Omega_hi = Omega_hi; scan->points = (size_t)ns + 1; scan->solves = x.nev;
+  if (scan) { scan->Omega_hi = hi_seg; scan->points = npts; scan->solves = x.nev;
               scan->residual = x.rres; }
   if (st) return st;
   *nroots = nr;

@@ -89,8 +89,10 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
    |omega_J|, |omega_B| and the whirl frequency at Omega = 0), 16 intervals or more, the step at
    most 1/(4 tau_max) (tau_max the longest retardation time of a viscoelastic body: a Prony
    term's compliance turns over a band of about 1/tau), at most 256; each sign change is refined
-   by Brent's method (GSL) to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi. Two roots within one scan
-   step of each other can be missed, and roots above Omega_hi are not looked for. 17 + about 8
+   by Brent's method (GSL) to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi. Where g > 0 at the end
+   (the whirl frequency above the range) the range doubles, up to 4 times, then VEHL_EMAXITER
+   (neither a threshold found nor one excluded); scan->Omega_hi is the range's final end. Two
+   roots within one scan step of each other can be missed. 17 + about 8
    per root frequency solves at the paper's points (3-9 cold steady solves, make bench-dynamics).
    Up to max_roots of the *nroots roots into roots[] in increasing nu; none: stable at any rotor
    mass in that range. A coefficient solve's failure is returned with its message. For a rigid

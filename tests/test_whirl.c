@@ -20,6 +20,8 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
 3. Rigid bearing (coefficients independent of Omega): the root is vehl_dynamics_lund's nu at
    Omega = 0 to 1e-9; the Fig. 3 point (HS, F = 2.2e-3) has no whirl solution in the scan.
 4. Bad input refused (omega_ref = 0, Omega_hi < 0 or not finite), nothing written.
+6. A whirl frequency above the scanned range: the range doubles until it is bracketed, and 4
+   doublings short of it the search is refused (VEHL_EMAXITER), never reported as stable.
 5. The scan's step follows the material's longest retardation time (tau = 1 s: the 16-interval
    minimum; tau = 10 s: 32 intervals), and the root is a fixed point there too.
 */
@@ -137,6 +139,31 @@ void test_whirl(void)
       vehl_result_free(r);
       vehl_workspace_free(w);
     }
+  }
+
+  /* 6. a whirl frequency above the range given: the range doubles (0.03 -> 0.12 rad/s finds the
+     root of test 1, 0.0975 rad/s), and after 4 doublings the search says so instead of "stable" */
+  {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, 256);
+    vehl_workspace *w = vehl_workspace_alloc(256);
+    vehl_result *r = vehl_result_alloc(256);
+    vehl_whirl R[2], R0[2];
+    size_t nr = 0, n0 = 0;
+    vehl_whirl_scan sc = {0, 0, 0, 0};
+    int st = vehl_solve(w, &p, &o, r);
+    if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R0, 2, &n0, NULL);
+    if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0.03, R, 2, &nr, &sc);
+    check_true("whirl: range 0.03 rad/s below the whirl frequency: doubled to 0.12, the same root",
+               st == 0 && nr == 1 && n0 == 1 && sc.Omega_hi == 0.12 &&
+               fabs(R[0].nu - R0[0].nu) <= 1e-9 * R0[0].nu, "status %d, %zu roots, range %g, nu "
+               "%.10g (%.10g)", st, nr, sc.Omega_hi, nr ? R[0].nu : NAN, n0 ? R0[0].nu : NAN);
+    vehl_clear_error();
+    int s2 = st ? st : vehl_dynamics_whirl(w, p.omega_J, 0.003, R, 2, &nr, NULL);
+    check_true("whirl: range 0.003 rad/s, 4 doublings short of the whirl: refused, not 'stable'",
+               s2 == VEHL_EMAXITER && strstr(vehl_last_error(), "still above Omega = 0.048"),
+               "status %d: %s", s2, vehl_last_error());
+    vehl_result_free(r);
+    vehl_workspace_free(w);
   }
 
   /* 4. bad input */
