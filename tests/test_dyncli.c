@@ -247,6 +247,30 @@ static void test_good(void)
                "(%.10g), convention %s", hnu, wr[0].nu, hm, wr[0].m_th, conv ? conv : "-");
     free(conv);
     vehl_h5_close(hf);
+    /* whirl_max: 0.03 rad/s, below the whirl, doubles to 0.12 and finds it; 0.003 is 4
+       doublings short: Lund refused (said, with the reason, in the summary, on stderr and in the
+       HDF5 file), the coefficients still written, exit 0 */
+    snprintf(args, sizeof args, "examples/hs.ini --N=%zu --F=2e-5 --frequencies=0 "
+             "--whirl_max=0.03", N);
+    rc = vehl(args);
+    const double nuw = rc == 0 ? stdout_value("whirl_frequency") : NAN;
+    check_true("dyncli whirl_max = 0.03 rad/s: doubled to 0.12, the same whirl frequency",
+               rc == 0 && sl == 0 && nl == 1 && fabs(nuw - wr[0].nu) <= 1e-9 * wr[0].nu &&
+               strstr(out, "in [0, 0.12] rad/s"), "exit %d, nu %.10g (%.10g)", rc, nuw,
+               nl ? wr[0].nu : NAN);
+    snprintf(args, sizeof args, "examples/hs.ini --N=%zu --F=2e-5 --frequencies=0 "
+             "--whirl_max=0.003 --coefficients %s -o %s", N, csv, h5);
+    rc = vehl(args);
+    int ncsv = read_csv(csv, hdr, sizeof hdr, v, 16);
+    hf = vehl_h5_open(h5);
+    char *why = hf ? vehl_h5_string(hf, "/solution/dynamics", "lund_refused") : NULL;
+    check_true("dyncli whirl_max = 0.003 rad/s: Lund refused with its reason, the coefficients "
+               "written, exit 0", rc == 0 && ncsv == 1 && strstr(out, "Lund's analysis: refused") &&
+               strstr(err, "Lund's analysis refused (the coefficients stand)") && why &&
+               strstr(why, "still above Omega = 0.048") && !strstr(out, "whirl_ratio"),
+               "exit %d, %d rows, HDF5 %s: %s", rc, ncsv, why ? why : "-", oneline(err, 200));
+    free(why);
+    vehl_h5_close(hf);
     if (sl == 0 && nl == 1) {
       const double ths = sqrt(wr[0].K_eq / 5.0) / wr[0].gamma;
       double e = 0;
@@ -312,6 +336,8 @@ static void test_bad(void)
     {"--frequencies=fast", 2, "dynamics.frequencies = fast: 'fast' is not a number"},
     {"--frequencies=\"0 : 1\"", 2, "a range is 'from : to : points [lin|log]'"},
     {"--rotor_mass=0", 2, "dynamics.rotor_mass = 0: must be > 0 (kg/m)"},
+    {"--whirl_max=0", 2, "dynamics.whirl_max = 0: must be > 0 and <= 1e6 (rad/s)"},
+    {"--whirl_max=1e7", 2, "dynamics.whirl_max = 1e+07: must be > 0 and <= 1e6 (rad/s)"},
     {"--rotor_mass=-3", 2, "dynamics.rotor_mass = -3: must be > 0"},
     {"--rtol=0", 2, "dynamics.rtol = 0: must be in [1e-12, 1e-3]"},
     {"--rtol=0.01", 2, "dynamics.rtol = 0.01: must be in [1e-12, 1e-3]"},

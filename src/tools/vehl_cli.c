@@ -498,6 +498,9 @@ int main(int argc, char **argv)
                   vehl_strerror(sd), sd, vehl_last_error()[0] ? ": " : "", vehl_last_error());
           stopped = 1;
         } else {
+          if (dyn.lund_status > 0)
+            fprintf(stderr, "vehl: Lund's analysis refused (the coefficients stand): %s\n",
+                    dyn.lund_msg);
           vehl_dyncli_print(stdout, &dyn);
           if (f) io |= vehl_dyncli_write_h5(f, "/solution/dynamics", &dyn);
           if (coeffs && vehl_dyncli_write_csv(coeffs, &dyn, csv_tmp, sizeof csv_tmp)) {

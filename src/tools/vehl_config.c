@@ -103,6 +103,9 @@ static const keydef dynamics_keys[] = {
    "small, or so large, that Omega C is below 1e-8 of |Z| is refused (0 gives the limit C(0))"},
   {"rotor_mass", T_NUM, "kg/m", "", "> 0",
    "rotor mass per unit length: Lund's stability threshold speed"},
+  {"whirl_max", T_NUM, "rad/s", "2 max(|omega_J|, |omega_B|, nu(0))", "> 0, <= 1e6",
+   "upper end of the search for Lund's whirl frequency (doubled up to 4 times while the whirl "
+   "is above it)"},
   {"rtol", T_NUM, "-", "1e-11", "[1e-12, 1e-3]",
    "relative residual at which each GMRES solve stops (N >= 128; smaller grids: exact LU); the "
    "coefficients' solve error is at most about 0.4 rtol of max |Z|"},
@@ -954,6 +957,7 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
     return fail(c, "%s: [dynamics] applies to a single solve, not to a [sweep] or [study]",
                 where_of(c, lookup(c, "dynamics.frequencies") ? "dynamics.frequencies"
                             : lookup(c, "dynamics.rotor_mass") ? "dynamics.rotor_mass"
+                            : lookup(c, "dynamics.whirl_max") ? "dynamics.whirl_max"
                                                                : "dynamics.rtol"));
   if (several) return 0;
   if (given && run->par.mode != VEHL_MODE_EHL)
@@ -964,6 +968,11 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   if (get_num(c, "dynamics.rotor_mass", NAN, &m, &gm)) return VEHL_EINVAL;
   if (gm) NEED(m > 0, "dynamics.rotor_mass", m, "> 0 (kg/m)");
   run->rotor_mass = m;
+  double wm;
+  int gw;
+  if (get_num(c, "dynamics.whirl_max", 0, &wm, &gw)) return VEHL_EINVAL;
+  if (gw) NEED(wm > 0 && wm <= 1e6, "dynamics.whirl_max", wm, "> 0 and <= 1e6 (rad/s)");
+  run->whirl_max = wm;
   double rt;
   int gr;
   if (get_num(c, "dynamics.rtol", VEHL_DYNAMICS_RTOL, &rt, &gr)) return VEHL_EINVAL;

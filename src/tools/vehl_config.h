@@ -46,6 +46,7 @@ typedef struct {
   double *freq;             /* perturbation frequencies Omega [rad/s] (nfreq) */
   int freq_synchronous;     /* 1: frequencies = synchronous, freq[0] = omega_J */
   double rotor_mass;        /* rotor mass per unit length [kg/m]; NAN if not given */
+  double whirl_max;         /* upper end of Lund's whirl search [rad/s]; 0: the default */
   double dyn_rtol;          /* GMRES tolerance of the dynamics (vehl_dynamics_set_tolerance) */
   int arclength;            /* [sweep] method = arclength: a trace from x[0] to x[1] (n = 2,
                                the two ends resolved and checked), vehl_arclength.h */

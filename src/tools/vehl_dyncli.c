@@ -38,14 +38,14 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
        7 off or call an unstable rotor stable (paper/MODEL.md s. 8); the library's scan refuses
        nothing it cannot solve */
     vehl_clear_error();
-    d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, 0, d->roots, VEHL_DYNCLI_ROOTS,
+    d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, run->whirl_max, d->roots, VEHL_DYNCLI_ROOTS,
                                          &d->nroots, &d->scan);
-    if (d->lund_status) { /* not the input's fault: the search stopped (a solve, a singular C) */
-      char msg[512];
-      snprintf(msg, sizeof msg, "%s", vehl_last_error());
-      const int st2 = d->lund_status == VEHL_EINVAL ? VEHL_EFAILED : d->lund_status;
-      vehl_errorf(__FILE__, __LINE__, st2, "Lund's whirl-frequency search: %s", msg);
-      return st2;
+    if (d->lund_status) { /* the search stopped (a solve, a singular C, the whirl out of range):
+                             the coefficients stand, Lund's analysis is refused and says why */
+      snprintf(d->lund_msg, sizeof d->lund_msg, "%s", vehl_last_error());
+      if (d->lund_status < 0) d->lund_status = VEHL_EFAILED;
+      vehl_clear_error();
+      return VEHL_SUCCESS;
     }
     d->residual = fmax(d->residual, d->scan.residual);
     d->omega_th = INFINITY;
@@ -94,6 +94,10 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   else fprintf(out, "# linear solves: dense LU\n");
   if (d->lund_status < 0) {
     fprintf(out, "# Lund's analysis: not run (omega_J = 0: no rotor speed)\n");
+    return;
+  }
+  if (d->lund_status > 0) {
+    fprintf(out, "# Lund's analysis: refused (status %d): %s\n", d->lund_status, d->lund_msg);
     return;
   }
   fprintf(out, "# Lund's stability analysis of a rigid rotor at its whirl frequency nu: the "
@@ -159,6 +163,7 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
   st |= vehl_io_attr_double(f, g, "gmres_relative_residual", d->residual, "1");
   st |= vehl_io_attr_double(f, g, "gmres_tolerance", d->rtol, "1");
   st |= vehl_io_attr_string(f, g, "linear_solver", d->residual > 0 ? "GMRES" : "dense LU");
+  if (d->lund_status > 0) st |= vehl_io_attr_string(f, g, "lund_refused", d->lund_msg);
   if (d->lund_status == 0) {
     st |= vehl_io_attr_string(f, g, "lund_convention",
                               "Lund's threshold at the whirl frequency: the coefficients at Omega "

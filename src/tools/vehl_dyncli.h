@@ -25,7 +25,8 @@ typedef struct {
   vehl_coefficients *c;    /* the coefficients at each (n) */
   double omega_ref;        /* Lund's reference speed |omega_J| [rad/s] (0: no Lund analysis) */
   double rotor_mass;       /* [kg/m], NAN if not given */
-  int lund_status;         /* of vehl_dynamics_whirl (or -1: not run) */
+  int lund_status;         /* of vehl_dynamics_whirl (or -1: not run; > 0: refused, lund_msg) */
+  char lund_msg[400];      /* why it was refused */
   size_t nroots;           /* whirl solutions found (roots; at most VEHL_DYNCLI_ROOTS kept) */
   vehl_whirl roots[VEHL_DYNCLI_ROOTS];     /* in increasing whirl frequency */
   size_t primary;          /* the root with the smallest threshold mass (if nroots) */
