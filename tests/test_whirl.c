@@ -12,7 +12,8 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
    Brent's method is a fixed point of nu(Omega) (its defect, and nu recomputed at the root by
    vehl_dynamics_lund on a separate vehl_dynamics_coefficients call, to 1e-9 relative), and equals
    the limit of the plain fixed-point iteration Omega <- nu(Omega) from Omega = 0 (an independent
-   method: it does not bracket) to 1e-8.
+   method: it does not bracket) to 1e-8; and the rotor's characteristic equation, det(Z(nu) -
+   m_th nu^2 I) = 0, holds with the impedance itself (not Lund's formula) to 1e-9 of max|Z|^2.
 2. The same points: Lund on the coefficients at omega_J (the command line's old default) puts the
    threshold speed more than 5 % off (the error the whirl search removes; measured: stable at any
    speed at F = 1e-4, 6-8 times too high at 2e-5); at Omega = 0 it is off by 1.6-3 % at F = 1e-4
@@ -29,6 +30,7 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
 #include "vehl.h"
 #include "vehl_dynamics.h"
 #include "vehl_material.h"
+#include <complex.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -84,6 +86,20 @@ void test_whirl(void)
     check_close(nm, nu2, nu, 1e-9, 0, "vehl_dynamics_lund on a separate coefficient solve at nu");
     snprintf(nm, sizeof nm, "whirl %s F = %g: K_eq at the root vs Lund there", cs[k].name, cs[k].F);
     check_close(nm, R[0].K_eq, keq, 1e-9, 0, "vehl_dynamics_lund at Omega = nu");
+    /* the characteristic equation of the rotor at the threshold, from the impedance itself
+       (not Lund's closed form): det(Z(nu) - m_th nu^2 I) = 0 at the real whirl frequency nu */
+    {
+      double complex Z[4];
+      int sz = vehl_dynamics_impedance(w, nu, Z);
+      const double mn = R[0].m_th * nu * nu;
+      const double complex det = (Z[0] - mn) * (Z[3] - mn) - Z[1] * Z[2];
+      double zm = 0;
+      for (int j = 0; j < 4; j++) zm = fmax(zm, cabs(Z[j]));
+      snprintf(nm, sizeof nm, "whirl %s F = %g: |det(Z(nu) - m_th nu^2 I)| / max|Z|^2 at the root",
+               cs[k].name, cs[k].F);
+      check_close(nm, sz ? INFINITY : cabs(det) / (zm * zm), 0, 0, 1e-9,
+                  "the rigid rotor's characteristic equation at a real whirl frequency");
+    }
     /* the plain fixed-point iteration from 0: an independent method (no bracket, no Brent) */
     double Om = 0, fp = NAN;
     int it = 0;
