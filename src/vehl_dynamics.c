@@ -546,8 +546,8 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
   if (Omega_hi == 0) /* twice the largest of the speeds and the whirl frequency at Omega = 0 */
     Omega_hi = 2 * fmax(fmax(fabs(w->par.omega_J), fabs(w->par.omega_B)), g0 > 0 ? sqrt(g0) : 0);
   if (!(Omega_hi > 0))
-    VEHL_ERROR("whirl: no scale for the scan (both speeds 0 and no whirl at Omega = 0): give Omega_hi",
-               VEHL_EINVAL);
+    VEHL_ERROR("whirl: no scale for the scan (both speeds 0 and no whirl at Omega = 0): give "
+               "Omega_hi", VEHL_EINVAL);
   gsl_error_handler_t *old = gsl_set_error_handler_off();
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
   if (!rs) { gsl_set_error_handler(old); VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM); }
@@ -560,7 +560,9 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
     if (ms[b]->kind == VEHL_VISCOELASTIC)
       for (size_t k = 0; k < ms[b]->nterms; k++) tmax = fmax(tmax, ms[b]->tau[k]);
   const double want = ceil(4 * Omega_hi * tmax);
-  const int ns = want > WHIRL_SCAN_MAX ? WHIRL_SCAN_MAX : want > WHIRL_SCAN ? (int)want : WHIRL_SCAN;
+  const int ns = want > WHIRL_SCAN_MAX ? WHIRL_SCAN_MAX
+                 : want > WHIRL_SCAN  ? (int)want
+                                      : WHIRL_SCAN;
   double *Om = malloc(ns * (2 * sizeof(double) + sizeof(vehl_coefficients))), *gs = Om + ns;
   vehl_coefficients *cs = (vehl_coefficients *)(gs + ns);
   if (!Om) {

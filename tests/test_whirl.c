@@ -119,7 +119,8 @@ void test_whirl(void)
       check_close(nm, nu, n0, 1e-9, 0, "rigid bodies: K, C independent of Omega (test_dynamics 3)");
     } else { /* 2. the threshold speed sqrt(K_eq/m)/gamma from Omega = 0 or omega_J, against it */
       const double th = sqrt(R[0].K_eq) / nu;
-      const double t0 = n0 == n0 && k0 > 0 ? sqrt(k0) / n0 : 0, tsy = ns == ns && ks > 0 ? sqrt(ks) / ns : INFINITY;
+      const double t0 = n0 == n0 && k0 > 0 ? sqrt(k0) / n0 : 0;
+      const double tsy = ns == ns && ks > 0 ? sqrt(ks) / ns : INFINITY;
       const double e0 = fabs(t0 - th) / th, es = isinf(tsy) ? INFINITY : fabs(tsy - th) / th;
       snprintf(nm, sizeof nm, "whirl %s F = %g: the threshold from the coefficients at omega_J "
                "(the old default) is off by > 5 %% (the error removed)", cs[k].name, cs[k].F);

@@ -38,8 +38,8 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
        7 off or call an unstable rotor stable (paper/MODEL.md s. 8); the library's scan refuses
        nothing it cannot solve */
     vehl_clear_error();
-    d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, run->whirl_max, d->roots, VEHL_DYNCLI_ROOTS,
-                                         &d->nroots, &d->scan);
+    d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, run->whirl_max, d->roots,
+                                         VEHL_DYNCLI_ROOTS, &d->nroots, &d->scan);
     if (d->lund_status) { /* the search stopped (a solve, a singular C, the whirl out of range):
                              the coefficients stand, Lund's analysis is refused and says why */
       snprintf(d->lund_msg, sizeof d->lund_msg, "%s", vehl_last_error());

@@ -5,8 +5,8 @@
 After a converged single solve, `vehl` computes K(Omega), C(Omega) at the frequencies of the
 configuration's [dynamics] section (vehl_dynamics.h; paper/MODEL.md s. 8) when that section or
 `--coefficients FILE.csv` is given, and Lund's stability threshold at the whirl frequency itself
-(vehl_dynamics_whirl: the coefficients at Omega = nu, not at a listed frequency). It prints them with the summary, writes them to the HDF5
-output (`/solution/dynamics`, every dataset with its unit) and to the CSV file, whose header
+(vehl_dynamics_whirl: the coefficients at Omega = nu, not at a listed frequency). It prints them
+with the summary, writes them to the HDF5 output (`/solution/dynamics`, every dataset with its unit) and to the CSV file, whose header
 `frequency,kxx,kxy,kyx,kyy,cxx,cxy,cyx,cyy` is the layout a ROSS bearing element reads (SI, per
 unit length: multiply by the bearing length L). The CSV is written under a unique temporary
 name and renamed only when the whole run succeeded, as the HDF5 file is.
