@@ -283,7 +283,7 @@ int main(int argc, char **argv)
         double ts = INFINITY, tw = INFINITY;
         vehl_whirl R[2];
         size_t nr = 0;
-        vehl_whirl_scan sc = {0, 0, 0, 0};
+        vehl_whirl_scan sc = {0, 0, 0, 0, 0};
         int st = 0;
         for (int k = 0; k < REPEAT && !st; k++) {
           double t0 = now();

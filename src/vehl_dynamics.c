@@ -498,6 +498,7 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
 #define WHIRL_RTOL 1e-10 /* Brent's bracket: |dOmega| <= WHIRL_RTOL Omega + 1e-12 Omega_hi */
 #define WHIRL_MAXIT 100
 #define WHIRL_EXTEND 4   /* doublings of the scan's range while the whirl frequency is above it */
+#define WHIRL_DEFECT 1e-6 /* a root: |nu(root) - root| below this share of it (else a pole) */
 
 typedef struct {
   vehl_workspace *w;
@@ -570,7 +571,7 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
     gsl_set_error_handler(old);
     VEHL_ERROR("whirl: out of memory", VEHL_ENOMEM);
   }
-  size_t nr = 0, npts = 1;
+  size_t nr = 0, npts = 1, npoles = 0;
   double a = 0, ga = g0, lo_seg = 0, hi_seg = Omega_hi;
   /* segments [0, H], then [H, 2H], [2H, 4H], ... while g > 0 at the end: the whirl frequency is
      above the range (a root beyond it, not "stable"), up to WHIRL_EXTEND doublings */
@@ -619,8 +620,13 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
         r.K_eq = keq;
         r.m_th = root > 0 ? keq / (root * root) : (keq > 0 ? INFINITY : 0);
         r.defect = fabs(sqrt(fmax(g + root * root, 0)) - root); /* |nu(root) - root| */
-        if (nr < max_roots) roots[nr] = r;
-        nr++;
+        /* g also changes sign through the poles of nu^2 (det C = 0) and K_eq (tr C = 0), where
+           Brent's bracket closes on the pole: measured defects 3 .. 1e8 rad/s there (SS at 17-26
+           rad/s), 1e-17 .. 1e-15 at the roots */
+        if (r.defect <= WHIRL_DEFECT * fmax(root, 1e-3 * Omega_hi)) {
+          if (nr < max_roots) roots[nr] = r;
+          nr++;
+        } else npoles++;
       }
       a = b; ga = gb;
     }
@@ -639,8 +645,164 @@ int vehl_dynamics_whirl(vehl_workspace *w, double omega_ref, double Omega_hi, ve
   gsl_root_fsolver_free(rs);
   gsl_set_error_handler(old);
   if (scan) { scan->Omega_hi = hi_seg; scan->points = npts; scan->solves = x.nev;
-              scan->residual = x.rres; }
+              scan->residual = x.rres; scan->poles = npoles; }
   if (st) return st;
   *nroots = nr;
   return VEHL_SUCCESS;
+}
+
+size_t vehl_dynamics_whirl_primary(const vehl_whirl *roots, size_t n)
+{
+  size_t best = n;
+  for (size_t i = 0; i < n; i++) /* the smallest positive threshold mass */
+    if (roots[i].K_eq > 0 && (best == n || roots[i].m_th < roots[best].m_th)) best = i;
+  if (best == n && n) best = 0; /* none positive: K_eq <= 0 at every root, unstable at any mass */
+  return best;
+}
+
+/* ------------------------------------- the threshold speed, the state re-solved at each speed */
+
+#define THR_DOUBLINGS 12 /* the search for a bracket: up to 2^12 times the speed, or down */
+#define THR_RTOL 1e-7    /* the threshold speed's relative tolerance */
+#define THR_MAXIT 100
+#define THR_UBAR 1.1     /* the search's closest approach to the speed of zero mean film speed */
+#define THR_JUMP 1e-4    /* the threshold masses at the final bracket's ends within this share of
+                            m: a crossing; else a jump of the threshold mass (reported) */
+
+typedef struct {
+  vehl_workspace *w;
+  vehl_result *r;
+  vehl_params p;
+  const vehl_solver_opts *o;
+  double m, sign;
+  size_t solves, freqs;
+  double nu, m_th; /* at the last evaluation */
+} thr_ctx;
+
+/* phi(s) = log(m_th(s) / m) at the journal speed sign * s: > 0 stable, < 0 unstable; +inf with no
+   whirl solution (stable at any mass), -inf with K_eq <= 0 (unstable at any mass) */
+static int thr_phi(thr_ctx *t, double s, double *phi)
+{
+  t->p.omega_J = t->sign * s;
+  int st = vehl_solve(t->w, &t->p, t->o, t->r);
+  t->solves++;
+  if (st) {
+    char msg[400];
+    snprintf(msg, sizeof msg, "%s", vehl_last_error());
+    VEHL_ERRORF(st, "threshold speed: the steady solve at omega_J = %.10g rad/s stopped (status "
+                "%d): %s", t->p.omega_J, st, msg);
+  }
+  vehl_whirl R[8];
+  size_t nr = 0;
+  vehl_whirl_scan sc;
+  st = vehl_dynamics_whirl(t->w, t->p.omega_J, 0, R, 8, &nr, &sc);
+  t->freqs += sc.solves;
+  if (st) return st;
+  const size_t n8 = nr < 8 ? nr : 8, pr = vehl_dynamics_whirl_primary(R, n8);
+  const double mt = pr < n8 ? R[pr].m_th : INFINITY, nu = pr < n8 ? R[pr].nu : NAN;
+  t->nu = nu;
+  t->m_th = mt;
+  *phi = mt == INFINITY ? INFINITY : mt > 0 ? log(mt / t->m) : -INFINITY;
+  return VEHL_SUCCESS;
+}
+
+/* phi for Brent: an infinite phi (no whirl solution, or K_eq <= 0 at every root) as +-700, only
+   its sign counts there */
+static double thr_gsl(double ls, void *q)
+{
+  thr_ctx *t = q;
+  double phi;
+  if (thr_phi(t, exp(ls), &phi)) return NAN;
+  return isinf(phi) ? copysign(700.0, phi) : phi;
+}
+
+int vehl_dynamics_threshold_speed(const vehl_workspace *ws, const vehl_params *par,
+                                  const vehl_solver_opts *opt, double m, vehl_threshold *out)
+{
+  if (!ws || !par || !opt || !out) VEHL_ERROR("threshold speed: NULL argument", VEHL_EINVAL);
+  if (!(m > 0) || !isfinite(m))
+    VEHL_ERRORF(VEHL_EINVAL, "threshold speed: rotor mass m = %g kg/m: must be > 0", m);
+  if (!(par->omega_J != 0) || !isfinite(par->omega_J))
+    VEHL_ERRORF(VEHL_EINVAL, "threshold speed: omega_J = %g rad/s: must be finite and non-zero "
+                "(the search varies it)", par->omega_J);
+  memset(out, 0, sizeof *out);
+  thr_ctx t = {vehl_workspace_alloc(par->N), vehl_result_alloc(par->N), *par, opt, m,
+               par->omega_J > 0 ? 1.0 : -1.0, 0, 0, NAN, NAN};
+  if (!t.w || !t.r) {
+    vehl_workspace_free(t.w); vehl_result_free(t.r);
+    VEHL_ERROR("threshold speed: out of memory", VEHL_ENOMEM);
+  }
+  t.w->dyn_rtol = ws->dyn_rtol;
+  const double s0 = fabs(par->omega_J);
+  double phi0;
+  int st = thr_phi(&t, s0, &phi0);
+  /* a bracket: speeding up from a stable state, slowing down from an unstable one; with the
+     surfaces turning opposite ways the mean film speed vanishes at s_z = |omega_B| R_B / R_J
+     (no load capacity there): the search stays THR_UBAR away from it on the side of s0 */
+  double a = s0, b = s0, fb = phi0;
+  const int up = phi0 > 0;
+  double smin = 0, smax = INFINITY;
+  if (par->omega_B * par->omega_J < 0) {
+    const double sz = fabs(par->omega_B) * par->R_B / (par->R_B - par->c);
+    if (s0 > sz) smin = sz * THR_UBAR; else smax = sz / THR_UBAR;
+  }
+  int limited = 0;
+  for (int k = 0; !st && k < THR_DOUBLINGS && (fb > 0) == up && !limited; k++) {
+    a = b;
+    b = up ? 2 * b : 0.5 * b;
+    if (b <= smin || b >= smax) { b = up ? smax : smin; limited = 1; }
+    if (a == b) break; /* s0 itself at the limit */
+    st = thr_phi(&t, b, &fb);
+  }
+  out->direction = up ? 1 : -1;
+  out->searched_to = t.sign * b;
+  out->entrainment_limit = limited;
+  out->m_below = out->m_above = NAN;
+  if (!st && (fb > 0) == up) { /* no change of stability over the whole range searched */
+    out->omega_J = up ? t.sign * INFINITY : 0.0;
+    out->nu = NAN;
+    out->m_th = t.m_th;
+  } else if (!st) { /* Brent (GSL) on phi in log speed */
+    double lo = log(fmin(a, b)), hi = log(fmax(a, b));
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    gsl_function F = {thr_gsl, &t};
+    int it = 0, conv = 0;
+    if (!rs) st = VEHL_ENOMEM;
+    else if (gsl_root_fsolver_set(rs, &F, lo, hi)) st = VEHL_EFAILED;
+    for (; !st && it < THR_MAXIT && !conv; it++) {
+      if (gsl_root_fsolver_iterate(rs)) { st = VEHL_EFAILED; break; }
+      lo = gsl_root_fsolver_x_lower(rs); hi = gsl_root_fsolver_x_upper(rs);
+      conv = hi - lo <= THR_RTOL;
+    }
+    gsl_root_fsolver_free(rs);
+    gsl_set_error_handler(old);
+    if (st == VEHL_EFAILED) { /* an evaluation stopped: its message stands */
+      char msg[400];
+      snprintf(msg, sizeof msg, "%s", vehl_last_error());
+      st = VEHL_EFAILED;
+      vehl_errorf(__FILE__, __LINE__, st, "threshold speed: Brent's method stopped: %s", msg);
+    } else if (!st && !conv) {
+      st = VEHL_EMAXITER;
+      vehl_errorf(__FILE__, __LINE__, st, "threshold speed: %d iterations, the speed still in "
+                  "[%.10g, %.10g] rad/s", it, exp(lo), exp(hi));
+    }
+    /* the threshold mass at both ends of the final bracket (equal to m at a crossing, apart at a
+       jump of the threshold mass), then the state and its whirl at the speed returned */
+    double f;
+    if (!st) st = thr_phi(&t, exp(lo), &f);
+    if (!st) { out->m_below = t.m_th; st = thr_phi(&t, exp(hi), &f); }
+    if (!st) { out->m_above = t.m_th; st = thr_phi(&t, exp(0.5 * (lo + hi)), &f); }
+    if (!st) {
+      out->omega_J = t.sign * exp(0.5 * (lo + hi));
+      out->nu = t.nu;
+      out->m_th = t.m_th;
+      out->jump = !(fabs(out->m_below - m) <= THR_JUMP * m && fabs(out->m_above - m) <= THR_JUMP * m);
+    }
+  }
+  out->solves = t.solves;
+  out->frequencies = t.freqs;
+  vehl_workspace_free(t.w);
+  vehl_result_free(t.r);
+  return st;
 }

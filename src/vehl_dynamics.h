@@ -111,8 +111,46 @@ typedef struct {
   size_t points;    /* scan points */
   size_t solves;    /* frequency solves in all */
   double residual;  /* the largest relative GMRES residual of them (0: dense LU) */
+  size_t poles;     /* sign changes of g through a pole of nu^2 or K_eq (det C = 0, tr C = 0):
+                       not roots, rejected by their defect (above 1e-6 of Omega) */
 } vehl_whirl_scan;
 int vehl_dynamics_whirl(vehl_workspace *ws, double omega_ref, double Omega_hi, vehl_whirl *roots,
                         size_t max_roots, size_t *nroots, vehl_whirl_scan *scan);
+/* The root that decides the stability of a rigid rotor: the smallest positive threshold mass (a
+   lighter rotor is taken to be stable, the classical assumption behind a positive threshold; a
+   root with K_eq <= 0 marks no crossing for a positive mass), or, when every root has K_eq <= 0,
+   the first (Lund's reading: unstable at any mass). n when n = 0. */
+size_t vehl_dynamics_whirl_primary(const vehl_whirl *roots, size_t n);
+
+/* The threshold speed of a rigid rotor of mass m per unit length [kg/m] on the bearing of par:
+   the journal speed omega_J (its sign kept; the load W, the bearing speed omega_B and everything
+   else held) at which the rotor's threshold mass (vehl_dynamics_whirl: the smallest of its roots)
+   equals m, with the steady state solved afresh at every speed (vehl_solve from cold, in a
+   workspace of its own; ws gives only the dynamics tolerance). Lund's sqrt(K_eq/m)/gamma at one
+   state assumes the coefficients unchanged at that speed; this does not. From the speed of par
+   the search doubles the speed (from a stable state) or halves it (from an unstable one), up to
+   12 times (not closer than 10 % to the speed where the mean film speed vanishes, if omega_B
+   and omega_J have opposite signs), then refines the bracket in log speed by Brent's method (GSL) to 1e-7 relative, and
+   reports the threshold masses at its ends (a jump if they are not both m to 1e-4). No change of stability in the range: omega_J =
+   +-INFINITY (stable up to searched_to) or 0 (unstable down to it), VEHL_SUCCESS. A steady solve
+   or whirl search that stops is returned with its reason. */
+typedef struct {
+  double omega_J;     /* the threshold journal speed [rad/s] (see above for +-inf and 0) */
+  double nu;          /* the whirl frequency there [rad/s] */
+  double m_th;        /* the threshold mass there [kg/m] (= m at a threshold) */
+  double searched_to; /* the last speed of the bracket search [rad/s] */
+  int entrainment_limit; /* 1: the search stopped 10 % short of the speed where the mean film
+                            speed vanishes (omega_B and omega_J of opposite signs) */
+  double m_below, m_above; /* the threshold masses at the final bracket's ends (1e-7 apart in
+                              speed): both m at a crossing */
+  int jump;           /* 1: they are not (the threshold mass jumps across m there: a change of
+                         the steady state or of the deciding root, not a smooth crossing) */
+  int direction;      /* +1: stable at par's speed, unstable above the threshold; -1: unstable,
+                         stable below it */
+  size_t solves;      /* steady solves */
+  size_t frequencies; /* frequency solves */
+} vehl_threshold;
+int vehl_dynamics_threshold_speed(const vehl_workspace *ws, const vehl_params *par,
+                                  const vehl_solver_opts *opt, double m, vehl_threshold *out);
 
 #endif

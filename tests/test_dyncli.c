@@ -171,10 +171,17 @@ static void test_good(void)
   check_true("dyncli: Lund in-process: the Fig. 3 point has no whirl solution", st == 0 && nwr == 0,
              "status %d, %zu roots", st, nwr);
   const double g = stdout_value("whirl_ratio"), t = stdout_value("threshold_speed");
-  check_true("dyncli summary: no whirl solution: whirl_ratio nan, threshold_speed inf "
-             "(rotor_mass = 5 kg/m)", isnan(g) && isinf(t) && stdout_value("rotor_mass") == 5 &&
+  const double ts = stdout_value("threshold_speed_scaled");
+  check_true("dyncli summary: no whirl solution at this speed: whirl_ratio nan, the scaled "
+             "threshold inf (rotor_mass = 5 kg/m)", isnan(g) && isinf(ts) &&
+             stdout_value("rotor_mass") == 5 &&
              strstr(out, "no whirl solution for Omega in [0, 0.8] rad/s"),
-             "whirl_ratio %g, threshold %g", g, t);
+             "whirl_ratio %g, scaled threshold %g", g, ts);
+  /* the resolved threshold speed: the library's, in-process */
+  vehl_threshold T;
+  st = vehl_dynamics_threshold_speed(w, &p, &o, 5.0, &T);
+  check_close("dyncli summary: threshold_speed (resolved) vs vehl_dynamics_threshold_speed",
+              t, st ? NAN : fabs(T.omega_J), 1e-9, 0, "in-process, HS N = 128, m = 5 kg/m");
   snprintf(args, sizeof args, "h5dump -a /solution/dynamics/kxx/unit -a /solution/dynamics/cyy/unit "
            "-a /solution/dynamics/frequency/unit %s", h5);
   rc = sh(args);
@@ -226,7 +233,7 @@ static void test_good(void)
     double nu[3], th[3], keq[3];
     for (int k = 0; k < 3; k++) {
       snprintf(args, sizeof args, "examples/hs.ini --N=%zu --F=2e-5 --frequencies=\"%s\" "
-               "--rotor_mass=5 -o %s", N, lists[k], h5);
+               "--rotor_mass=5 --threshold=scaled -o %s", N, lists[k], h5);
       rc = vehl(args);
       nu[k] = rc == 0 ? stdout_value("whirl_frequency") : NAN;
       th[k] = rc == 0 ? stdout_value("threshold_speed") : NAN;
@@ -292,6 +299,7 @@ static void test_good(void)
   FILE *fi = fopen(ini, "w");
   if (fi) { fputs("[case]\nW = 1\nN = 128\n[bearing]\nmaterial = rigid\n", fi); fclose(fi); }
   snprintf(args, sizeof args, "%s --frequencies=0 --rotor_mass=5 --coefficients %s", ini, csv);
+  /* (the resolved threshold of this case: below) */
   rc = vehl(args);
   n = read_csv(csv, hdr, sizeof hdr, v, 16);
   check_true("dyncli rigid bearing: exit 0, one row", rc == 0 && n == 1, "exit %d, %d rows: %s",
@@ -303,8 +311,17 @@ static void test_good(void)
     st = vehl_dynamics_lund(&cc, 0.4, 5.0, &Keq, &gam, &wth);
     check_close("dyncli rigid: summary whirl_ratio vs Lund on the CSV's coefficients",
                 stdout_value("whirl_ratio"), gam, 1e-8, 0, "vehl_dynamics_lund, omega_ref = |omega_J|");
-    check_close("dyncli rigid: summary threshold_speed vs Lund on the CSV's coefficients",
-                stdout_value("threshold_speed"), wth, 1e-8, 0, "vehl_dynamics_lund, m = 5 kg/m");
+    check_close("dyncli rigid: summary threshold_speed_scaled vs Lund on the CSV's coefficients",
+                stdout_value("threshold_speed_scaled"), wth, 1e-8, 0,
+                "vehl_dynamics_lund, m = 5 kg/m");
+    /* the resolved threshold: at this tiny load (W = 1 N/m) the last cavitated arcs vanish as
+       the speed rises, K_eq drops to 0 (full film, Sommerfeld's K_eq = 0) and the threshold
+       mass jumps across 5 kg/m there: reported as a jump, not a crossing */
+    check_true("dyncli rigid: the resolved threshold is at a jump of the threshold mass, said so",
+               strstr(out, "at a jump of the threshold mass across rotor_mass") &&
+               stdout_value("threshold_speed") > 0.4, "threshold %g: %s",
+               stdout_value("threshold_speed"), oneline(out + (strlen(out) > 600 ?
+                                                              strlen(out) - 600 : 0), 600));
     const double RJ = 0.1 - 5e-4, weff = fabs(0.2 * 0.1 - 0.4 * RJ) / 0.1;
     check_close("dyncli rigid: whirl ratio at eps ~ 0.07 vs half the mean film speed",
                 gam, weff / 2 / 0.4, 1e-2, 0, "half-frequency whirl at small eps (Lund 1966; "
@@ -316,8 +333,10 @@ static void test_good(void)
   if (fi) { fputs("[case]\nW = 1\nN = 128\ncavitation = none\n[bearing]\nmaterial = rigid\n", fi); fclose(fi); }
   snprintf(args, sizeof args, "%s --frequencies=0 --rotor_mass=5", ini);
   rc = vehl(args);
-  check_true("dyncli rigid full Sommerfeld: K_eq '0 within the solve's error', unstable",
+  check_true("dyncli rigid full Sommerfeld: K_eq '0 within the solve's error', unstable; the "
+             "resolved threshold 0 (unstable at every speed searched)",
              rc == 0 && strstr(out, "0 within the solve's error") &&
+             strstr(out, "threshold_speed = 0 rad/s (unstable down to") &&
              fabs(stdout_value("K_eq")) <= 1e-8 * 1.0 / 5e-4, "exit %d, K_eq %g (W/c = 2000 "
              "N/m^2): %s", rc,
              stdout_value("K_eq"), oneline(err, 200));
@@ -337,6 +356,7 @@ static void test_bad(void)
     {"--frequencies=\"0 : 1\"", 2, "a range is 'from : to : points [lin|log]'"},
     {"--rotor_mass=0", 2, "dynamics.rotor_mass = 0: must be > 0 (kg/m)"},
     {"--whirl_max=0", 2, "dynamics.whirl_max = 0: must be > 0 and <= 1e6 (rad/s)"},
+    {"--threshold=exact", 2, "dynamics.threshold = exact: must be one of resolved | scaled"},
     {"--whirl_max=1e7", 2, "dynamics.whirl_max = 1e+07: must be > 0 and <= 1e6 (rad/s)"},
     {"--rotor_mass=-3", 2, "dynamics.rotor_mass = -3: must be > 0"},
     {"--rtol=0", 2, "dynamics.rtol = 0: must be in [1e-12, 1e-3]"},

@@ -21,6 +21,9 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
 3. Rigid bearing (coefficients independent of Omega): the root is vehl_dynamics_lund's nu at
    Omega = 0 to 1e-9; the Fig. 3 point (HS, F = 2.2e-3) has no whirl solution in the scan.
 4. Bad input refused (omega_ref = 0, Omega_hi < 0 or not finite), nothing written.
+7. The threshold speed of a 5 kg/m rotor (HS, F = 2e-5), the state re-solved at every speed: the
+   threshold mass at the final bracket's ends is m to 1e-4; fresh solves 0.1 % below and above it
+   are stable and unstable; Lund's scaling at the operating point is more than 20 % off.
 6. A whirl frequency above the scanned range: the range doubles until it is bracketed, and 4
    doublings short of it the search is refused (VEHL_EMAXITER), never reported as stable.
 5. The scan's step follows the material's longest retardation time (tau = 1 s: the 16-interval
@@ -142,7 +145,7 @@ void test_whirl(void)
       vehl_result *r = vehl_result_alloc(128);
       vehl_whirl R[2];
       size_t nr = 0;
-      vehl_whirl_scan sc = {0, 0, 0, 0};
+      vehl_whirl_scan sc = {0, 0, 0, 0, 0};
       int st = vehl_solve(w, &p, &o, r);
       if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 2, &nr, &sc);
       double keq;
@@ -166,7 +169,7 @@ void test_whirl(void)
     vehl_result *r = vehl_result_alloc(256);
     vehl_whirl R[2], R0[2];
     size_t nr = 0, n0 = 0;
-    vehl_whirl_scan sc = {0, 0, 0, 0};
+    vehl_whirl_scan sc = {0, 0, 0, 0, 0};
     int st = vehl_solve(w, &p, &o, r);
     if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R0, 2, &n0, NULL);
     if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0.03, R, 2, &nr, &sc);
@@ -179,6 +182,61 @@ void test_whirl(void)
     check_true("whirl: range 0.003 rad/s, 4 doublings short of the whirl: refused, not 'stable'",
                s2 == VEHL_EMAXITER && strstr(vehl_last_error(), "still above Omega = 0.048"),
                "status %d: %s", s2, vehl_last_error());
+    vehl_result_free(r);
+    vehl_workspace_free(w);
+  }
+
+  /* 7. the threshold speed with the state re-solved at every speed: HS, F = 2e-5, m = 5 kg/m; a
+     fresh solve 0.1 % below it is stable (threshold mass above m), 0.1 % above unstable */
+  {
+    const size_t n7 = 128;
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, n7);
+    vehl_workspace *w = vehl_workspace_alloc(n7);
+    vehl_result *r = vehl_result_alloc(n7);
+    vehl_threshold T;
+    vehl_clear_error();
+    int st = vehl_solve(w, &p, &o, r);
+    if (!st) st = vehl_dynamics_threshold_speed(w, &p, &o, 5.0, &T);
+    check_true("threshold speed HS F = 2e-5, m = 5 kg/m: found, a crossing (no jump), above the "
+               "operating speed", st == 0 && !T.jump && T.direction == 1 && T.omega_J < -0.4 &&
+               isfinite(T.omega_J), "status %d: %s; omega_J %g, jump %d", st, vehl_last_error(),
+               T.omega_J, T.jump);
+    if (!st) {
+      check_close("threshold speed: the threshold mass at the bracket's ends vs m",
+                  fmax(fabs(T.m_below - 5), fabs(T.m_above - 5)) / 5, 0, 0, 1e-4,
+                  "the defining equation m_th(omega_J) = m, 1e-7 apart in speed");
+      double mth[2];
+      for (int s = 0; s < 2; s++) {
+        vehl_params q = p;
+        q.omega_J = T.omega_J * (s ? 1.001 : 0.999);
+        vehl_workspace *w2 = vehl_workspace_alloc(n7);
+        vehl_whirl R[4];
+        size_t nr = 0;
+        mth[s] = NAN;
+        if (!vehl_solve(w2, &q, &o, r) && !vehl_dynamics_whirl(w2, q.omega_J, 0, R, 4, &nr, NULL)) {
+          const size_t pr = vehl_dynamics_whirl_primary(R, nr < 4 ? nr : 4);
+          mth[s] = pr < nr ? R[pr].m_th : INFINITY;
+        }
+        vehl_workspace_free(w2);
+      }
+      check_true("threshold speed: fresh solves 0.1 % below / above: stable / unstable for m = 5",
+                 mth[0] > 5 && mth[1] < 5 && mth[1] > 0, "threshold mass %.8g below, %.8g above",
+                 mth[0], mth[1]);
+      /* against Lund's scaling at the operating point: the coefficients change with the speed */
+      vehl_whirl R[4];
+      size_t nr = 0;
+      vehl_dynamics_whirl(w, p.omega_J, 0, R, 4, &nr, NULL);
+      const double sc = nr ? sqrt(R[0].K_eq / 5.0) / R[0].gamma : NAN;
+      snprintf(nm, sizeof nm, "threshold speed %.6g rad/s against Lund's scaling at 0.4 rad/s, "
+               "%.6g (off by > 20 %%)", fabs(T.omega_J), sc);
+      check_true(nm, fabs(sc - fabs(T.omega_J)) > 0.2 * fabs(T.omega_J), "ratio %.3f",
+                 sc / fabs(T.omega_J));
+    }
+    vehl_threshold Tb;
+    vehl_clear_error();
+    int sb = vehl_dynamics_threshold_speed(w, &p, &o, 0.0, &Tb);
+    check_true("threshold speed: m = 0 refused", sb == VEHL_EINVAL &&
+               strstr(vehl_last_error(), "rotor mass m = 0"), "status %d: %s", sb, vehl_last_error());
     vehl_result_free(r);
     vehl_workspace_free(w);
   }

@@ -103,6 +103,10 @@ static const keydef dynamics_keys[] = {
    "small, or so large, that Omega C is below 1e-8 of |Z| is refused (0 gives the limit C(0))"},
   {"rotor_mass", T_NUM, "kg/m", "", "> 0",
    "rotor mass per unit length: Lund's stability threshold speed"},
+  {"threshold", T_ENUM, "-", "resolved", "resolved | scaled",
+   "with rotor_mass, the threshold speed: resolved, the journal speed at which the threshold mass "
+   "equals rotor_mass, each speed's steady state solved (load and omega_B held; seconds); scaled, "
+   "Lund's sqrt(K_eq/m)/gamma at this state only (the coefficients assumed unchanged)"},
   {"whirl_max", T_NUM, "rad/s", "2 max(|omega_J|, |omega_B|, nu(0))", "> 0, <= 1e6",
    "upper end of the search for Lund's whirl frequency (doubled up to 4 times while the whirl "
    "is above it)"},
@@ -973,6 +977,10 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   if (get_num(c, "dynamics.whirl_max", 0, &wm, &gw)) return VEHL_EINVAL;
   if (gw) NEED(wm > 0 && wm <= 1e6, "dynamics.whirl_max", wm, "> 0 and <= 1e6 (rad/s)");
   run->whirl_max = wm;
+  static const char *thr[] = {"resolved", "scaled", 0};
+  int tm;
+  if (get_enum(c, "dynamics.threshold", thr, 0, &tm)) return VEHL_EINVAL;
+  run->threshold_scaled = tm;
   double rt;
   int gr;
   if (get_num(c, "dynamics.rtol", VEHL_DYNAMICS_RTOL, &rt, &gr)) return VEHL_EINVAL;

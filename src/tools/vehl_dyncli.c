@@ -20,6 +20,7 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
 {
   memset(d, 0, sizeof *d);
   d->lund_status = -1;
+  d->thr_status = -1;
   d->K_eq = d->gamma = d->omega_th = NAN;
   d->rotor_mass = run->rotor_mass;
   d->synchronous = run->freq_synchronous;
@@ -50,8 +51,7 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
     d->residual = fmax(d->residual, d->scan.residual);
     d->omega_th = INFINITY;
     const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
-    for (size_t i = 0; i < nk; i++)
-      if (i == 0 || d->roots[i].m_th < d->roots[d->primary].m_th) d->primary = i;
+    d->primary = vehl_dynamics_whirl_primary(d->roots, nk);
     if (nk) {
       const vehl_whirl *r = &d->roots[d->primary];
       d->K_eq = r->K_eq;
@@ -60,6 +60,18 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
                                                    run->rotor_mass : 1.0)) / r->gamma : 0.0;
     }
     if (run->rotor_mass != run->rotor_mass) d->omega_th = NAN;
+    /* the threshold speed with the state re-solved at every speed (Lund's scaling above assumes
+       the coefficients unchanged: at the Fig. 3 point's SS, F = 1e-4, it is 14 times too high) */
+    if (run->rotor_mass == run->rotor_mass && !run->threshold_scaled) {
+      vehl_clear_error();
+      d->thr_status = vehl_dynamics_threshold_speed(ws, &run->par, &run->opt, run->rotor_mass,
+                                                    &d->thr);
+      if (d->thr_status) {
+        snprintf(d->thr_msg, sizeof d->thr_msg, "%s", vehl_last_error());
+        if (d->thr_status < 0) d->thr_status = VEHL_EFAILED;
+        vehl_clear_error();
+      }
+    }
   }
   return VEHL_SUCCESS;
 }
@@ -70,6 +82,47 @@ void vehl_dyncli_free(vehl_dyncli *d)
   free(d->c);
   d->c = NULL;
   d->n = 0;
+}
+
+/* the rotor mass's threshold speed: resolved (the state re-solved along the speed) unless
+   [dynamics] threshold = scaled, and Lund's scaling at this state beside it */
+static void print_threshold(FILE *out, const vehl_dyncli *d)
+{
+  fprintf(out, "rotor_mass = %.10g kg/m\n", d->rotor_mass);
+  const char *sc = d->nroots ? "" : " (no whirl at this state: its scaling has no threshold)";
+  if (d->thr_status < 0) { /* threshold = scaled */
+    fprintf(out, "threshold_speed = %.10g rad/s (Lund's sqrt(K_eq / m) / gamma at this state, the "
+                 "coefficients assumed unchanged at that speed: [dynamics] threshold = scaled)%s\n",
+            d->omega_th, d->omega_th == 0 ? " (K_eq <= 0: unstable at any speed)" : sc);
+    return;
+  }
+  if (d->thr_status > 0)
+    fprintf(out, "# threshold speed: refused (status %d): %s\nthreshold_speed = nan rad/s "
+                 "(refused)\n", d->thr_status, d->thr_msg);
+  else {
+    const vehl_threshold *t = &d->thr;
+    fprintf(out, "# threshold speed: the journal speed at which the threshold mass is rotor_mass, "
+                 "the steady state solved at\n# every speed (load W and omega_B held; %zu steady "
+                 "and %zu frequency solves)\n", t->solves, t->frequencies);
+    const char *lim = t->entrainment_limit ? ", 10 % short of the speed where the mean film "
+                                             "speed vanishes" : "";
+    if (isinf(t->omega_J))
+      fprintf(out, "threshold_speed = inf rad/s (stable up to %.6g rad/s, the range searched%s)\n",
+              fabs(t->searched_to), lim);
+    else if (t->omega_J == 0)
+      fprintf(out, "threshold_speed = 0 rad/s (unstable down to %.6g rad/s, the range "
+                   "searched%s)\n", fabs(t->searched_to), lim);
+    else {
+      fprintf(out, "threshold_speed = %.10g rad/s\nthreshold_whirl_frequency = %.10g rad/s\n",
+              fabs(t->omega_J), t->nu);
+      if (t->jump)
+        fprintf(out, "# at a jump of the threshold mass across rotor_mass, from %.6g to %.6g kg/m "
+                     "(the steady state or the deciding whirl changes there), not a crossing\n",
+                t->m_below, t->m_above);
+    }
+  }
+  fprintf(out, "threshold_speed_scaled = %.10g rad/s (Lund's sqrt(K_eq / m) / gamma at this "
+               "state, the coefficients assumed unchanged)%s\n", d->omega_th, sc);
 }
 
 void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
@@ -107,10 +160,8 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
           d->scan.solves, d->omega_ref);
   if (!d->nroots) {
     fprintf(out, "whirl_ratio = nan (no whirl solution for Omega in [0, %.6g] rad/s: stable at "
-                 "any rotor mass)\n", d->scan.Omega_hi);
-    if (d->rotor_mass == d->rotor_mass)
-      fprintf(out, "rotor_mass = %.10g kg/m\nthreshold_speed = inf rad/s (stable at any speed)\n",
-              d->rotor_mass);
+                 "any rotor mass at this speed)\n", d->scan.Omega_hi);
+    if (d->rotor_mass == d->rotor_mass) print_threshold(out, d);
     return;
   }
   const vehl_whirl *r = &d->roots[d->primary];
@@ -121,20 +172,17 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   /* the solve leaves K an error of about 0.4 rtol of max |Z|: a K_eq below 1e-8 of max |K| has no
      sign (the full-Sommerfeld bearing's is 0 exactly, MODEL.md s. 8) */
   fprintf(out, "K_eq = %.10g N/m^2%s\n", d->K_eq, fabs(d->K_eq) <= 1e-8 * kmax ?
-          " (0 within the solve's error, below 1e-8 of max |K|: unstable at any practical mass "
-          "and speed, as the full-Sommerfeld bearing)" : "");
+          " (0 within the solve's error, below 1e-8 of max |K|: unstable at any practical mass, "
+          "as the full-Sommerfeld bearing)" : "");
   fprintf(out, "threshold_mass = %.10g kg/m%s\n", r->m_th,
           r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
-  if (d->rotor_mass == d->rotor_mass) {
-    fprintf(out, "rotor_mass = %.10g kg/m\n", d->rotor_mass);
-    fprintf(out, "threshold_speed = %.10g rad/s%s\n", d->omega_th,
-            d->omega_th == 0 ? " (K_eq <= 0: unstable at any speed)" : "");
-  }
+  if (d->rotor_mass == d->rotor_mass) print_threshold(out, d);
   const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
   for (size_t i = 0; i < nk; i++)
     if (i != d->primary)
       fprintf(out, "# another whirl solution: nu = %.10g rad/s, K_eq = %.10g N/m^2, threshold "
-                   "mass %.10g kg/m\n", d->roots[i].nu, d->roots[i].K_eq, d->roots[i].m_th);
+                   "mass %.10g kg/m%s\n", d->roots[i].nu, d->roots[i].K_eq, d->roots[i].m_th,
+              d->roots[i].K_eq > 0 ? "" : " (K_eq <= 0: no crossing for a positive mass)");
   if (d->nroots > nk) fprintf(out, "# ... %zu more whirl solutions\n", d->nroots - nk);
 }
 
@@ -180,7 +228,23 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
     } else st |= vehl_io_attr_double(f, g, "whirl_ratio", NAN, "1");
     if (d->rotor_mass == d->rotor_mass) {
       st |= vehl_io_attr_double(f, g, "rotor_mass", d->rotor_mass, "kg/m");
-      st |= vehl_io_attr_double(f, g, "threshold_speed", d->omega_th, "rad/s");
+      st |= vehl_io_attr_double(f, g, "threshold_speed_scaled", d->omega_th, "rad/s");
+      if (d->thr_status < 0) {
+        st |= vehl_io_attr_double(f, g, "threshold_speed", d->omega_th, "rad/s");
+        st |= vehl_io_attr_string(f, g, "threshold_method", "scaled: Lund's sqrt(K_eq / m) / "
+                                  "gamma at this state, the coefficients assumed unchanged");
+      } else if (d->thr_status > 0) {
+        st |= vehl_io_attr_double(f, g, "threshold_speed", NAN, "rad/s");
+        st |= vehl_io_attr_string(f, g, "threshold_refused", d->thr_msg);
+      } else {
+        st |= vehl_io_attr_double(f, g, "threshold_speed", fabs(d->thr.omega_J), "rad/s");
+        st |= vehl_io_attr_double(f, g, "threshold_whirl_frequency", d->thr.nu, "rad/s");
+        st |= vehl_io_attr_double(f, g, "threshold_search_end", fabs(d->thr.searched_to), "rad/s");
+        st |= vehl_io_attr_double(f, g, "threshold_jump", (double)d->thr.jump, "1");
+        st |= vehl_io_attr_string(f, g, "threshold_method", "resolved: the journal speed at which "
+                                  "the threshold mass is rotor_mass, the steady state solved at "
+                                  "every speed, load W and omega_B held");
+      }
     }
   }
   return st ? VEHL_EIO : VEHL_SUCCESS;

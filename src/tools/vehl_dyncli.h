@@ -29,11 +29,14 @@ typedef struct {
   char lund_msg[400];      /* why it was refused */
   size_t nroots;           /* whirl solutions found (roots; at most VEHL_DYNCLI_ROOTS kept) */
   vehl_whirl roots[VEHL_DYNCLI_ROOTS];     /* in increasing whirl frequency */
-  size_t primary;          /* the root with the smallest threshold mass (if nroots) */
+  size_t primary;          /* the deciding root (vehl_dynamics_whirl_primary; if nroots) */
   vehl_whirl_scan scan;    /* the frequency range searched and its cost */
   double K_eq, gamma, omega_th; /* Lund at the primary root ([N/m^2], [-], [rad/s]; NAN, NAN,
                                    INFINITY without a root) */
   int synchronous;         /* the frequency is the synchronous one (omega_J) */
+  int thr_status;          /* the resolved threshold speed: -1 not run, 0 done, > 0 refused */
+  vehl_threshold thr;      /* it (vehl_dynamics_threshold_speed) */
+  char thr_msg[400];       /* why it was refused */
   double residual;         /* the largest relative residual of the GMRES solves (0: dense LU) */
   double rtol;             /* their tolerance */
 } vehl_dyncli;
