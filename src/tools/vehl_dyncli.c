@@ -216,8 +216,7 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
     st |= vehl_io_attr_string(f, g, "lund_convention",
                               "Lund's threshold at the whirl frequency: the coefficients at Omega "
                               "= nu, the roots of nu(K(Omega), C(Omega)) = Omega in [0, "
-                              "lund_scan_max]; threshold_speed = sqrt(K_eq / rotor_mass) / "
-                              "whirl_ratio assumes the coefficients unchanged at that speed");
+                              "lund_scan_max]; the threshold speed as threshold_method says");
     st |= vehl_io_attr_double(f, g, "lund_scan_max", d->scan.Omega_hi, "rad/s");
     st |= vehl_io_attr_double(f, g, "whirl_solutions", (double)d->nroots, "1");
     if (d->nroots) {
