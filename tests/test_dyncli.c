@@ -219,7 +219,7 @@ static void test_good(void)
              !strstr(out, "threshold_speed"), "exit %d: %s", rc, oneline(err, 200));
   /* a light load (HS, F = 2e-5), where the rotor whirls: the threshold is at the whirl frequency,
      whatever frequencies are listed (before, the first one decided: 0 gave "unstable at any
-     speed", the synchronous default a threshold speed 6 times too high) */
+     speed", the synchronous default a threshold speed 7 times too high) */
   {
     vehl_params pl = vehl_params_paper(VEHL_PAIR_HS, 2e-5, 0.2, -0.4, N);
     vehl_workspace *wl = vehl_workspace_alloc(N);

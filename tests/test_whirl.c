@@ -6,7 +6,7 @@ A rigid rotor on the bearing whirls at the stability threshold with the frequenc
 formula; with a viscoelastic body K and C depend on the frequency, and the ones that decide the
 threshold are those at Omega = nu (paper/MODEL.md s. 8). Before this test the command line took
 them at the first listed frequency (the synchronous one by default), which at a light load put the
-threshold speed a factor 7 off, or called the rotor unstable at any speed (the coefficients at 0).
+threshold speed 7-9 times too high, or called the rotor unstable at any speed (the coefficients at 0).
 
 1. Viscoelastic HS and SS at light loads (F = 1e-4, 2e-5, N = 256): the root found by the scan and
    Brent's method is a fixed point of nu(Omega) (its defect, and nu recomputed at the root by
@@ -16,7 +16,7 @@ threshold speed a factor 7 off, or called the rotor unstable at any speed (the c
    m_th nu^2 I) = 0, holds with the impedance itself (not Lund's formula) to 1e-9 of max|Z|^2.
 2. The same points: Lund on the coefficients at omega_J (the command line's old default) puts the
    threshold speed more than 5 % off (the error the whirl search removes; measured: stable at any
-   speed at F = 1e-4, 6-8 times too high at 2e-5); at Omega = 0 it is off by 1.6-3 % at F = 1e-4
+   speed at F = 1e-4, 7-9 times too high at 2e-5); at Omega = 0 it is off by 1.6-3 % at F = 1e-4
    and unstable at any speed (K_eq <= 0) at 2e-5 (printed, not checked).
 3. Rigid bearing (coefficients independent of Omega): the root is vehl_dynamics_lund's nu at
    Omega = 0 to 1e-9; the Fig. 3 point (HS, F = 2.2e-3) has no whirl solution in the scan.

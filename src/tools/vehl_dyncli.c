@@ -35,9 +35,8 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
   d->omega_ref = fabs(run->par.omega_J);
   if (d->n && d->omega_ref > 0) {
     /* Lund at the whirl frequency: with a viscoelastic body the coefficients depend on Omega and
-       those at a listed frequency (the synchronous one by default) can put the threshold a factor
-       7 off or call an unstable rotor stable (paper/MODEL.md s. 8); the library's scan refuses
-       nothing it cannot solve */
+       those at a listed frequency (the synchronous one by default) can put the threshold 7-9
+       times too high or call an unstable rotor stable (paper/MODEL.md s. 8) */
     vehl_clear_error();
     d->lund_status = vehl_dynamics_whirl(ws, d->omega_ref, run->whirl_max, d->roots,
                                          VEHL_DYNCLI_ROOTS, &d->nroots, &d->scan);
