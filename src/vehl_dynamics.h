@@ -88,7 +88,8 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
    a scan of [0, Omega_hi] at equally spaced frequencies (Omega_hi = 0: twice the largest of
    |omega_J|, |omega_B| and the whirl frequency at Omega = 0), 16 intervals or more, the step at
    most 1/(4 tau_max) (tau_max the longest retardation time of a viscoelastic body: a Prony
-   term's compliance turns over a band of about 1/tau), at most 256; each sign change is refined
+   term's compliance turns over a band of about 1/tau), at most 256 (which wins: above Omega_hi =
+   64/tau_max the step is coarser than 1/(4 tau_max)); each sign change is refined
    by Brent's method (GSL) to |dOmega| <= 1e-10 Omega + 1e-12 Omega_hi. Where g > 0 at the end
    (the whirl frequency above the range) the range doubles, up to 4 times, then VEHL_EMAXITER
    (neither a threshold found nor one excluded); scan->Omega_hi is the range's final end. Two
