@@ -94,7 +94,7 @@ int vehl_dynamics_lund(const vehl_coefficients *c, double omega_ref, double m, d
    (the whirl frequency above the range) the range doubles, up to 4 times, then VEHL_EMAXITER
    (neither a threshold found nor one excluded); scan->Omega_hi is the range's final end. Two
    roots within one scan step of each other can be missed. 17 + about 8
-   per root frequency solves at the paper's points (3-9 cold steady solves, make bench-dynamics).
+   per root frequency solves at the paper's points (3-10 cold steady solves, make bench-dynamics).
    Up to max_roots of the *nroots roots into roots[] in increasing nu; none: stable at any rotor
    mass in that range. A coefficient solve's failure is returned with its message. For a rigid
    bearing (coefficients independent of Omega) the root is vehl_dynamics_lund's nu. */
