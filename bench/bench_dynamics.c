@@ -37,6 +37,10 @@
 4. Lund at the whirl frequency (vehl_dynamics_whirl: a scan and Brent's method), HS and
    SS at F = 1e-4 and 2e-5: its time against the cold steady solve of the same point, the root and
    the number of frequency solves.
+5. The threshold speed resolved (vehl_dynamics_threshold_speed, m = 5 kg/m: the steady state
+   solved along the journal speed), HS and SS at F = 2e-5 and 2.2e-3, N = 256 and 1024: its time
+   (one run) against the cold steady solve (best of 5), the threshold, whether it is a jump, the
+   steady and frequency solves.
 
 Benchmarks are printed, never asserted. Usage: bench_dynamics [REPEAT]
 */
@@ -297,6 +301,37 @@ int main(int argc, char **argv)
         else
           printf("%-4s %5zu %7.0e | %9.5f %9.5f %6.2f | %9.5f %6zu | %10.6f\n", q ? "SS" : "HS", N,
                  F, ts, tw, tw / ts, nr ? R[0].nu : NAN, sc.solves, tw / (double)sc.solves);
+        vehl_result_free(r);
+        vehl_workspace_free(w);
+      }
+
+  printf("# the threshold speed resolved (vehl_dynamics_threshold_speed, m = 5 kg/m): its cost against "
+         "the cold steady solve, one run each\n");
+  printf("%-4s %5s %7s | %9s %9s %7s | %10s %5s %6s %6s\n", "case", "N", "F", "solve s",
+         "thresh s", "ratio", "omega_th", "jump", "steady", "freqs");
+  for (int q = 0; q < 2; q++)
+    for (size_t N = 256; N <= 1024; N *= 4)
+      for (int f = 0; f < 2; f++) {
+        const double F = f ? 2.2e-3 : 2e-5;
+        vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, F, 0.2, -0.4, N);
+        vehl_workspace *w = vehl_workspace_alloc(N);
+        vehl_result *r = vehl_result_alloc(N);
+        vehl_solver_opts o = vehl_solver_opts_default();
+        double ts = INFINITY;
+        int st = 0;
+        for (int k = 0; k < 5 && !st; k++) {
+          const double t0 = now();
+          st = vehl_solve(w, &p, &o, r);
+          ts = fmin(ts, now() - t0);
+        }
+        vehl_threshold T;
+        const double t0 = now();
+        if (!st) st = vehl_dynamics_threshold_speed(w, &p, &o, 5.0, &T);
+        const double tt = now() - t0;
+        if (st) printf("%-4s %5zu %7.0e | status %d\n", q ? "SS" : "HS", N, F, st);
+        else
+          printf("%-4s %5zu %7.0e | %9.5f %9.3f %7.0f | %10.5f %5d %6zu %6zu\n", q ? "SS" : "HS",
+                 N, F, ts, tt, tt / ts, fabs(T.omega_J), T.jump, T.solves, T.frequencies);
         vehl_result_free(r);
         vehl_workspace_free(w);
       }
