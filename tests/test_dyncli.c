@@ -397,6 +397,28 @@ static void test_bad(void)
     check_true(lab, ok, "exit %d, left %d: %s", rc, left, oneline(err, 240));
   }
   check_true("dyncli bad inputs: all refused", n_ok == (int)n, "%d of %zu", n_ok, n);
+  /* with an accuracy target (the package picks N for the steady quantities) the coefficients
+     were silently not computed, exit 0: now refused, naming the keys */
+  {
+    char ini[300], a2[1024];
+    snprintf(ini, sizeof ini, "%s/acc.ini", tmp);
+    FILE *fa = fopen(ini, "w");
+    if (fa) { fputs("[case]\naccuracy = 1e-3\n", fa); fclose(fa); }
+    const char *extra[2] = {"--frequencies=0", "--coefficients %s"};
+    const char *msg[2] = {"[dynamics] needs a fixed grid (case.N), not case.accuracy",
+                          "the dynamic coefficients need a fixed grid (case.N), not case.accuracy"};
+    for (int k = 0; k < 2; k++) {
+      char e2[400];
+      snprintf(e2, sizeof e2, extra[k], x);
+      snprintf(a2, sizeof a2, "%s %s", ini, e2);
+      int rc = vehl(a2);
+      char lab[160];
+      snprintf(lab, sizeof lab, "dyncli with case.accuracy (%s): refused, exit 2, nothing written",
+               k ? "--coefficients" : "[dynamics]");
+      check_true(lab, rc == 2 && strstr(err, msg[k]) && !exists(x) && !tmp_left(x),
+                 "exit %d: %s", rc, oneline(err, 200));
+    }
+  }
   /* a frequency too small, or too large, for the damping (found after the steady solve, whose
      summary is printed): exit 2, the message, no CSV and no HDF5 file */
   char args[1024], h5[320];

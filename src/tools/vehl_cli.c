@@ -402,6 +402,9 @@ int main(int argc, char **argv)
   if (rc == EXIT_OK && coeffs && (run.n || run.study))
     rc = bad("--coefficients %s: the dynamic coefficients apply to a single solve, not to a "
              "[sweep] or [study]%s", coeffs, "");
+  if (rc == EXIT_OK && coeffs && run.accuracy > 0)
+    rc = bad("--coefficients %s: the dynamic coefficients need a fixed grid (case.N), not "
+             "case.accuracy, which picks the model for the steady quantities only%s", coeffs, "");
   if (rc == EXIT_OK && coeffs && run.par.mode != VEHL_MODE_EHL)
     rc = bad("--coefficients %s: the dynamic coefficients need a lubricated contact (mode = "
              "ehl)%s", coeffs, "");

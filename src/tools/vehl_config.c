@@ -964,6 +964,9 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
                             : lookup(c, "dynamics.whirl_max") ? "dynamics.whirl_max"
                                                                : "dynamics.rtol"));
   if (several) return 0;
+  if (given && run->accuracy > 0) /* vehl_cli's accuracy solve computes no coefficients */
+    return fail(c, "%s: [dynamics] needs a fixed grid (case.N), not case.accuracy, which picks "
+                "the model for the steady quantities only", where_of(c, "case.accuracy"));
   if (given && run->par.mode != VEHL_MODE_EHL)
     return fail(c, "%s: [dynamics] needs a lubricated contact (mode = ehl)",
                 where_of(c, "case.mode"));
