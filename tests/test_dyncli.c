@@ -357,6 +357,7 @@ static void test_bad(void)
     {"--rotor_mass=0", 2, "dynamics.rotor_mass = 0: must be > 0 (kg/m)"},
     {"--whirl_max=0", 2, "dynamics.whirl_max = 0: must be > 0 and <= 1e6 (rad/s)"},
     {"--threshold=exact", 2, "dynamics.threshold = exact: must be one of resolved | scaled"},
+    {"--threshold=scaled", 2, "dynamics.threshold applies only with dynamics.rotor_mass"},
     {"--whirl_max=1e7", 2, "dynamics.whirl_max = 1e+07: must be > 0 and <= 1e6 (rad/s)"},
     {"--rotor_mass=-3", 2, "dynamics.rotor_mass = -3: must be > 0"},
     {"--rtol=0", 2, "dynamics.rtol = 0: must be in [1e-12, 1e-3]"},

@@ -983,6 +983,9 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   static const char *thr[] = {"resolved", "scaled", 0};
   int tm;
   if (get_enum(c, "dynamics.threshold", thr, 0, &tm)) return VEHL_EINVAL;
+  if (lookup(c, "dynamics.threshold") && !gm)
+    return fail(c, "%s: dynamics.threshold applies only with dynamics.rotor_mass",
+                where_of(c, "dynamics.threshold"));
   run->threshold_scaled = tm;
   double rt;
   int gr;
