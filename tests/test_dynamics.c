@@ -28,6 +28,8 @@
    Richardson-extrapolated differences of the values.
 10. Small frequencies: K, C at 1e-6 and 1e-4 |omega_J| against K(0), C(0) (the increment from
    Omega = 0), GMRES and dense; a frequency too small for the damping is refused.
+11. Frame covariance: with the load (and the supply) turned by 90 degrees, K and C turn as
+   tensors, R K R^T, and Lund's whirl frequency and threshold mass stay (N = 64 dense, 256 GMRES).
 */
 #include "check.h"
 #include "vehl.h"
@@ -559,6 +561,56 @@ void test_dynamics(void)
     }
     vehl_result_free(r);
     vehl_workspace_free(w);
+  }
+
+  /* 11. frame covariance: the load turned by 90 degrees (N/4 arcs, the supply with it) turns
+     the state by the same angle, so K and C must turn as tensors, K' = R K R^T, and Lund's
+     whirl frequency and threshold mass, frame invariants, must not change. A property check
+     without a reference: the angles of the right-hand sides and of the force (cos, sin of
+     theta at each arc), the shifted compliances and the dense and GMRES paths all enter it (N =
+     64 dense, 256 GMRES); a reflection of y would pass it (R S = -S R for S = diag(1, -1)),
+     which tests 1-3 catch */
+  for (int g = 0; g < 2; g++) {
+    const size_t N = g ? 256 : 64;
+    double dev = 0, dw = 0;
+    int st = 0;
+    vehl_coefficients cc[2][2];
+    vehl_whirl wr[2][2];
+    size_t nw[2] = {0, 0};
+    for (int t = 0; t < 2; t++) {
+      vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2e-5, 0.2, -0.4, N);
+      p.load_angle = t ? 0.0 : -M_PI / 2;
+      vehl_workspace *w = vehl_workspace_alloc(N);
+      vehl_result *r = vehl_result_alloc(N);
+      const double Om[2] = {0, p.omega_J};
+      st |= vehl_solve(w, &p, &o, r);
+      if (!st) st |= vehl_dynamics_coefficients(w, Om, 2, cc[t]);
+      if (!st) st |= vehl_dynamics_whirl(w, p.omega_J, 0, wr[t], 2, &nw[t], NULL);
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+    }
+    for (int k = 0; k < 2 && !st; k++) {
+      /* R = [0 -1; 1 0]: (R A R^T) = [a11 -a10; -a01 a00] */
+      const double *K = cc[0][k].K, *C = cc[0][k].C, *K2 = cc[1][k].K, *C2 = cc[1][k].C;
+      const double RK[4] = {K[3], -K[2], -K[1], K[0]}, RC[4] = {C[3], -C[2], -C[1], C[0]};
+      double mk = 0, mc = 0, ek = 0, ec = 0;
+      for (int j = 0; j < 4; j++) {
+        mk = fmax(mk, fabs(K2[j])); mc = fmax(mc, fabs(C2[j]));
+        ek = fmax(ek, fabs(RK[j] - K2[j])); ec = fmax(ec, fabs(RC[j] - C2[j]));
+      }
+      dev = fmax(dev, fmax(ek / mk, ec / mc));
+    }
+    if (!st && nw[0] == 1 && nw[1] == 1)
+      dw = fmax(fabs(wr[0][0].nu - wr[1][0].nu) / wr[1][0].nu,
+                fabs(wr[0][0].m_th - wr[1][0].m_th) / wr[1][0].m_th);
+    char nm[200];
+    snprintf(nm, sizeof nm, "dynamics frame covariance, SS F = 2e-5, N = %zu (%s): K, C at Omega = "
+             "0, omega_J with the load turned 90 deg vs R K R^T (rel.)", N, g ? "GMRES" : "dense");
+    check_close(nm, st ? INFINITY : dev, 0, 0, 1e-9, "tensors under a rotation of the frame");
+    snprintf(nm, sizeof nm, "dynamics frame covariance, N = %zu: Lund's whirl frequency and "
+             "threshold mass unchanged (rel.)", N);
+    check_close(nm, st || nw[0] != 1 || nw[1] != 1 ? INFINITY : dw, 0, 0, 1e-9,
+                "frame invariants (one whirl root each)");
   }
 
   /* 4. elastic limit: tau -> 0 gives the elastic E_0 body's impedance at every frequency */
