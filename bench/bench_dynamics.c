@@ -62,6 +62,20 @@ static double now(void)
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+/* the cold steady solve of p on w, best of rep (tables 4 and 5); its status into *st */
+static double cold_solve(vehl_workspace *w, const vehl_params *p, vehl_result *r, int rep, int *st)
+{
+  const vehl_solver_opts o = vehl_solver_opts_default();
+  double ts = INFINITY;
+  *st = 0;
+  for (int k = 0; k < rep && !*st; k++) {
+    const double t0 = now();
+    *st = vehl_solve(w, p, &o, r);
+    ts = fmin(ts, now() - t0);
+  }
+  return ts;
+}
+
 /* steady force [N/m] at the journal centre moved by (dx, dy) [m]; the number of pressurised arcs
    and their states into st (N) */
 static int force_at(vehl_workspace *w, double dx, double dy, double F[2], int *state)
@@ -283,18 +297,15 @@ int main(int argc, char **argv)
         vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, F, 0.2, -0.4, N);
         vehl_workspace *w = vehl_workspace_alloc(N);
         vehl_result *r = vehl_result_alloc(N);
-        vehl_solver_opts o = vehl_solver_opts_default();
-        double ts = INFINITY, tw = INFINITY;
+        double tw = INFINITY;
         vehl_whirl R[2];
         size_t nr = 0;
         vehl_whirl_scan sc = {0, 0, 0, 0, 0};
-        int st = 0;
-        for (int k = 0; k < REPEAT && !st; k++) {
-          double t0 = now();
-          st = vehl_solve(w, &p, &o, r);
-          ts = fmin(ts, now() - t0);
-          t0 = now();
-          if (!st) st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 2, &nr, &sc);
+        int st;
+        const double ts = cold_solve(w, &p, r, REPEAT, &st);
+        for (int k = 0; k < REPEAT && !st; k++) { /* the search about the solved state */
+          const double t0 = now();
+          st = vehl_dynamics_whirl(w, p.omega_J, 0, R, 2, &nr, &sc);
           tw = fmin(tw, now() - t0);
         }
         if (st) printf("%-4s %5zu %7.0e | status %d\n", q ? "SS" : "HS", N, F, st);
@@ -316,14 +327,9 @@ int main(int argc, char **argv)
         vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, F, 0.2, -0.4, N);
         vehl_workspace *w = vehl_workspace_alloc(N);
         vehl_result *r = vehl_result_alloc(N);
-        vehl_solver_opts o = vehl_solver_opts_default();
-        double ts = INFINITY;
-        int st = 0;
-        for (int k = 0; k < 5 && !st; k++) {
-          const double t0 = now();
-          st = vehl_solve(w, &p, &o, r);
-          ts = fmin(ts, now() - t0);
-        }
+        const vehl_solver_opts o = vehl_solver_opts_default();
+        int st;
+        const double ts = cold_solve(w, &p, r, 5, &st);
         vehl_threshold T;
         const double t0 = now();
         if (!st) st = vehl_dynamics_threshold_speed(w, &p, &o, 5.0, &T);

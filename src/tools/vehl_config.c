@@ -953,16 +953,15 @@ static int resolve_accuracy(const vehl_config *c, vehl_run *run, int sweep, int 
    rotor mass; a single solve in EHL only */
 static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
 {
-  int given = 0;
-  for (size_t i = 0; i < c->n; i++) given |= !strncmp(c->e[i].key, "dynamics.", 9);
+  const entry *first = NULL; /* the first [dynamics] key given, named in a refusal */
+  for (size_t i = 0; i < c->n && !first; i++)
+    if (!strncmp(c->e[i].key, "dynamics.", 9)) first = &c->e[i];
+  const int given = first != NULL;
   run->dynamics = given;
   run->rotor_mass = NAN;
   if (given && several)
     return fail(c, "%s: [dynamics] applies to a single solve, not to a [sweep] or [study]",
-                where_of(c, lookup(c, "dynamics.frequencies") ? "dynamics.frequencies"
-                            : lookup(c, "dynamics.rotor_mass") ? "dynamics.rotor_mass"
-                            : lookup(c, "dynamics.whirl_max") ? "dynamics.whirl_max"
-                                                               : "dynamics.rtol"));
+                first->where);
   if (several) return 0;
   if (given && run->accuracy > 0) /* vehl_cli's accuracy solve computes no coefficients */
     return fail(c, "%s: [dynamics] needs a fixed grid (case.N), not case.accuracy, which picks "

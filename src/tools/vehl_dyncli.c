@@ -51,12 +51,14 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
     d->omega_th = INFINITY;
     const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
     d->primary = vehl_dynamics_whirl_primary(d->roots, nk);
-    if (nk) {
+    if (nk) { /* Lund's scaling on the deciding root's coefficients (1 kg/m without a mass;
+                 their C passed the same check at the root) */
       const vehl_whirl *r = &d->roots[d->primary];
+      double keq, gam;
+      vehl_dynamics_lund(&r->c, d->omega_ref, run->rotor_mass == run->rotor_mass ?
+                         run->rotor_mass : 1.0, &keq, &gam, &d->omega_th);
       d->K_eq = r->K_eq;
       d->gamma = r->gamma;
-      d->omega_th = r->K_eq > 0 ? sqrt(r->K_eq / (run->rotor_mass == run->rotor_mass ?
-                                                   run->rotor_mass : 1.0)) / r->gamma : 0.0;
     }
     if (run->rotor_mass != run->rotor_mass) d->omega_th = NAN;
     /* the threshold speed with the state re-solved at every speed (Lund's scaling above assumes
