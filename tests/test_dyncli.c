@@ -375,6 +375,17 @@ static void test_bad(void)
     {"--coefficients", 2, "--coefficients needs a file name"},
     {"--coefficients %T/x.csv --coefficients=%T/y.csv", 2, "given twice"},
     {"--coefficients examples/hs.ini", 2, "is the configuration file"},
+    /* the same file as -o spelt otherwise: the CSV replaced the HDF5 result, exit 0 (found by
+       an audit, session 9; the check compared the strings) */
+    {"-o %T/y.csv --coefficients %T/./y.csv", 2, "is the configuration file or the output"},
+    {"-o %T/y.csv --coefficients %T//y.csv", 2, "is the configuration file or the output"},
+    /* JFO: refused before the solve, naming the key (it was after the solve, exit 2, with the
+       summary printed and dynamics.frequencies named) */
+    {"--cavitation=jfo --coefficients %T/x.csv", 2,
+     "case.cavitation = jfo: the dynamic coefficients (--coefficients) need cavitation = "
+     "reynolds or none"},
+    {"--cavitation=jfo --frequencies=0", 2,
+     "case.cavitation = jfo: the dynamic coefficients ([dynamics]) need cavitation = reynolds"},
   };
   const size_t n = sizeof cases / sizeof *cases;
   int n_ok = 0;
@@ -438,6 +449,20 @@ static void test_bad(void)
                         !tmp_left(h5),
                "exit %d, csv %d, h5 %d: %s", rt, exists(x), exists(h5), oneline(err, 240));
   }
+  /* the synchronous default at a tiny journal speed: the message says where the frequency
+     came from (the user gave no frequencies) */
+  snprintf(args, sizeof args, "examples/hs.ini --N=128 --w_J=1e-12 --coefficients %s", x);
+  int rs = vehl(args);
+  check_true("dyncli synchronous Omega = omega_J too small: exit 2, the default named, no CSV",
+             rs == 2 && strstr(err, "dynamics.frequencies = synchronous (Omega = omega_J, the "
+                               "default): dynamics: Omega = ") && !exists(x) && !tmp_left(x),
+             "exit %d: %s", rs, oneline(err, 240));
+  /* standard output on a full disk: exit 3 and no CSV either (the CSV was kept, exit 3) */
+  snprintf(args, sizeof args, "%s examples/hs.ini --N=128 --coefficients %s > /dev/full", bin(), x);
+  rs = sh(args);
+  check_true("dyncli stdout on a full disk: exit 3, no CSV, no temporary",
+             rs == 3 && strstr(err, "cannot write the standard output") && !exists(x) &&
+                 !tmp_left(x), "exit %d, csv %d: %s", rs, exists(x), oneline(err, 200));
   /* a stopped solve: exit 1, no CSV, no temporary */
   snprintf(args, sizeof args, "examples/hs.ini --N=128 --max_iter=1 --coefficients %s", x);
   int rc = vehl(args);

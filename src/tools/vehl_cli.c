@@ -362,6 +362,36 @@ static int same_file(const char *a, const char *b)
          sa.st_ino == sb.st_ino;
 }
 
+/* the directory part of path resolved (realpath) and its last component, into out; 0 if the
+   directory does not resolve */
+static int resolved_name(const char *path, char *out, size_t nout)
+{
+  const char *slash = strrchr(path, '/');
+  char dir[4096];
+  const size_t nd = slash ? (size_t)(slash - path) : 0;
+  if (nd >= sizeof dir) return 0;
+  if (slash) { memcpy(dir, path, nd); dir[nd] = '\0'; }
+  char *rd = realpath(slash ? (nd ? dir : "/") : ".", NULL);
+  if (!rd) return 0;
+  const int n = snprintf(out, nout, "%s/%s", rd, slash ? slash + 1 : path);
+  free(rd);
+  return n > 0 && (size_t)n < nout;
+}
+
+/* two output paths naming one file however spelt (./x.h5, an absolute path, a symlink): by
+   device and inode when both exist, else by the resolved directory and the name */
+static int same_target(const char *a, const char *b)
+{
+  if (!a || !b) return 0;
+  if (!strcmp(a, b)) return 1;
+  struct stat sa, sb;
+  const int ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
+  if (ea && eb) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (ea != eb) return 0;
+  char ra[8192], rb[8192];
+  return resolved_name(a, ra, sizeof ra) && resolved_name(b, rb, sizeof rb) && !strcmp(ra, rb);
+}
+
 int main(int argc, char **argv)
 {
   vehl_args args;
@@ -408,7 +438,11 @@ int main(int argc, char **argv)
   if (rc == EXIT_OK && coeffs && run.par.mode != VEHL_MODE_EHL)
     rc = bad("--coefficients %s: the dynamic coefficients need a lubricated contact (mode = "
              "ehl)%s", coeffs, "");
-  if (rc == EXIT_OK && coeffs && (same_file(coeffs, config) || (output && !strcmp(coeffs, output))))
+  if (rc == EXIT_OK && (coeffs || run.dynamics) && run.par.cavitation == VEHL_CAV_JFO)
+    rc = bad("case.cavitation = jfo: the dynamic coefficients (%s) need cavitation = reynolds "
+             "or none (the mass-conserving film has no linearisation here: paper/MODEL.md s. 8)%s",
+             coeffs ? "--coefficients" : "[dynamics]", "");
+  if (rc == EXIT_OK && coeffs && (same_file(coeffs, config) || same_target(coeffs, output)))
     rc = bad("--coefficients %s: is the configuration file or the output %s: refused", coeffs,
              same_file(coeffs, config) ? config : output);
   if (rc == EXIT_OK && coeffs) rc = check_output("coefficients", coeffs);
@@ -494,7 +528,9 @@ int main(int argc, char **argv)
         int sd = vehl_dyncli_compute(ws, &run, &dyn);
         if (sd == VEHL_EINVAL) { /* a request the model cannot answer (too small a frequency, a
                                     cavitation model without a linearisation): bad input */
-          fprintf(stderr, "vehl: dynamics.frequencies: %s\n", vehl_last_error());
+          fprintf(stderr, "vehl: dynamics.frequencies%s: %s\n",
+                  run.freq_synchronous ? " = synchronous (Omega = omega_J, the default)" : "",
+                  vehl_last_error());
           stopped = refused = 1;
         } else if (sd) {
           fprintf(stderr, "vehl: dynamic coefficients stopped: %s (status %d)%s%s\n",
@@ -541,7 +577,8 @@ int main(int argc, char **argv)
   }
   int code = refused ? EXIT_USAGE : stopped ? EXIT_STOPPED : EXIT_OK;
   if (stdout_failed()) { code = EXIT_IO; io = 1; } /* and no file: the run did not complete */
-  int csv_ok = !stopped; /* the CSV is renamed into place only when the whole run succeeded */
+  int csv_ok = code == EXIT_OK; /* the CSV is renamed into place only when the whole run
+                                   succeeded, its standard output included */
   if (f) {
     io |= vehl_io_attr_string(f, "/", "config", dump);
     if (run.E_ref == run.E_ref) io |= vehl_io_attr_double(f, "/", "E_ref", run.E_ref, "Pa");
