@@ -64,6 +64,33 @@ int main(int argc, char **argv)
     vehl_result *r = vehl_result_alloc(par.N);
     st = w && r ? vehl_solve(w, &par, &run.opt, r) : VEHL_ENOMEM;
     if (!st) st = vehl_dynamics_coefficients(w, Om, n, c);
+    /* the grid error by halving (as vehl's [dynamics] error_estimate): the state and the
+       coefficients again on N/2 arcs; per frequency max_ab |Z_ab(N) - Z_ab(N/2)| / max_ab
+       |Z_ab(N)| for K and C, the largest over the frequencies (an estimate, not a bound: the
+       error is first order and oscillates with N, paper/MODEL.md s. 8) */
+    double eK = 0, eC = 0;
+    if (!st) {
+      vehl_params ph = par;
+      ph.N = par.N / 2;
+      vehl_workspace *wh = vehl_workspace_alloc(ph.N);
+      vehl_result *rh = vehl_result_alloc(ph.N);
+      vehl_coefficients *ch = malloc(n * sizeof *ch);
+      st = ph.N < 32 ? VEHL_EINVAL : wh && rh && ch ? vehl_solve(wh, &ph, &run.opt, rh)
+                                                    : VEHL_ENOMEM;
+      if (!st) st = vehl_dynamics_coefficients(wh, Om, n, ch);
+      for (size_t i = 0; i < n && !st; i++) {
+        double mk = 0, mc = 0, dk = 0, dc = 0;
+        for (int j = 0; j < 4; j++) {
+          mk = fmax(mk, fabs(c[i].K[j])); dk = fmax(dk, fabs(c[i].K[j] - ch[i].K[j]));
+          mc = fmax(mc, fabs(c[i].C[j])); dc = fmax(dc, fabs(c[i].C[j] - ch[i].C[j]));
+        }
+        eK = fmax(eK, mk > 0 ? dk / mk : dk);
+        eC = fmax(eC, mc > 0 ? dc / mc : dc);
+      }
+      free(ch);
+      vehl_result_free(rh);
+      vehl_workspace_free(wh);
+    }
     char g[40];
     snprintf(g, sizeof g, "/%.2s", pname[k]);
     if (!st) st = vehl_io_write_solution(f, g, &par, r);
@@ -86,6 +113,12 @@ int main(int argc, char **argv)
         st |= vehl_io_write_array(f, gd, nm, v, n, "1");
       }
       st |= vehl_io_attr_double(f, gd, "omega", om, "rad/s");
+      st |= vehl_io_attr_double(f, gd, "err_K_max", eK, "1");
+      st |= vehl_io_attr_double(f, gd, "err_C_max", eC, "1");
+      st |= vehl_io_attr_string(f, gd, "error_estimate",
+                                "err_K_max, err_C_max: the largest over the frequencies of max_ab "
+                                "|Z_ab(N) - Z_ab(N/2)| / max_ab |Z_ab(N)| for K and C, the state "
+                                "and coefficients solved again on N/2 arcs (an estimate)");
       /* K and C are even in Omega (a real system): the largest odd part, a check */
       double odd = 0, big = 0;
       for (size_t i = 0; i < n; i++)
@@ -100,10 +133,11 @@ int main(int argc, char **argv)
       for (size_t i = 0; i < n; i++) if (fabs(ratio[i] - 1) < fabs(ratio[i1] - 1)) i1 = i;
       const double sK = par.c / par.W, sC = par.c * om / par.W;
       printf("fig8 %s: eps = %.4f, N = %zu; at Omega/omega_J = %g: K c/W = [%.4g %.4g; %.4g %.4g], "
-             "C c omega/W = [%.4g %.4g; %.4g %.4g]; odd part of K, C %.1e (of %.3g)\n", g + 1,
+             "C c omega/W = [%.4g %.4g; %.4g %.4g]; odd part of K, C %.1e (of %.3g); grid "
+             "error (N vs N/2, largest over Omega) K %.1e, C %.1e\n", g + 1,
              r->eps, par.N, ratio[i1], c[i1].K[0] * sK, c[i1].K[1] * sK, c[i1].K[2] * sK,
              c[i1].K[3] * sK, c[i1].C[0] * sC, c[i1].C[1] * sC, c[i1].C[2] * sC, c[i1].C[3] * sC,
-             odd, big);
+             odd, big, eK, eC);
     }
     vehl_result_free(r);
     vehl_workspace_free(w);

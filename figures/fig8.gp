@@ -12,13 +12,17 @@ names = "kxx kxy kyx kyy cxx cxy cyx cyy"
 spec = ""
 do for [i=1:4] { do for [j=1:8] { spec = spec . h5pre(sprintf("/%s/dynamics", word("HH HS SH SS", i)), sprintf("ratio %s_nd", word(names, j))) } }
 eval h5load(spec)
+sum_err(g) = sprintf(" %s %.2g %%, %.2g %%", g, attr("/" . g . "/dynamics", "err_K_max") * 100, \
+  attr("/" . g . "/dynamics", "err_C_max") * 100)
 fnote = conv_supply("/HS") . "; " . conv_n1("/HS") . "; cavitation boundary held (MODEL.md s. 8); " . \
   "K, C even in {/Symbol W} (real system); N = " . attr("/HS", "N")
+errline = "grid error (N vs N/2 arcs, largest over {/Symbol W}) of K, C:" . \
+  sum_err("HH") . ";" . sum_err("HS") . ";" . sum_err("SH") . ";" . sum_err("SS")
 do for [fmt in "pdf png"] {
   if (fmt eq "pdf") { set terminal pdfcairo size 9in,5in font ",8" } else { set terminal pngcairo size 1500,840 font ",11" }
   set output sprintf("%s.%s.tmp", out, fmt)
   fnfont = (fmt eq "pdf") ? ",7" : ",10"; eval footnote(fnote)
-  set multiplot layout 2,4 title "Fig. 8: dynamic stiffness K c/W and damping C c{/Symbol w}/W, {/Symbol w} = |{/Symbol w}_J|, F = 2.2e-3, w_B = 0.2, w_J = -0.4"
+  set multiplot layout 2,4 title "Fig. 8: dynamic stiffness K c/W and damping C c{/Symbol w}/W, {/Symbol w} = |{/Symbol w}_J|, F = 2.2e-3, w_B = 0.2, w_J = -0.4\n" . errline
   set xrange [-2:2]; set xtics 1; set grid lc rgb "#dddddd"
   do for [j=1:8] {
     q = word(names, j)

@@ -61,6 +61,7 @@ REGRESS_DESC_fig4 = Fig. 4: SS contours at the Fig. 3 point
 REGRESS_DESC_fig5 = Fig. 5: HS, F = 2.2e-3, increasing |w_J|
 REGRESS_DESC_fig6 = Fig. 6: HS sweeps in |w_J| at F = 1e-3, 2.2e-3, 4e-3
 REGRESS_DESC_fig7 = Fig. 7: HS, w_J = -0.4, upward and downward load sweeps across the folds (issue 11)
+REGRESS_DESC_fig8 = Fig. 8: the steady states of the dynamic-coefficient figure (HH, HS, SH, SS at the Fig. 3 point)
 REGRESS_DESC_fig9 = Fig. 9: HS with a liner bonded in a rigid housing, t/R_B sweep and the Fig. 3 table (issue 15)
 REGRESS_DESC_fig10 = Fig. 10: Reynolds vs JFO cavitation, supply opposite the load and at the maximum film, HS at the Fig. 3 point
 bless: $(FIGS:%=data/%.h5) $(B)/vehl_regress

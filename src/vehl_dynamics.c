@@ -146,6 +146,9 @@ typedef struct {
 
 #define DYN_INCR 0.05 /* |Omega| / omega_eff below which the response is solved for as the increment
                          from Omega = 0 (below) */
+#define DYN_CTOL 4.0 /* |Omega| / omega_eff below which a direct solve's tolerance is tightened
+                        by |Omega| / (DYN_CTOL omega_eff) (respond) */
+#define DYN_RTOL_MIN 1e-12 /* ... but not below this (the products' round-off floor) */
 #define DYN_DAMPING_MIN 1e-8 /* the least share of |Z| the damping term Omega C must hold at a
                                non-zero frequency (round-off leaves C about 1e-17 / share: 1e-9) */
 #define DYN_KRYLOV_MIN 128 /* N from which GMRES (vehl_dynamics_krylov.c) replaces the dense LU
@@ -330,8 +333,15 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
         X0[i] = sw->X[0][i] + (t != 0 ? t * (sw->X[0][i] - sw->X[1][i]) : 0);
     }
     double rr = 0;
+    /* the damping's share of Z is about |Omega| / omega_eff: a direct solve (no base) below
+       DYN_CTOL omega_eff stops at rtol |Omega| / (DYN_CTOL omega_eff) (floored at DYN_RTOL_MIN),
+       so that C keeps the solve's relative error rtol (measured before, SS N = 256, rtol 1e-6:
+       |dC| / max |C| = 115 rtol at Omega = 0.05 omega_eff, 8 rtol at 0.5 omega_eff, HS) */
+    double rtol = vehl_dyn_rtol(w);
+    if (!Xb && Omega != 0 && fabs(Omega) < DYN_CTOL * weff)
+      rtol = fmax(rtol * fabs(Omega) / (DYN_CTOL * weff), fmin(rtol, DYN_RTOL_MIN));
     if (!sk) sk = vehl_dyn_krylov(w, idx, n, pack ? 1 : 2, s, ds, col + N, dlam, B,
-                                  dZ ? B + (pack ? nn : 2 * nn) : NULL, X0, Xb, &kits, &rr);
+                                  dZ ? B + (pack ? nn : 2 * nn) : NULL, X0, Xb, rtol, &kits, &rr);
     if (pack && !sk) { /* unpack: X_b = Re, Im of B; dX_b = i Re, i Im of the derivative's */
       for (size_t ii = n; ii-- > 0;) {
         const double complex x = B[ii], d = B[nn + ii];
@@ -372,7 +382,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       vehl_errorf(__FILE__, __LINE__, st = VEHL_EMAXITER, "dynamics: GMRES did not converge at "
                   "Omega = %g rad/s (N = %zu, %zu pressurised arcs; relative residual %.2e after "
                   "%zu iterations, tolerance %g) and the dense fallback is limited to %d arcs",
-                  Omega, N, n, rr, kits, vehl_dyn_rtol(w), DYN_DENSE_FALLBACK_MAX);
+                  Omega, N, n, rr, kits, rtol, DYN_DENSE_FALLBACK_MAX);
     else st = film_column(P, N, Omega, col, col + N); /* the dense fallback */
     if (!st && !(A = malloc(nn * nn * sizeof *A))) st = VEHL_ENOMEM;
   }

@@ -56,8 +56,11 @@ int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4]
 /* The relative residual at which each GMRES solve (N >= 128) stops, rtol in [1e-12, 1e-3]
    (default VEHL_DYNAMICS_RTOL; kept by the workspace for its later calls): the solve ends when
    GMRES's estimate is below rtol and the true residual below 10 rtol (or at the round-off floor,
-   below). The coefficients' error from the solve is at most about 0.4 rtol relative to max |Z|
-   (measured, make bench-dynamics); the dense LU (N < 128) is exact and ignores it. Returns
+   below). The coefficients' error from the solve: Z within about 1 rtol of max |Z|, C within
+   1.5 rtol of max |C| (C(0) 4 rtol) (measured over HS, SH, SS, N = 256, 512, rtol 1e-3 .. 1e-6,
+   Omega = 0 .. 10 omega_eff; below 4 omega_eff, where the damping is a small share of Z, each
+   solve is held to rtol |Omega| / (4 omega_eff), at least 1e-12, for that); the dense LU
+   (N < 128) is exact and ignores it. Returns
    VEHL_EINVAL (and changes nothing) outside that range. */
 #define VEHL_DYNAMICS_RTOL 1e-11
 int vehl_dynamics_set_tolerance(vehl_workspace *ws, double rtol);
@@ -68,7 +71,7 @@ int vehl_dynamics_set_tolerance(vehl_workspace *ws, double rtol);
    Each solve stops at its tolerance, or where its residual stalls at the round-off floor of the
    FFT products, if that is at most 1e-7 (the floor rises with N: at the Fig. 3 point ~1e-10 at
    N = 4096, 5e-10 at 16384, 1e-8 at 65536, above 1e-7 at 2^18, refused there); the coefficients'
-   error from the solve is at most about 0.4 of it relative to max |Z|. */
+   error from the solve is at most about 1 of it relative to max |Z| (above). */
 double vehl_dynamics_residual(const vehl_workspace *ws);
 
 /* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's

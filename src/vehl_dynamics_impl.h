@@ -44,12 +44,14 @@ static inline double vehl_dyn_rtol(const vehl_workspace *w)
    eigenvalues at Omega (vehl_dyn_film_eigenvalues), dlam their derivative (or NULL); s, ds the
    squeeze factor and its derivative; X0 (n x nb) a start for the solve (a nearby frequency's
    responses) or NULL (zero); Xb (n x nb, real) a base: the solve is for the increment, A dX = B
-   - A Xb, and X = Xb + dX returned (small frequencies, vehl_dynamics.c), or NULL. *its counts
+   - A Xb, and X = Xb + dX returned (small frequencies, vehl_dynamics.c), or NULL. rtol: the
+   relative residual at which the solves stop (vehl_dynamics.c: tightened at small frequencies,
+   below DYN_CTOL omega_eff). *its counts
    the GMRES iterations. Returns 0, or non-zero for the dense fallback (lam, dlam are scaled). */
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, int nb, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, const double complex *X0,
-                    const double *Xb, size_t *its, double *rres);
+                    const double *Xb, double rtol, size_t *its, double *rres);
 
 /* vehl_dynamics_la.c: sum_t conj(a_t) b_t; y -= d x; the 2-norm; LU x = P b (dgetrf's factors,
    m x m) for four right-hand sides stored row by row, r[4 i + c], r 32-byte aligned */

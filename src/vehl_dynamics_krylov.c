@@ -570,7 +570,7 @@ static int cache_get(vehl_workspace *w, const size_t *idx, size_t n, kry **out)
 int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, int nb, double complex s,
                     double complex ds, double complex *lam, double complex *dlam,
                     double complex *B, double complex *dB, const double complex *X0,
-                    const double *Xb, size_t *its, double *rres)
+                    const double *Xb, double rtol, size_t *its, double *rres)
 {
   kry *kp = NULL;
   int st = cache_get(w, idx, n, &kp);
@@ -585,7 +585,7 @@ int vehl_dyn_krylov(vehl_workspace *w, const size_t *idx, size_t n, int nb, doub
   k.s = s;
   k.tq = 1;
   k.rres = 0;
-  k.rtol = vehl_dyn_rtol(w);
+  k.rtol = rtol;
   if (!st) st = kry_setup(&k);
   const size_t nv = (size_t)nb * n;
   double complex *X = st ? NULL : malloc(nv * sizeof *X);

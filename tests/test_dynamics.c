@@ -467,6 +467,43 @@ void test_dynamics(void)
     vehl_workspace_free(w);
   }
 
+  /* 8b. the damping at a user tolerance, just above the increment's range (0.05 omega_eff):
+     C = Im Z / Omega is a share |Omega| / omega_eff of Z, so a direct solve to rtol left C an
+     error of about 5 rtol omega_eff / |Omega| (measured before the fix: 115 rtol at SS, N = 256,
+     Omega = 0.0101 rad/s, rtol 1e-6; HS 8 rtol at 0.5 omega_eff). Now the solve's tolerance is
+     tightened below 4 omega_eff: C within 1.4 rtol of max |C| (measured over HS, SH, SS, N = 256,
+     512, rtol 1e-3 .. 1e-6, Omega = 0.002 .. 2 rad/s); the bound here 3 rtol. */
+  {
+    const size_t N = 256;
+    const vehl_pairing pr[2] = {VEHL_PAIR_SS, VEHL_PAIR_HS};
+    double worst = 0;
+    int st = 0;
+    for (int q = 0; q < 2; q++) {
+      vehl_params p = vehl_params_paper(pr[q], 2.2e-3, 0.2, -0.4, N);
+      vehl_workspace *w = vehl_workspace_alloc(N);
+      vehl_result *r = vehl_result_alloc(N);
+      st |= vehl_solve(w, &p, &o, r);
+      const double weff = 2 * fabs(w->ubar) / p.R_B;
+      const double Om[4] = {0.0505 * weff, 0.1 * weff, 0.5 * weff, 2 * weff};
+      vehl_coefficients c0[4], c1[4];
+      st |= vehl_dynamics_coefficients(w, Om, 4, c0);
+      st |= vehl_dynamics_set_tolerance(w, 1e-6);
+      st |= vehl_dynamics_coefficients(w, Om, 4, c1);
+      for (int k = 0; k < 4; k++) {
+        double m = 0, d = 0;
+        for (int j = 0; j < 4; j++) { m = fmax(m, fabs(c0[k].C[j])); d = fmax(d, fabs(c1[k].C[j] - c0[k].C[j])); }
+        worst = fmax(worst, d / m);
+      }
+      vehl_result_free(r);
+      vehl_workspace_free(w);
+    }
+    check_true("dynamics tolerance 1e-6, Omega = 0.05 .. 2 omega_eff: solved", st == 0,
+               "status %d", st);
+    check_close("dynamics tolerance 1e-6: C vs 1e-11's at small frequencies (rel. to max |C|)",
+                worst, 0, 0, 3e-6, "the same system at the default tolerance; SS and HS, N = 256; "
+                "bound 3 rtol (measured 1.4; 115 before the tolerance was tightened)");
+  }
+
   /* 9. the compliance eigenvalues' Omega-derivative (the damping at Omega = 0 on GMRES grids),
      differentiated term by term, against a Richardson-extrapolated central difference of the
      values: SS at the Fig. 3 point (both bodies rotate), N = 512, Omega = 0 and omega_J, exact

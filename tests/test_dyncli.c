@@ -346,6 +346,74 @@ static void test_good(void)
 
 typedef struct { const char *args; int code; const char *msg; } bad_case;
 
+/* [dynamics] error_estimate = halving (the default): the file's err_K, err_C against the error
+   measured against a fine grid (an independent solution of the same model on N = 8192 arcs,
+   in-process). The coefficients' grid error is first order and oscillates with N, so the change
+   from N/2 can exceed the error many times where N lands near the limit by chance: HS's C_yy(0)
+   is 824, 881, 855, 869, 875, 878.6, 877.0, 877.8 kN s/m^2 at N = 128 .. 16384. Measured
+   (session 9; HS, SH, SS at the Fig. 3 point, Omega = 0 .. 0.8 rad/s, K and C, 54 values per
+   grid, against N = 8192): estimate / error 0.85-11 at N = 256, 0.80-2.4 at 512, 1.6-11 at 1024
+   (the reference's own error no longer small there). The property checked:
+   the estimate never hides the error (>= 0.5 of it) and is not absurd (<= 20 times). */
+static void test_estimate(void)
+{
+  char args[1024], h5[300];
+  const size_t NR = 8192;
+  snprintf(h5, sizeof h5, "%s/e.h5", tmp);
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, NR);
+  vehl_workspace *w = vehl_workspace_alloc(NR);
+  vehl_result *r = vehl_result_alloc(NR);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  const double Om[2] = {0, 0.4};
+  vehl_coefficients ref[2];
+  int st = vehl_solve(w, &p, &o, r);
+  if (!st) st = vehl_dynamics_coefficients(w, Om, 2, ref);
+  check_true("dyncli estimate: the reference on N = 8192", st == 0, "status %d", st);
+  static const char *kn[4] = {"kxx", "kxy", "kyx", "kyy"}, *cn[4] = {"cxx", "cxy", "cyx", "cyy"};
+  for (size_t N = 256; N <= 512 && !st; N *= 2) {
+    snprintf(args, sizeof args, "examples/hs.ini --N=%zu --frequencies=\"0 0.4\" -o %s", N, h5);
+    int rc = vehl(args);
+    char lab[200];
+    snprintf(lab, sizeof lab, "dyncli estimate N = %zu: exit 0, the summary's line", N);
+    check_true(lab, rc == 0 && strstr(out, "# discretisation error estimate: err_K = max |K(N) - "
+                                      "K(N/2)|"), "exit %d: %s", rc, oneline(err, 200));
+    for (size_t k = 0; k < 2; k++) {
+      double K[4], C[4];
+      for (int j = 0; j < 4; j++) { K[j] = h5_dyn(h5, kn[j], k); C[j] = h5_dyn(h5, cn[j], k); }
+      const double e[2] = {relmax(K, ref[k].K, 4), relmax(C, ref[k].C, 4)};
+      const double sv[2] = {h5_dyn(h5, "err_K", k), h5_dyn(h5, "err_C", k)};
+      for (int q = 0; q < 2; q++) {
+        snprintf(lab, sizeof lab, "dyncli estimate HS N = %zu, Omega = %g: err_%c / (error vs N "
+                 "= 8192) in [0.5, 20]", N, Om[k], q ? 'C' : 'K');
+        check_true(lab, sv[q] >= 0.5 * e[q] && sv[q] <= 20 * e[q], "estimate %.3g, error %.3g "
+                   "(ratio %.2f)", sv[q], e[q], sv[q] / e[q]);
+      }
+    }
+  }
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+  /* a heavy load (F = 2e-2, h_min/c 0.008): C(0) changes sign between N = 256 and 512; the
+     warning names it, the run stands (exit 0) */
+  snprintf(args, sizeof args, "examples/hs.ini --N=512 --F=2e-2 --frequencies=0");
+  int rc = vehl(args);
+  check_true("dyncli estimate: heavy load, warned (not resolved on this grid), exit 0",
+             rc == 0 && strstr(err, "warning: the dynamic coefficients are not resolved on N = "
+                               "512 arcs") && strstr(out, "above 10 %: not resolved"),
+             "exit %d: %s", rc, oneline(err, 240));
+  /* none: no estimate, no warning; N = 32: not available, said so */
+  snprintf(args, sizeof args, "examples/hs.ini --N=512 --F=2e-2 --frequencies=0 "
+           "--error_estimate=none");
+  rc = vehl(args);
+  check_true("dyncli estimate = none: no estimate, no warning", rc == 0 &&
+             !strstr(out, "error estimate") && !strstr(err, "warning"), "exit %d: %s", rc,
+             oneline(err, 200));
+  snprintf(args, sizeof args, "examples/hs.ini --N=32 --frequencies=0");
+  rc = vehl(args);
+  check_true("dyncli estimate at N = 32: not available, said so", rc == 0 &&
+             strstr(out, "error estimate: not available: N = 32: halving needs N >= 64"),
+             "exit %d: %s", rc, oneline(out, 200));
+}
+
 static void test_bad(void)
 {
   static const bad_case cases[] = {
@@ -375,6 +443,8 @@ static void test_bad(void)
     {"--coefficients", 2, "--coefficients needs a file name"},
     {"--coefficients %T/x.csv --coefficients=%T/y.csv", 2, "given twice"},
     {"--coefficients examples/hs.ini", 2, "is the configuration file"},
+    {"--error_estimate=double", 2, "dynamics.error_estimate = double: must be one of halving | "
+     "none"},
     /* the same file as -o spelt otherwise: the CSV replaced the HDF5 result, exit 0 (found by
        an audit, session 9; the check compared the strings) */
     {"-o %T/y.csv --coefficients %T/./y.csv", 2, "is the configuration file or the output"},
@@ -476,6 +546,7 @@ void test_dyncli(void)
   if (!mkdtemp(tmp)) { check_true("dyncli: temporary directory", 0, "%s", tmp); return; }
   check_true("dyncli: binary present", access(bin(), X_OK) == 0, "%s (set VEHL_BIN)", bin());
   test_good();
+  test_estimate();
   test_bad();
   char cmd[300];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp);

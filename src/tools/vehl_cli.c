@@ -540,6 +540,11 @@ int main(int argc, char **argv)
           if (dyn.lund_status > 0)
             fprintf(stderr, "vehl: Lund's analysis refused (the coefficients stand): %s\n",
                     dyn.lund_msg);
+          const double eK = vehl_dyncli_est_max(&dyn, 0), eC = vehl_dyncli_est_max(&dyn, 1);
+          if (fmax(eK, eC) > VEHL_DYNCLI_EST_WARN)
+            fprintf(stderr, "vehl: warning: the dynamic coefficients are not resolved on N = %zu "
+                    "arcs: they change by %.2g (K) and %.2g (C) of their largest from N/2 (the "
+                    "summary's err_K, err_C per frequency); raise case.N\n", run.par.N, eK, eC);
           vehl_dyncli_print(stdout, &dyn);
           if (f) io |= vehl_dyncli_write_h5(f, "/solution/dynamics", &dyn);
           if (coeffs && vehl_dyncli_write_csv(coeffs, &dyn, csv_tmp, sizeof csv_tmp)) {

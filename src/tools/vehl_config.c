@@ -112,7 +112,12 @@ static const keydef dynamics_keys[] = {
    "is above it)"},
   {"rtol", T_NUM, "-", "1e-11", "[1e-12, 1e-3]",
    "relative residual at which each GMRES solve stops (N >= 128; smaller grids: exact LU); the "
-   "coefficients' solve error is at most about 0.4 rtol of max |Z|"},
+   "coefficients' solve error: Z within about 1 rtol of max |Z|, C 1.5 rtol of max |C| (below "
+   "4 omega_eff each solve is held tighter, to rtol |Omega| / (4 omega_eff), for that)"},
+  {"error_estimate", T_ENUM, "-", "halving", "halving | none",
+   "the coefficients' discretisation error: halving, the state and coefficients solved again on "
+   "N/2 arcs (N >= 64) and |Z(N) - Z(N/2)| / max |Z| given per frequency for K and C, with a "
+   "warning above 10 %; none: not estimated"},
   {0, 0, 0, 0, 0, 0}};
 
 /* [study]: any number key of [case], [bearing], [journal] (vehl_config_study.c) */
@@ -991,6 +996,10 @@ static int resolve_dynamics(const vehl_config *c, vehl_run *run, int several)
   if (get_num(c, "dynamics.rtol", VEHL_DYNAMICS_RTOL, &rt, &gr)) return VEHL_EINVAL;
   if (gr) NEED(rt >= 1e-12 && rt <= 1e-3, "dynamics.rtol", rt, "in [1e-12, 1e-3]");
   run->dyn_rtol = rt;
+  static const char *est[] = {"halving", "none", 0};
+  int em;
+  if (get_enum(c, "dynamics.error_estimate", est, 0, &em)) return VEHL_EINVAL;
+  run->dyn_estimate = em == 0;
   const entry *e = lookup(c, "dynamics.frequencies");
   if (!e || !strcmp(e->val, "synchronous")) {
     run->freq = malloc(sizeof *run->freq);

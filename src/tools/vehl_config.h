@@ -49,6 +49,7 @@ typedef struct {
   double whirl_max;         /* upper end of Lund's whirl search [rad/s]; 0: the default */
   int threshold_scaled;     /* 1: the threshold speed by Lund's scaling at this state only */
   double dyn_rtol;          /* GMRES tolerance of the dynamics (vehl_dynamics_set_tolerance) */
+  int dyn_estimate;         /* 1: the coefficients' discretisation error by halving N */
   int arclength;            /* [sweep] method = arclength: a trace from x[0] to x[1] (n = 2,
                                the two ends resolved and checked), vehl_arclength.h */
 } vehl_run;

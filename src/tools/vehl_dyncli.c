@@ -16,6 +16,73 @@ physics: it formats and writes.
 #include <string.h>
 #include <unistd.h>
 
+/* the largest |a_j - b_j| over the largest |a_j| (j < 4) */
+static double rel4(const double *a, const double *b)
+{
+  double m = 0, dm = 0;
+  for (int j = 0; j < 4; j++) { m = fmax(m, fabs(a[j])); dm = fmax(dm, fabs(a[j] - b[j])); }
+  return m > 0 ? dm / m : dm;
+}
+
+/* The discretisation error of the coefficients by halving: the steady state and the
+   coefficients solved again on N/2 arcs (a workspace of its own, cold), their change per
+   frequency. The coefficients' grid error is first order in the arc (the rupture arc moves by
+   whole arcs, paper/MODEL.md s. 8) and oscillates with N, so the change from N/2 is an estimate
+   of the error at N of the right size, not a bound. */
+static void estimate(const vehl_run *run, vehl_dyncli *d)
+{
+  d->est_status = -1;
+  if (!run->dyn_estimate) return;
+  const size_t N2 = run->par.N / 2;
+  d->est_N = N2;
+  if (N2 < 32) {
+    d->est_status = 1;
+    snprintf(d->est_msg, sizeof d->est_msg, "N = %zu: halving needs N >= 64", run->par.N);
+    return;
+  }
+  vehl_params p = run->par;
+  p.N = N2;
+  vehl_workspace *w = vehl_workspace_alloc(N2);
+  vehl_result *r = vehl_result_alloc(N2);
+  vehl_coefficients *c = malloc(d->n * sizeof *c);
+  d->errK = malloc(d->n * sizeof *d->errK);
+  d->errC = malloc(d->n * sizeof *d->errC);
+  int st = w && r && c && d->errK && d->errC ? VEHL_SUCCESS : VEHL_ENOMEM;
+  vehl_solver_opts o = run->opt;
+  o.verbose = 0;
+  const char *what = "the steady solve";
+  vehl_clear_error();
+  if (!st) st = vehl_solve(w, &p, &o, r);
+  if (!st) { what = "the coefficients"; st = vehl_dynamics_set_tolerance(w, d->rtol); }
+  if (!st) st = vehl_dynamics_coefficients(w, run->freq, d->n, c);
+  if (!st)
+    for (size_t k = 0; k < d->n; k++) {
+      d->errK[k] = rel4(d->c[k].K, c[k].K);
+      d->errC[k] = rel4(d->c[k].C, c[k].C);
+    }
+  else {
+    snprintf(d->est_msg, sizeof d->est_msg, "%s on N/2 = %zu arcs stopped: %s (status %d)%s%s",
+             what, N2, vehl_strerror(st), st, vehl_last_error()[0] ? ": " : "",
+             vehl_last_error());
+    free(d->errK); free(d->errC);
+    d->errK = d->errC = NULL;
+  }
+  d->est_status = st ? 1 : 0;
+  vehl_clear_error();
+  free(c);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+}
+
+/* the largest estimate over the frequencies (K, C), or -1 */
+double vehl_dyncli_est_max(const vehl_dyncli *d, int damping)
+{
+  if (d->est_status) return -1;
+  double m = 0;
+  for (size_t k = 0; k < d->n; k++) m = fmax(m, damping ? d->errC[k] : d->errK[k]);
+  return m;
+}
+
 int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
 {
   memset(d, 0, sizeof *d);
@@ -32,6 +99,7 @@ int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d)
   if (!st) st = vehl_dynamics_coefficients(ws, run->freq, run->nfreq, d->c);
   if (st) return st;
   d->residual = vehl_dynamics_residual(ws);
+  estimate(run, d);
   d->omega_ref = fabs(run->par.omega_J);
   if (d->n && d->omega_ref > 0) {
     /* Lund at the whirl frequency: with a viscoelastic body the coefficients depend on Omega and
@@ -81,7 +149,10 @@ void vehl_dyncli_free(vehl_dyncli *d)
 {
   if (!d) return;
   free(d->c);
+  free(d->errK);
+  free(d->errC);
   d->c = NULL;
+  d->errK = d->errC = NULL;
   d->n = 0;
 }
 
@@ -132,16 +203,26 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   fprintf(out, "# dynamic coefficients per unit length (paper/MODEL.md s. 8): delta_F = -(K + i "
                "Omega C) delta_e;\n# K [N/m^2], C [N s/m^2], frequency Omega [rad/s]%s\n",
           d->synchronous ? " (synchronous: Omega = omega_J)" : "");
-  fprintf(out, "# %13s %13s %13s %13s %13s %13s %13s %13s %13s\n", "frequency", "kxx", "kxy",
-          "kyx", "kyy", "cxx", "cxy", "cyx", "cyy");
+  const int est = d->est_status == 0;
+  fprintf(out, "# %13s %13s %13s %13s %13s %13s %13s %13s %13s%s\n", "frequency", "kxx", "kxy",
+          "kyx", "kyy", "cxx", "cxy", "cyx", "cyy", est ? "    err_K    err_C" : "");
   for (size_t k = 0; k < show; k++) {
     const vehl_coefficients *c = &d->c[k];
     fprintf(out, "  %13.6e", c->Omega);
     for (int j = 0; j < 4; j++) fprintf(out, " %13.6e", c->K[j]);
     for (int j = 0; j < 4; j++) fprintf(out, " %13.6e", c->C[j]);
+    if (est) fprintf(out, " %8.1e %8.1e", d->errK[k], d->errC[k]);
     fprintf(out, "\n");
   }
   if (show < d->n) fprintf(out, "# ... %zu more frequencies in the output files\n", d->n - show);
+  if (est)
+    fprintf(out, "# discretisation error estimate: err_K = max |K(N) - K(N/2)| / max |K(N)|, "
+                 "err_C likewise (N/2 = %zu);\n# largest err_K = %.2g, err_C = %.2g%s\n",
+            d->est_N, vehl_dyncli_est_max(d, 0), vehl_dyncli_est_max(d, 1),
+            fmax(vehl_dyncli_est_max(d, 0), vehl_dyncli_est_max(d, 1)) > VEHL_DYNCLI_EST_WARN ?
+                " (above 10 %: not resolved on this grid, raise case.N)" : "");
+  else if (d->est_status > 0)
+    fprintf(out, "# discretisation error estimate: not available: %s\n", d->est_msg);
   if (d->residual > 0)
     fprintf(out, "# linear solves: GMRES, largest relative residual %.2g (tolerance rtol = %g; on "
                  "fine grids the round-off floor, accepted to 1e-7)\n", d->residual, d->rtol);
@@ -170,13 +251,15 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   fprintf(out, "whirl_ratio = %.10g\n", d->gamma);
   double kmax = 0;
   for (int j = 0; j < 4; j++) kmax = fmax(kmax, fabs(r->c.K[j]));
-  /* the solve leaves K an error of about 0.4 rtol of max |Z|: a K_eq below 1e-8 of max |K| has no
+  /* the solve leaves K an error of about 1 rtol of max |Z|: a K_eq below 1e-8 of max |K| has no
      sign (the full-Sommerfeld bearing's is 0 exactly, MODEL.md s. 8) */
   fprintf(out, "K_eq = %.10g N/m^2%s\n", d->K_eq, fabs(d->K_eq) <= 1e-8 * kmax ?
           " (0 within the solve's error, below 1e-8 of max |K|: unstable at any practical mass, "
           "as the full-Sommerfeld bearing)" : "");
+  const int keq0 = fabs(d->K_eq) <= 1e-8 * kmax;
   fprintf(out, "threshold_mass = %.10g kg/m%s\n", r->m_th,
-          r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
+          keq0 ? " (from a K_eq that is 0 within the solve's error: no threshold)"
+               : r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
   if (d->rotor_mass == d->rotor_mass) print_threshold(out, d);
   const size_t nk = d->nroots < VEHL_DYNCLI_ROOTS ? d->nroots : VEHL_DYNCLI_ROOTS;
   for (size_t i = 0; i < nk; i++)
@@ -212,6 +295,17 @@ int vehl_dyncli_write_h5(vehl_file *f, const char *g, const vehl_dyncli *d)
   st |= vehl_io_attr_double(f, g, "gmres_relative_residual", d->residual, "1");
   st |= vehl_io_attr_double(f, g, "gmres_tolerance", d->rtol, "1");
   st |= vehl_io_attr_string(f, g, "linear_solver", d->residual > 0 ? "GMRES" : "dense LU");
+  if (d->est_status == 0) {
+    st |= vehl_io_write_array(f, g, "err_K", d->errK, n, "1");
+    st |= vehl_io_write_array(f, g, "err_C", d->errC, n, "1");
+    st |= vehl_io_attr_double(f, g, "error_estimate_N", (double)d->est_N, "1");
+    st |= vehl_io_attr_string(f, g, "error_estimate",
+                              "err_K = max_ab |K_ab(N) - K_ab(N/2)| / max_ab |K_ab(N)| per "
+                              "frequency, err_C likewise: the state and coefficients solved again "
+                              "on error_estimate_N arcs (an estimate of the error at N, not a "
+                              "bound)");
+  } else if (d->est_status > 0)
+    st |= vehl_io_attr_string(f, g, "error_estimate", d->est_msg);
   if (d->lund_status > 0) st |= vehl_io_attr_string(f, g, "lund_refused", d->lund_msg);
   if (d->lund_status == 0) {
     st |= vehl_io_attr_string(f, g, "lund_convention",

@@ -19,6 +19,7 @@ name and renamed only when the whole run succeeded, as the HDF5 file is.
 #include "vehl_config.h"
 
 #define VEHL_DYNCLI_ROOTS 4
+#define VEHL_DYNCLI_EST_WARN 0.1 /* the halving estimate above which a warning goes to stderr */
 
 typedef struct {
   size_t n;                /* frequencies */
@@ -37,6 +38,13 @@ typedef struct {
   int thr_status;          /* the resolved threshold speed: -1 not run, 0 done, > 0 refused */
   vehl_threshold thr;      /* it (vehl_dynamics_threshold_speed) */
   char thr_msg[400];       /* why it was refused */
+  /* the discretisation error by halving ([dynamics] error_estimate): per frequency
+     max_ab |K_ab(N) - K_ab(N/2)| / max_ab |K_ab(N)|, the same for C; est_status -1: not asked,
+     0: done, 1: not available (est_msg says why: N < 64, or a solve on N/2 stopped) */
+  int est_status;
+  size_t est_N;            /* the coarse grid, N/2 */
+  double *errK, *errC;     /* (n) */
+  char est_msg[400];
   double residual;         /* the largest relative residual of the GMRES solves (0: dense LU) */
   double rtol;             /* their tolerance */
 } vehl_dyncli;
@@ -45,6 +53,8 @@ typedef struct {
    message through vehl_last_error). Free with vehl_dyncli_free. */
 int vehl_dyncli_compute(vehl_workspace *ws, const vehl_run *run, vehl_dyncli *d);
 void vehl_dyncli_free(vehl_dyncli *d);
+/* the largest halving estimate over the frequencies, of K (damping = 0) or C; -1 if none */
+double vehl_dyncli_est_max(const vehl_dyncli *d, int damping);
 /* The summary lines (a table of at most 20 frequencies, then Lund's whirl ratio and threshold). */
 void vehl_dyncli_print(FILE *out, const vehl_dyncli *d);
 /* The arrays and Lund's results into `group` (e.g. "/solution/dynamics"). */
