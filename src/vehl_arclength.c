@@ -71,6 +71,12 @@ static int arc_init(arc *A, vehl_workspace *w, const vehl_params *base, vehl_swe
                     const vehl_solver_opts *opt, double Lam)
 {
   memset(A, 0, sizeof *A);
+  /* the corrector works on the Reynolds complementarity problem (its active set, w->idx); JFO's
+     unknowns include the film fraction (its arcs counted otherwise: n = N - active wrapped and
+     corrupted the heap, hs.ini with supply.pressure = 1000 Pa, session 9) */
+  if (base->mode == VEHL_MODE_EHL && base->cavitation == VEHL_CAV_JFO)
+    VEHL_ERROR("arclength: Reynolds or no cavitation only (cavitation = jfo has no arclength "
+               "continuation)", VEHL_EINVAL);
   A->w = w; A->base = *base; A->set = set; A->Lam = Lam;
   A->opt = opt ? *opt : vehl_solver_opts_default();
   A->N = w->N; A->n1 = w->N + 2;

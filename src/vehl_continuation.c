@@ -249,7 +249,8 @@ static int continuation(vehl_workspace *w, double W0, double W1)
       vehl_ws_newton(w, w->opt.max_iter); /* the state at Wc to tol (steps: VEHL_STEP_TOL) */
       size_t folds = 0;
       double Wend = Wc;
-      int sa = vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
+      const int jfo = vehl_ws_jfo(w); /* no arclength for JFO (vehl_arclength.c) */
+      int sa = jfo ? VEHL_ESTALL : vehl_arclength_reach_load(w, Wc, W1, &folds, &Wend);
       w->stats.folds += folds;
       if (sa == VEHL_SUCCESS) {
         if (w->opt.verbose)
@@ -278,11 +279,22 @@ static int continuation(vehl_workspace *w, double W0, double W1)
         st = sa;
         break;
       }
-      vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
-                  "the load continuation stalled at %.1f %% of the target load (W = %g of %g N/m; "
-                  "residual %.3e there, tol %.1e; the arclength continuation from there stopped "
-                  "with status %d after %zu fold(s)); no solution at the target load",
-                  100 * Wc / W1, Wc, W1, w->resid, w->opt.tol, sa, folds);
+      if (jfo)
+        vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
+                    "the load continuation stalled at %.1f %% of the target load (W = %g of %g "
+                    "N/m; residual %.3e there, tol %.1e): a turning point or a change of the "
+                    "cavitated set, which cavitation = jfo cannot pass (no arclength "
+                    "continuation); the target load was not reached from this start, which does "
+                    "not show that no solution exists there", 100 * Wc / W1, Wc, W1, w->resid,
+                    w->opt.tol);
+      else
+        vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
+                    "the load continuation stalled at %.1f %% of the target load (W = %g of %g "
+                    "N/m; residual %.3e there, tol %.1e; the arclength continuation from there "
+                    "stopped with status %d after %zu fold(s)); the target load was not reached "
+                    "from this start, which does not show that no solution exists there (a warm "
+                    "start from a nearby solved state may reach it)",
+                    100 * Wc / W1, Wc, W1, w->resid, w->opt.tol, sa, folds);
       st = VEHL_ESTALL;
       break;
     }

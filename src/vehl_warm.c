@@ -327,7 +327,8 @@ int vehl_solve_warm(vehl_workspace *w, const vehl_params *par, const vehl_solver
      ended at a fold between the two loads. Go along the curve from it by arclength to the new
      load (a few dozen corrector steps) before a cold solve (a whole load continuation, which
      meets the same fold: measured ~500 Newton iterations per sub-step of Fig. 7's sweep) */
-  if (par->mode == VEHL_MODE_EHL && !par->prescribe_e && w->N <= VEHL_ARC_WARM_MAX) {
+  if (par->mode == VEHL_MODE_EHL && !par->prescribe_e && par->cavitation != VEHL_CAV_JFO &&
+      w->N <= VEHL_ARC_WARM_MAX) {
     vehl_params q = w->par;
     q.W = Wprev;
     if (memcmp(&q, &prev, sizeof q) == 0) {

@@ -284,8 +284,11 @@ static void run_faults(void)
      runner restores their default action for its children, and its own afterwards */
   void (*old_int)(int) = signal(SIGINT, SIG_DFL), (*old_quit)(int) = signal(SIGQUIT, SIG_DFL);
   /* signals while the temporary file exists: it is removed, the signal is the exit status */
-  static const char *sigs[] = {"QUIT", "USR1", "USR2", "ALRM", "TERM", "INT"};
-  static const int num[] = {3, 10, 12, 14, 15, 2};
+  /* SEGV .. FPE: a crash (a bug) removes the file too and says so (a segmentation fault left the
+     temporary file, session 9); here sent by kill, which the handler delivers at once */
+  static const char *sigs[] = {"QUIT", "USR1", "USR2", "ALRM", "TERM", "INT", "SEGV", "ABRT",
+                               "BUS", "FPE"};
+  static const int num[] = {3, 10, 12, 14, 15, 2, 11, 6, 7, 8};
   for (size_t k = 0; k < sizeof sigs / sizeof *sigs; k++) {
     remove(o);
     remove_glob(t);
@@ -306,8 +309,10 @@ static void run_faults(void)
     snprintf(want, sizeof want, "rc=%d", 128 + num[k]);
     snprintf(lab, sizeof lab, "SIG%s while writing: the temporary file is removed, exit %d", sigs[k],
              128 + num[k]);
-    check_true(lab, strstr(out, "tmp-seen") && strstr(out, want) && !exists(o) && !exists(t),
-               "%s; file %d tmp %d", oneline(out), exists(o), exists(t));
+    const int crash = k >= 6;
+    check_true(lab, strstr(out, "tmp-seen") && strstr(out, want) && !exists(o) && !exists(t) &&
+                        (!crash || strstr(err, "vehl: fatal signal (a bug in vehl")),
+               "%s; file %d tmp %d; %s", oneline(out), exists(o), exists(t), oneline(err));
   }
   signal(SIGINT, old_int);
   signal(SIGQUIT, old_quit);

@@ -15,6 +15,7 @@
 */
 #include "check.h"
 #include "vehl.h"
+#include "vehl_arclength.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -231,6 +232,45 @@ void test_jfo(void)
                 "mass conservation, to the round-off of the flux's terms");
     /* bad input */
     vehl_error_handler_t *old = vehl_set_error_handler(NULL);
+    /* the arclength continuation works on the Reynolds complementarity problem: with JFO it
+       corrupted the heap (its active-set count wrapped; found by an audit, session 9, hs.ini
+       with supply.pressure = 1000 Pa: SIGSEGV, a temporary file left); refused now */
+    {
+      vehl_trace *tr = vehl_trace_alloc(N, 10);
+      vehl_arclength_opts ao = vehl_arclength_opts_default();
+      ao.quiet = 1;
+      int sa = tr ? vehl_arclength_run(ws, &hp, vehl_sweep_set_load, hp.W, 1.1 * hp.W, &o, &ao, tr)
+                  : VEHL_ENOMEM;
+      check_true("JFO: the arclength continuation refused (Reynolds or no cavitation only)",
+                 sa == VEHL_EINVAL && strstr(vehl_last_error(), "cavitation = jfo has no "
+                                             "arclength"), "status %d: %s", sa, vehl_last_error());
+      vehl_trace_free(tr);
+    }
+    vehl_set_error_handler(old);
+    {
+      const size_t NJ = 256;
+      double eps[3];
+      int sj = 0;
+      const double pg[3] = {990, 1000, 1010};
+      vehl_workspace *wj = vehl_workspace_alloc(NJ);
+      vehl_result *rj = vehl_result_alloc(NJ);
+      for (int k = 0; k < 3; k++) {
+        vehl_params q = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, NJ);
+        q.cavitation = VEHL_CAV_JFO;
+        q.supply_pressure = pg[k];
+        int sk = vehl_solve(wj, &q, &o, rj);
+        sj |= sk;
+        eps[k] = sk ? NAN : rj->eps;
+      }
+      check_true("HS, JFO, groove at 990, 1000, 1010 Pa (the continuation stalls there): solved",
+                 sj == 0, "status %d", sj);
+      check_close("HS, JFO at 1000 Pa: eps vs the mean of 990 and 1010 Pa", eps[1],
+                  0.5 * (eps[0] + eps[2]), 0, 1e-5, "smooth in the supply pressure (measured: "
+                  "1.7766, 1.7798, 1.7830 at N = 1024)");
+      vehl_result_free(rj);
+      vehl_workspace_free(wj);
+    }
+    old = vehl_set_error_handler(NULL);
     hp.N = 4096;
     check_true("JFO on N = 4096 is refused (dense path only)", vehl_params_check(&hp) == VEHL_EINVAL,
                "%s", vehl_last_error());

@@ -83,8 +83,36 @@ static void on_signal(int sig)
 static const int caught[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGUSR2,
                              SIGALRM, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF};
 
+/* A crash (a bug: SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) removes the temporary files too, says
+   so on stderr, and hands the signal to the handler that was there before (the default, or a
+   sanitizer's, which then reports): for a fault, returning re-executes the faulting instruction;
+   abort() re-raises by itself. A segmentation fault left FILE.tmp-XXXXXX behind (found by an
+   audit, session 9). */
+static const int crash[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+static struct sigaction crash_old[sizeof crash / sizeof *crash];
+static void on_crash(int sig, siginfo_t *si, void *uc)
+{
+  (void)uc;
+  if (have_tmp) unlink(tmp_path);
+  if (csv_tmp[0]) unlink(csv_tmp);
+  static const char msg[] = "vehl: fatal signal (a bug in vehl; please report it): the "
+                            "temporary output removed\n";
+  if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more can be done */ }
+  for (size_t k = 0; k < sizeof crash / sizeof *crash; k++)
+    if (crash[k] == sig) sigaction(sig, &crash_old[k], NULL);
+  if (!si || si->si_code <= 0) raise(sig); /* sent (kill, abort's raise): deliver it now */
+}
+
 static void catch_signals(void)
 {
+  for (size_t k = 0; k < sizeof crash / sizeof *crash; k++) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_sigaction = on_crash;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND | SA_SIGINFO;
+    sigaction(crash[k], &sa, &crash_old[k]);
+  }
   const int *sigs = caught;
   for (size_t k = 0; k < sizeof caught / sizeof *caught; k++) {
     struct sigaction old, sa;
