@@ -30,6 +30,11 @@ static const struct { const char *name, *unit; } quantities[VEHL_STUDY_NQ] = {
   [VEHL_STUDY_HERSEY] = {"hersey", "1"},         /* eta u_bar R_B / W */
   [VEHL_STUDY_RESIDUAL] = {"residual", "1"},     /* final scaled residual */
   [VEHL_STUDY_ITERATIONS] = {"iterations", "1"}, /* Newton iterations of the point */
+  /* branch tracking along the path (vehl_sweep.h): the branch number from the path's start (0),
+     and 1 where the path jumped to another branch at this point (a turning point passed since
+     the previous point; the jump was on stderr only, session 9) */
+  [VEHL_STUDY_BRANCH] = {"branch", "1"},
+  [VEHL_STUDY_JUMPED] = {"jumped", "1"},
 };
 
 const char *vehl_study_quantity(size_t k, const char **unit)
@@ -151,6 +156,8 @@ int vehl_study_run_path(const vehl_study *s, size_t path, vehl_study_point_fn *f
       r[VEHL_STUDY_HERSEY] = sw->q[VEHL_Q_HERSEY][j];
       r[VEHL_STUDY_RESIDUAL] = sw->residual[j];
       r[VEHL_STUDY_ITERATIONS] = sw->iterations[j];
+      r[VEHL_STUDY_BRANCH] = sw->branch[j];
+      r[VEHL_STUDY_JUMPED] = sw->jumped[j];
       status[j] = sw->status[j];
     }
   }

@@ -141,6 +141,60 @@ static int interpolate(const vehl_params *a, const vehl_params *b, double u, veh
   return 1;
 }
 
+/* The continuity of a step, checked backwards: from the converged state B at pb (loaded in ws) a
+   warm solve at pa. On the branch that connects them it returns the state A the step started
+   from (xa); another state there means the step crossed a turning point, where the branch it
+   followed ended, and B lies on another branch: 1 (a jump). The secant departure alone cannot
+   see that when the step is coarse: HS, F = 2.95e-3, w_B = 0.1, 0.205, 0.3 went from one branch
+   to the other with the departure below its threshold (the secant happened to predict the other
+   branch; h_min at 0.205 is 1.0585e-5 m going up, 1.2748e-5 going down; found by an audit,
+   session 9). 0: the same state (within 1e-6 of |A| or 1 % of |B - A|); -1: the backward solve
+   did not converge (not decided). The workspace is left at B as it was (state, secant memory,
+   statistics); the result `r` is not touched. */
+static int reverse_check(vehl_workspace *ws, const tracker *T, const double *xa,
+                         const vehl_params *pa, const vehl_solver_opts *opt)
+{
+  const size_t n1 = T->n1, N = T->N;
+  double *xb = malloc(n1 * sizeof(double)), *wp = malloc(2 * n1 * sizeof(double));
+  vehl_result *r2 = vehl_result_alloc(N);
+  if (!xb || !wp || !r2) { free(xb); free(wp); vehl_result_free(r2); return -1; }
+  memcpy(xb, ws->x, n1 * sizeof(double));
+  const vehl_params pb = ws->par;
+  const vehl_stats stb = ws->stats;
+  const int ok = ws->wprev_ok;
+  const vehl_params wpp = ws->wprev_par;
+  const int have_w = ws->wprev && ws->wlast;
+  if (have_w) {
+    memcpy(wp, ws->wprev, n1 * sizeof(double));
+    memcpy(wp + n1, ws->wlast, n1 * sizeof(double));
+  }
+  ws->warm_only = 1;
+  int st = vehl_solve_warm(ws, pa, opt, r2);
+  ws->warm_only = 0;
+  int out = -1;
+  if (st == VEHL_SUCCESS) {
+    double d = 0, a = 0, s = 0;
+    for (size_t i = 0; i < n1; i++) {
+      const double w = i < N ? 1.0 / (double)N : 1.0;
+      const double yb = xb[i] * (i < N ? pb.W / pa->W : 1.0); /* B in A's pressure scale */
+      d += w * (ws->x[i] - xa[i]) * (ws->x[i] - xa[i]);
+      a += w * xa[i] * xa[i];
+      s += w * (yb - xa[i]) * (yb - xa[i]);
+    }
+    out = sqrt(d) > fmax(1e-6 * sqrt(a), 0.01 * sqrt(s));
+  }
+  if (vehl_ws_warm_reset(ws, xb, &pb, opt)) out = -1;
+  ws->stats = stb;
+  ws->wprev_ok = ok;
+  ws->wprev_par = wpp;
+  if (have_w && ws->wprev && ws->wlast) {
+    memcpy(ws->wprev, wp, n1 * sizeof(double));
+    memcpy(ws->wlast, wp + n1, n1 * sizeof(double));
+  }
+  free(xb); free(wp); vehl_result_free(r2);
+  return out;
+}
+
 #define VEHL_SWEEP_DEPARTURE 0.5
 #define VEHL_SWEEP_DEPTH 5
 #define VEHL_SWEEP_JUMP 8.0 /* slope ratio of a jump at the finest sub-step */
@@ -185,13 +239,20 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
   /* the arclength of the warm start passed a turning point between pa and pb: the branch
      followed so far ends there, the solution is on another one (a jump, no need to halve) */
   if (!cold && r->stats.folds > 0 && T->have >= 1) { *jump = 1; free(save); return st; }
-  if (*dep <= VEHL_SWEEP_DEPARTURE || T->have < 2) { free(save); return st; }
+  if (*dep <= VEHL_SWEEP_DEPARTURE || T->have < 2) {
+    /* a step the predictor accepts: its continuity checked backwards (reverse_check) */
+    if (reverse_check(ws, T, save, pa, opt) == 1) *jump = 1;
+    free(save);
+    return st;
+  }
   if (depth >= VEHL_SWEEP_DEPTH || !interpolate(pa, pb, 0.5, &pm)) {
     /* the finest step still departs from the predictor. A jump to another branch is a change
        concentrated in this step: its difference quotient is many times the previous step's (a
        smooth but strongly curved path, or a kink where the cavitated set changes, keeps the
-       ratio near 1). Otherwise the step is accepted as it is (its departure is recorded). */
-    if (slope_ratio(T, tb) > VEHL_SWEEP_JUMP) *jump = 1;
+       ratio near 1), or a backward solve that finds another state. Otherwise the step is
+       accepted as it is (its departure is recorded). */
+    if (slope_ratio(T, tb) > VEHL_SWEEP_JUMP || reverse_check(ws, T, save, pa, opt) == 1)
+      *jump = 1;
     free(save);
     return st;
   }
@@ -244,8 +305,13 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
     if (warm && T.have == 1) {
       /* a first step: a sub-point halfway gives the secant predictor */
       vehl_params pm;
-      st = interpolate(&pts[i - 1], p, 0.5, &pm) ? vehl_solve_warm(ws, &pm, opt, r) : 1;
+      double *xa = malloc(T.n1 * sizeof(double));
+      if (xa) memcpy(xa, ws->x, T.n1 * sizeof(double));
+      st = xa && interpolate(&pts[i - 1], p, 0.5, &pm) ? vehl_solve_warm(ws, &pm, opt, r) : 1;
       if (st == 0) { state_y(&T, ws, T.y); push(&T, 0.5 * (x[i - 1] + x[i])); out->refined++; }
+      /* the half step's continuity too (the advance below checks the other half) */
+      if (st == 0 && reverse_check(ws, &T, xa, &pts[i - 1], opt) == 1) jump = 1;
+      free(xa);
       st = advance(ws, &T, st == 0 ? &pm : &pts[i - 1], p, st == 0 ? 0.5 * (x[i - 1] + x[i]) : x[i - 1],
                    x[i], 0, opt, r, out, &jump, &dep);
     } else if (warm) {
@@ -264,9 +330,10 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
       branch++;
       out->jumps++;
       if (!out->quiet)
-        fprintf(stderr, "sweep: point %zu (x = %g): the branch followed so far ends (a turning point "
-                "between x = %g and %g); the solution jumped to another branch (branch %d; h_min "
-                "%.4g -> %.4g m)\n", i, x[i], i ? x[i - 1] : x[i], x[i], branch,
+        fprintf(stderr, "sweep: point %zu/%zu (x = %g): the branch followed so far ends (a "
+                "turning point between x = %g and %g); the solution jumped to another branch "
+                "(branch %d; h_min %.4g -> %.4g m)\n", i + 1, n, x[i], i ? x[i - 1] : x[i], x[i],
+                branch,
                 i ? out->q[VEHL_Q_H_MIN][i - 1] : NAN, st == 0 ? r->h_min : NAN);
     }
     out->branch[i] = branch;

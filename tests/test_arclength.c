@@ -79,6 +79,42 @@ void test_arclength(void)
              s->jumps == 1 && s->jumped[2] == 1, "%zu jumps", s->jumps);
   vehl_sweep_run(w, &base, vehl_sweep_set_load, sm, NP, &opt, s, NULL, NULL);
   check_true("a sweep along one branch reports no jump", s->jumps == 0, "%zu jumps", s->jumps);
+  /* coarse steps across the speed fold (F = 2.95e-3: in w_B between 0.205 and 0.215 at N = 128):
+     the secant through 0.1 and 0.205 happened to predict the other branch at 0.3, so the
+     departure test passed the jump silently (found by an audit, session 9; N = 1024: h_min at
+     0.205 1.0585e-5 m going up, 1.2748e-5 going down); the backward check (vehl_sweep.c,
+     reverse_check) reports it, both ways, and a fine sweep reports the one fold it crosses */
+  {
+    vehl_params sb = vehl_params_paper(VEHL_PAIR_HS, 2.95e-3, 0.2, -0.4, N);
+    const double tau = vehl_params_tau(&sb);
+    double wu[3] = {0.1, 0.205, 0.3}, wd[3] = {0.3, 0.205, 0.1}, wf[41];
+    vehl_params pu[3], pd[3], pf[41];
+    for (int k = 0; k < 3; k++) {
+      pu[k] = pd[k] = sb;
+      pu[k].omega_B = wu[k] / tau;
+      pd[k].omega_B = wd[k] / tau;
+    }
+    for (int k = 0; k < 41; k++) { wf[k] = 0.1 + 0.005 * k; pf[k] = sb; pf[k].omega_B = wf[k] / tau; }
+    vehl_sweep *s3 = vehl_sweep_alloc(41);
+    s3->quiet = 1;
+    vehl_sweep_run_points(w, pu, wu, 3, &opt, s3, NULL, NULL);
+    const double hu = s3->q[VEHL_Q_H_MIN][1];
+    check_true("coarse w_B sweep up 0.1, 0.205, 0.3 across the fold: one jump, at the last point",
+               s3->jumps == 1 && s3->jumped[2] == 1 && s3->branch[2] == 1, "%zu jumps", s3->jumps);
+    vehl_sweep_run_points(w, pd, wd, 3, &opt, s3, NULL, NULL);
+    const double hd = s3->q[VEHL_Q_H_MIN][1];
+    check_true("coarse w_B sweep down 0.3, 0.205, 0.1 across the fold: one jump, at the last point",
+               s3->jumps == 1 && s3->jumped[2] == 1 && s3->branch[2] == 1, "%zu jumps", s3->jumps);
+    check_true("w_B = 0.205 reached up and down: two coexisting states (h_min differs by > 5 %)",
+               fabs(hu - hd) > 0.05 * hd, "h_min %.5g up, %.5g down", hu, hd);
+    vehl_sweep_run_points(w, pf, wf, 41, &opt, s3, NULL, NULL);
+    size_t kj = 0;
+    for (size_t k = 0; k < 41; k++) if (s3->jumped[k]) kj = k;
+    check_true("fine w_B sweep 0.1 .. 0.3 (41 points): one jump, between 0.205 and 0.215",
+               s3->jumps == 1 && wf[kj] >= 0.2075 && wf[kj] <= 0.2175, "%zu jumps, at w_B = %g",
+               s3->jumps, wf[kj]);
+    vehl_sweep_free(s3);
+  }
   /* the cold solve that stalled at a fold */
   vehl_params hard = vehl_params_paper(VEHL_PAIR_HS, 4e-3, 0.2, -0.25, N);
   st = vehl_solve(w, &hard, &opt, r);
