@@ -53,6 +53,14 @@ static int hs_point(void *ctx, const double *x, vehl_params *p)
   return 0;
 }
 
+/* axis 0: F, axis 1: w_J (HS, N = 128) */
+static int f_point(void *ctx, const double *x, vehl_params *p)
+{
+  (void)ctx;
+  *p = vehl_params_paper(VEHL_PAIR_HS, x[0], 0.2, x[1], 128);
+  return 0;
+}
+
 static void test_grid(void)
 {
   size_t n[3] = {4, 3, 2};
@@ -113,6 +121,38 @@ static void test_path(void)
   vehl_result_free(r);
   vehl_workspace_free(w);
   vehl_study_free(s);
+  /* a path across the load fold (F first, w_J = -0.4, N = 128), up and down: the jump is in the
+     stored quantities (branch, jumped), not on stderr only (found by an audit, session 9) */
+  {
+    size_t m[2] = {4, 1};
+    vehl_study *u = vehl_study_alloc(2, m), *d = vehl_study_alloc(2, m);
+    const double Fu[4] = {2.7e-3, 2.8333e-3, 2.9667e-3, 3.1e-3}, Fd[4] = {3.1e-3, 2.9667e-3,
+                                                                        2.8333e-3, 2.7e-3};
+    const double wj = -0.4;
+    memcpy(u->axis[0].x, Fu, sizeof Fu); memcpy(d->axis[0].x, Fd, sizeof Fd);
+    u->axis[1].x[0] = d->axis[1].x[0] = wj;
+    double qu[4 * VEHL_STUDY_NQ], qd[4 * VEHL_STUDY_NQ];
+    int su[4], sd[4];
+    int a = vehl_study_run_path(u, 0, f_point, NULL, &o, qu, su, NULL, NULL);
+    int b = vehl_study_run_path(d, 0, f_point, NULL, &o, qd, sd, NULL, NULL);
+    double ju = 0, jd = 0;
+    for (int k = 0; k < 4; k++) { ju += qu[k * VEHL_STUDY_NQ + VEHL_STUDY_JUMPED]; jd += qd[k * VEHL_STUDY_NQ + VEHL_STUDY_JUMPED]; }
+    /* the folds at N = 128: 3.086e-3 (the upper, passed going up) and 2.857e-3 (going down;
+       test arclength) */
+    check_true("study path across the folds, up and down: one jump each, recorded where the "
+               "fold is passed (jumped = 1, branch 0 -> 1)", a == 0 && b == 0 && ju == 1 &&
+               jd == 1 && qu[3 * VEHL_STUDY_NQ + VEHL_STUDY_JUMPED] == 1 &&
+               qu[3 * VEHL_STUDY_NQ + VEHL_STUDY_BRANCH] == 1 &&
+               qu[2 * VEHL_STUDY_NQ + VEHL_STUDY_BRANCH] == 0 &&
+               qd[2 * VEHL_STUDY_NQ + VEHL_STUDY_JUMPED] == 1 &&
+               qd[3 * VEHL_STUDY_NQ + VEHL_STUDY_BRANCH] == 1, "return %d %d, jumps %g %g", a,
+               b, ju, jd);
+    check_true("study quantities: branch and jumped named", !strcmp(vehl_study_quantity(
+               VEHL_STUDY_BRANCH, NULL), "branch") && !strcmp(vehl_study_quantity(
+               VEHL_STUDY_JUMPED, NULL), "jumped"), "names");
+    vehl_study_free(u);
+    vehl_study_free(d);
+  }
 }
 
 static void test_cli_study(void)
