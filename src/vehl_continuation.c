@@ -106,7 +106,7 @@ int vehl_ws_validity(vehl_workspace *w, int report)
   if (hm < w->opt.h_min_valid) {
     if (report)
       vehl_errorf(__FILE__, __LINE__, VEHL_ENOFILM,
-                  "the film cannot carry the load: h_min/c = %.3g < h_min_valid = %.3g at W = %g "
+                  "the film cannot carry the load: h_min/c = %.6g < h_min_valid = %.6g at W = %g "
                   "N/m (Hersey H = %.3g, u_bar = %.3g m/s)", hm, w->opt.h_min_valid, w->par.W,
                   w->par.eta * w->ubar * w->par.R_B / w->par.W, w->ubar);
     return VEHL_ENOFILM;

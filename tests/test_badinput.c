@@ -111,6 +111,8 @@ static const row rows[] = {
   {"angles", NULL, HS " --load_angle=-2e6", 2, "case.load_angle = -2e+06: must be in"},
   {"angles", NULL, HS " --theta_supply=1e300", 2, "case.theta_supply = 1e+300: must be in"},
   {"angles", NULL, HS " --theta_supply=-1e7", 2, "case.theta_supply = -1e+07: must be in"},
+  /* the value named as given, not rounded to 6 digits (it printed 1e+06 against [-1e6, 1e6]) */
+  {"angles", NULL, HS " --theta_supply=1000001", 2, "case.theta_supply = 1000001: must be in"},
   {"angles", NULL, HS " --load_angle=nan", 2, "case.load_angle = nan: must be finite"},
   {"angles", NULL, HS " --load_angle=270", 0, ""},
   {"angles", NULL, HS " --theta_supply=450", 0, ""},

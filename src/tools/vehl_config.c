@@ -495,9 +495,24 @@ static const char *where_of(const vehl_config *c, const char *key)
 }
 
 /* range checks with the key, the value and the range in the message */
+/* v with the fewest significant digits (from 6) that read back as v: a refusal names the value
+   given, not a rounding of it (theta_supply = 1000001 was printed as 1e+06 against the range
+   [-1e6, 1e6]) */
+static const char *exact_g(double v, char *buf, size_t n)
+{
+  for (int p = 6; p <= 17; p++) {
+    snprintf(buf, n, "%.*g", p, v);
+    if (strtod(buf, NULL) == v) break;
+  }
+  return buf;
+}
+
 #define NEED(cond, key, v, range)                                                          \
   do {                                                                                     \
-    if (!(cond)) return fail(c, "%s: %s = %g: must be %s", where_of(c, key), key, (v), range); \
+    char nb_[32];                                                                          \
+    if (!(cond))                                                                           \
+      return fail(c, "%s: %s = %s: must be %s", where_of(c, key), key,                     \
+                  exact_g((v), nb_, sizeof nb_), range);                                   \
   } while (0)
 
 static int material(const vehl_config *c, const char *body, vehl_material *m)
@@ -582,8 +597,12 @@ static int material(const vehl_config *c, const char *body, vehl_material *m)
   } else {
     NEED(E0 > 0, k0, E0, "> 0");
     if (Einf < E0)
-      return fail(c, "%s: %s = %g Pa: the glassy modulus must be >= the rubbery modulus %s = %g "
-                  "Pa", where_of(c, k), k, Einf, k0, E0);
+    {
+      char b1[32], b2[32];
+      return fail(c, "%s: %s = %s Pa: the glassy modulus must be >= the rubbery modulus %s = %s "
+                  "Pa", where_of(c, k), k, exact_g(Einf, b1, sizeof b1), k0,
+                  exact_g(E0, b2, sizeof b2));
+    }
     NEED(tau > 0, kt, tau, "> 0");
     *m = vehl_material_sls(E0, Einf, tau, nu);
   }
