@@ -83,6 +83,8 @@ double vehl_ws_start_eps(const vehl_workspace *w, double W0, double eps0)
    points, cold, after the V-cycle of v0.2: N = 512 2.1-3.2 ms against 4.8-6.6 ms dense; N = 256
    1.8-2.9 against 2.3-3.5 ms) */
 #define VEHL_DENSE_MAX VEHL_SEQ_MIN
+#define VEHL_FINE_CONT_MAX 4096 /* the largest target grid whose own continuation (the last
+                                   fallback of a cold solve) is run: its steps are dense */
 /* a continuation step gives up after this many consecutive line searches that cut the step below
    1/16 (vehl_newton.c): such a step creeps (measured: 9 iterations at alpha 1e-3 .. 4e-6 before
    the budget ran out, HS, N = 128, 111 -> 220 N/m); the halved step converges in a few */
@@ -480,6 +482,22 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
        coarse grid's dense steps, not the top grid's (measured: Fig. 6, F = 4e-3, |w_J| = 0.25,
        N = 1024) */
     if (w->seq_inner && w->N > VEHL_SEQ_CONT_MAX) return VEHL_ESTALL;
+    /* the continuation on the target grid itself takes dense Newton steps, O(N^3) each:
+       measured 96 s at N = 4096 (HS, theta_supply = 250 deg, 174 iterations; an --accuracy run
+       went on past 11 minutes towards N = 16384, found by an audit, session 9): above
+       VEHL_FINE_CONT_MAX the solve stops and says so */
+    if (w->N > VEHL_FINE_CONT_MAX) {
+      vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL,
+                  "grid sequencing failed (the Newton on N = %zu arcs from the coarser levels' "
+                  "solutions did not converge), and the continuation on the %zu arcs themselves "
+                  "(dense Newton steps, about 100 s at 4096 and 8x that per doubling) is limited "
+                  "to N <= %d: solve on a coarser grid, or reach this point by a sweep from a "
+                  "nearby solved state (a warm start)", w->N, w->N, VEHL_FINE_CONT_MAX);
+      w->stats.status = VEHL_ESTALL; /* the message above stands (not vehl_ws_finish's) */
+      w->stats.residual = w->resid;
+      if (res) res->stats = w->stats;
+      return VEHL_ESTALL;
+    }
     if (w->opt.verbose) fprintf(stderr, " grid sequencing from N = %zu failed: continuation\n", Nc);
     memset(&w->stats, 0, sizeof w->stats);
   }

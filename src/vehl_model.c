@@ -272,8 +272,10 @@ static int solve_grid(const vehl_params *par, const vehl_solver_opts *opt0, size
       if (st) st = VEHL_CONTINUE;
     }
   }
+  int reported = 0; /* a stop of vehl_solve has its own message (kept: not overwritten below) */
   if (st != VEHL_SUCCESS) {
     st = vehl_solve(w, &p, &opt, r);
+    reported = st != VEHL_SUCCESS;
     its += r->stats.iterations;
     lin += r->stats.linear_solves;
   }
@@ -289,7 +291,7 @@ static int solve_grid(const vehl_params *par, const vehl_solver_opts *opt0, size
     if (vehl_solver_test(w, g->resid) != VEHL_SUCCESS) st = VEHL_ESTALL;
   }
   if (st == VEHL_SUCCESS) st = vehl_ws_finish(w, st, r, "accuracy-controlled solve");
-  else if (st > 0) vehl_ws_finish(w, st, NULL, "accuracy-controlled solve");
+  else if (st > 0 && !reported) vehl_ws_finish(w, st, NULL, "accuracy-controlled solve");
   if (card) {
     card->solves++;
     card->iterations += its;

@@ -104,6 +104,11 @@ static const row rows[] = {
   {"tolerance", NULL, HS " --tol=-1e-9", 2, "solver.tol = -1e-09: must be in (0, 1e-6]"},
   {"tolerance", "[solver]\ntol = 1e-3\n", "--N=128", 2, "bad.ini:2: solver.tol = 0.001: must be in"},
   {"tolerance", NULL, HS " --tol=1e-300", 1, "(tol 1.0e-300)"},
+  /* a cold solve whose grid sequencing fails on a fine grid: its own continuation would take
+     dense O(N^3) steps (96 s at 4096, an --accuracy run past 11 minutes): above 4096 refused
+     (found by an audit, session 9; about 1 s) */
+  {"solve cost", NULL, "examples/hs.ini --theta_supply=250 --N=8192", 1,
+   "the continuation on the 8192 arcs themselves (dense Newton steps, about 100 s at 4096 and 8x that per doubling) is limited to N <= 4096"},
   {"tolerance", NULL, HS " --tol=1e-6", 0, ""},
   /* angles: reduced in degrees, absurd magnitudes refused */
   {"angles", NULL, HS " --load_angle=1e17", 2, "case.load_angle = 1e+17: must be in [-1e6, 1e6] deg"},
