@@ -118,6 +118,13 @@ static const row rows[] = {
   {"angles", NULL, HS " --theta_supply=-1e7", 2, "case.theta_supply = -1e+07: must be in"},
   /* the value named as given, not rounded to 6 digits (it printed 1e+06 against [-1e6, 1e6]) */
   {"angles", NULL, HS " --theta_supply=1000001", 2, "case.theta_supply = 1000001: must be in"},
+  /* housing_radius changed nothing with these and was accepted (audit, session 9) */
+  {"ignored", NULL, HS " --n1=physical --housing_radius=0.2 --kernel=half-plane", 2,
+   "case.housing_radius has no effect with kernel = half-plane"},
+  {"ignored", NULL, HS " --n1=physical --housing_radius=0.2 --bearing.liner_thickness=0.005", 2,
+   "case.housing_radius has no effect with a liner"},
+  {"ignored", NULL, "examples/sh.ini --N=128 --n1=physical --housing_radius=0.2", 2,
+   "case.housing_radius has no effect with [bearing] material = rigid"},
   {"angles", NULL, HS " --load_angle=nan", 2, "case.load_angle = nan: must be finite"},
   {"angles", NULL, HS " --load_angle=270", 0, ""},
   {"angles", NULL, HS " --theta_supply=450", 0, ""},

@@ -738,6 +738,20 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   if (get_num(c, "solver.e_max_valid", o.e_max_valid, &o.e_max_valid, NULL)) return VEHL_EINVAL;
   NEED(o.e_max_valid > 0 && o.e_max_valid < 1, "solver.e_max_valid", o.e_max_valid, "in (0, 1)");
 
+  /* housing_radius is the outer radius of the bearing's ring in its n = 1 term: with a
+     half-plane kernel, a liner (its own housing at R_B + t) or a rigid bearing it changed nothing
+     and was accepted silently (found by an audit, session 9) */
+  if (lookup(c, "case.housing_radius")) {
+    const char *why = p.bearing.kind == VEHL_RIGID ? "[bearing] material = rigid (no bearing "
+                                                     "compliance)"
+                      : p.bearing_kernel == VEHL_KERNEL_HALFPLANE ? "kernel = half-plane"
+                      : p.liner_thickness > 0 ? "a liner ([bearing] liner_thickness > 0: its "
+                                                "housing is at R_B + liner_thickness)"
+                                              : NULL;
+    if (why)
+      return fail(c, "%s: case.housing_radius has no effect with %s: not accepted",
+                  where_of(c, "case.housing_radius"), why);
+  }
   /* the library's own checks (zero entrainment, dry with two rigid bodies, ...) */
   vehl_clear_error();
   if (vehl_params_check(&p)) return fail(c, "invalid parameters: %s", vehl_last_error());
