@@ -70,11 +70,14 @@ static volatile sig_atomic_t have_tmp;
    signal then is only recorded, and acted on once the name is (the handler may run on any
    thread of the process, e.g. a BLAS worker, so blocking it on this thread is not enough) */
 static volatile sig_atomic_t creating, pending;
+static void crash_message(void);
 static void on_signal(int sig)
 {
   if (creating) { pending = sig; return; }
   if (have_tmp) unlink(tmp_path);
   if (csv_tmp[0]) unlink(csv_tmp);
+  if (sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL || sig == SIGABRT)
+    crash_message(); /* one deferred by on_crash while the file was being made */
   signal(sig, SIG_DFL);
   raise(sig);
   _exit(128 + sig);
@@ -89,15 +92,22 @@ static const int caught[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1,
    abort() re-raises by itself. A segmentation fault left FILE.tmp-XXXXXX behind (found by an
    audit, session 9). */
 static const int crash[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+static void crash_message(void)
+{
+  static const char msg[] = "vehl: fatal signal (a bug in vehl; please report it): the "
+                            "temporary output removed\n";
+  if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more can be done */ }
+}
 static struct sigaction crash_old[sizeof crash / sizeof *crash];
 static void on_crash(int sig, siginfo_t *si, void *uc)
 {
   (void)uc;
+  /* sent (not a fault) while the file is being made, its name not known yet: acted on once it
+     is, as the other signals (on_signal); the disposition is the default now (SA_RESETHAND) */
+  if (creating && si && si->si_code <= 0) { pending = sig; return; }
   if (have_tmp) unlink(tmp_path);
   if (csv_tmp[0]) unlink(csv_tmp);
-  static const char msg[] = "vehl: fatal signal (a bug in vehl; please report it): the "
-                            "temporary output removed\n";
-  if (write(2, msg, sizeof msg - 1) < 0) { /* nothing more can be done */ }
+  crash_message();
   for (size_t k = 0; k < sizeof crash / sizeof *crash; k++)
     if (crash[k] == sig) sigaction(sig, &crash_old[k], NULL);
   if (!si || si->si_code <= 0) raise(sig); /* sent (kill, abort's raise): deliver it now */
