@@ -324,7 +324,11 @@ static void run_faults(void)
     snprintf(lab, sizeof lab, "SIG%s while writing: the temporary file is removed, exit %d", sigs[k],
              128 + num[k]);
     const int crash = k >= 6;
-    check_true(lab, strstr(out, "tmp-seen") && strstr(out, want) && !exists(o) && !exists(t) &&
+    /* a crash signal goes on to the handler that was there before: under a sanitizer that is
+       the sanitizer's, which reports it and exits with its own code (1) */
+    const int status_ok = strstr(out, want) || (crash && strstr(out, "rc=1\n") &&
+                                               strstr(err, "AddressSanitizer"));
+    check_true(lab, strstr(out, "tmp-seen") && status_ok && !exists(o) && !exists(t) &&
                         (!crash || strstr(err, "vehl: fatal signal (a bug in vehl")),
                "%s; file %d tmp %d; %s", oneline(out), exists(o), exists(t), oneline(err));
   }
