@@ -480,17 +480,22 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
     sw.X[1] = sw.mem ? sw.mem + 2 * w->N : NULL;
   }
   if (n > 1) sw.base = malloc(2 * w->N * sizeof *sw.base); /* NULL: each small frequency its own */
+  /* rigid bodies: Z = K + i Omega C exactly (the squeeze term is the only Omega), and the direct
+     solve gives C itself as dZ/dOmega at every frequency: no share of Z to lose to round-off (a
+     rigid bearing at Omega = 1e-12 rad/s was refused as "round-off decides C"; audit, session 9) */
+  const int rigid = vehl_operator_is_zero(w->opM) && !w->no_krylov;
   for (size_t k = 0; k < n; k++) {
     /* C(0) = d Im Z / d Omega at 0 (Z = K + i Omega C, K even in Omega): from the same LU */
     double complex Z[4], dZ[4];
-    int st = respond(w, Omega[k], Z, Omega[k] == 0 ? dZ : NULL, NULL, NULL,
+    const int want_dz = Omega[k] == 0 || rigid;
+    int st = respond(w, Omega[k], Z, want_dz ? dZ : NULL, NULL, NULL,
                      sw.X[0] || sw.base ? &sw : NULL);
     if (st) { free(sw.mem); free(sw.base); return st; }
     /* C = Im Z / Omega rests on the digits of Z its damping part occupies: below DYN_DAMPING_MIN
        of |Z| round-off decides it (Fig. 8's SS point: C within 4e-5 of C(0) at Omega = 1e-12
        rad/s, where that part is 3e-13 of |Z|; 0 at 1e-300), so such a frequency is refused and
        Omega = 0 (the limit C(0) by the derivative) offered */
-    if (Omega[k] != 0) {
+    if (Omega[k] != 0 && !rigid) {
       double zi = 0, zm = 0;
       for (int j = 0; j < 4; j++) { zi = fmax(zi, fabs(cimag(Z[j]))); zm = fmax(zm, cabs(Z[j])); }
       if (!(zi > DYN_DAMPING_MIN * zm)) {
@@ -511,7 +516,7 @@ int vehl_dynamics_coefficients(vehl_workspace *w, const double *Omega, size_t n,
     out[k].Omega = Omega[k];
     for (int j = 0; j < 4; j++) {
       out[k].K[j] = creal(Z[j]);
-      out[k].C[j] = Omega[k] != 0 ? cimag(Z[j]) / Omega[k] : cimag(dZ[j]);
+      out[k].C[j] = Omega[k] != 0 && !rigid ? cimag(Z[j]) / Omega[k] : cimag(dZ[j]);
     }
   }
   free(sw.mem); free(sw.base);

@@ -40,7 +40,8 @@ typedef struct {
    below |Omega| = 0.05 omega_eff (omega_eff = 2 |u_bar| / R_B) the response is solved for as the
    increment from Omega = 0, which keeps C's relative error at the solve's (a direct solve would
    leave it rtol omega_eff / |Omega|); a frequency where max |Im Z| is below 1e-8 of max |Z| is
-   refused with VEHL_EINVAL (round-off, about 1e-16 / that share, would decide C). */
+   refused with VEHL_EINVAL (round-off, about 1e-16 / that share, would decide C). Rigid bodies:
+   Z = K + i Omega C exactly, C is solved for itself, no frequency is refused. */
 int vehl_dynamics_coefficients(vehl_workspace *ws, const double *Omega, size_t n,
                                vehl_coefficients *out);
 

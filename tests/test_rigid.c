@@ -200,6 +200,20 @@ static void test_tridiagonal(void)
                "tridiagonal vs dense complex LU (rel. to max)", what[c]);
       check_true(name, !s1 && !s2 && dk <= 1e-10 * mk && dc <= 1e-10 * mc,
                  "status %d %d; K %.2e, C %.2e", s1, s2, dk / mk, dc / mc);
+      /* rigid: Z = K + i Omega C exactly, C solved for itself at every frequency, so no
+         frequency is too small or too large for it (1e-12 rad/s was refused as "round-off
+         decides C"; audit, session 9): K and C the same at all of them, to round-off */
+      const double Ox[4] = {1e-300, 1e-12, 1e6, p.omega_J};
+      vehl_coefficients cx[4];
+      int s3 = st ? -1 : vehl_dynamics_coefficients(wt, Ox, 4, cx);
+      double dx = 0;
+      for (int f = 0; f < 4 && !s3; f++)
+        for (int j = 0; j < 4; j++)
+          dx = fmax(dx, fmax(fabs(cx[f].K[j] - ct[1].K[j]) / mk, fabs(cx[f].C[j] - ct[1].C[j]) / mc));
+      snprintf(name, sizeof name, "rigid, %s: K, C at Omega = 1e-300, 1e-12, 1e6 rad/s as at "
+               "omega_J (no frequency refused)", what[c]);
+      check_true(name, s3 == 0 && dx <= 1e-14, "status %d: %s; largest difference %.2e", s3,
+                 s3 ? vehl_last_error() : "", dx);
     }
     snprintf(name, sizeof name, "rigid, tridiagonal vs dense LU, %s: both converged", what[c]);
     check_true(name, st == 0 && sd == 0, "status %d %d", st, sd);
