@@ -357,6 +357,28 @@ static void run_faults(void)
   check_true("stdout closed (SIGPIPE): exit 141 (or 3 with SIGPIPE ignored), no file, no "
              "temporary file", (strstr(out, "rc=141") || strstr(out, "rc=3\n")) && !exists(o) &&
              !exists(t), "%s; file %d tmp %d", oneline(out), exists(o), exists(t));
+  /* -o (and --coefficients, a [study]'s output) onto a FIFO: refused, the FIFO kept (run as
+     root, -o /dev/null replaced /dev/null by a regular file: the result is renamed over its
+     path; found by an audit, session 9) */
+  {
+    char ff[320];
+    snprintf(ff, sizeof ff, "%s/fifo", dir);
+    remove(ff);
+    snprintf(cmd, sizeof cmd, "mkfifo '%s'", ff);
+    int mk = sh(cmd);
+    const char *form[3] = {"%s examples/hs.ini --N=64 -o %s", "%s examples/hs.ini --N=64 "
+                           "--coefficients %s", "%s examples/map.ini --N=64 -o %s"};
+    int ok = mk == 0;
+    for (int k = 0; k < 3 && ok; k++) {
+      snprintf(cmd, sizeof cmd, form[k], bin(), ff);
+      int r = sh(cmd);
+      struct stat sb;
+      ok = r == 2 && strstr(err, "not a regular file") && stat(ff, &sb) == 0 && S_ISFIFO(sb.st_mode);
+    }
+    check_true("-o, --coefficients, a study's -o onto a FIFO: refused (exit 2), the FIFO kept", ok,
+               "mkfifo %d: %s", mk, oneline(err));
+    remove(ff);
+  }
   /* stdout on a full disk: exit 3, the message, no file */
   remove(o);
   snprintf(cmd, sizeof cmd, "%s examples/hs.ini --N=64 -o %s > /dev/full", bin(), o);

@@ -154,13 +154,19 @@ static int bad(const char *fmt, const char *a, const char *b)
 /* the output's directory must exist and be writable: checked before any work */
 static int check_output(const char *what, const char *path)
 {
-  char dir[1024], fmt[128];
+  char dir[1024], fmt[160];
   if (!*path) return bad(strcat(strcpy(fmt, what), " = '%s': empty file name%s"), path, "");
   if (strlen(path) >= sizeof dir - 8)
     return bad(strcat(strcpy(fmt, what), " = %s: path too long%s"), path, "");
   struct stat sb;
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode))
     return bad(strcat(strcpy(fmt, what), " = %s: is a directory%s"), path, "");
+  /* the result is written beside it and renamed over it: a device, FIFO or socket would be
+     replaced by a regular file (run as root, -o /dev/null replaced /dev/null; audit, session 9) */
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode))
+    return bad(strcat(strcpy(fmt, what), " = %s: not a regular file (a device, FIFO or socket, "
+                      "which the result renamed over its path would replace): refused%s"),
+               path, "");
   snprintf(dir, sizeof dir, "%s", path);
   char *sl = strrchr(dir, '/');
   if (!sl) strcpy(dir, ".");

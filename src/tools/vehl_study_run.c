@@ -107,6 +107,11 @@ static int check_output(const char *path, char *msg, size_t n)
   if (!path || !*path) { snprintf(msg, n, "a study needs an output file: -o FILE"); return 2; }
   if (strlen(path) >= sizeof dir - 8) { snprintf(msg, n, "output = %s: path too long", path); return 2; }
   if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) { snprintf(msg, n, "output = %s: is a directory", path); return 2; }
+  if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) { /* renamed over: it would be replaced */
+    snprintf(msg, n, "output = %s: not a regular file (a device, FIFO or socket, which the result "
+             "renamed over its path would replace): refused", path);
+    return 2;
+  }
   snprintf(dir, sizeof dir, "%s", path);
   char *sl = strrchr(dir, '/');
   if (!sl) strcpy(dir, ".");
