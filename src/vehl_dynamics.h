@@ -59,8 +59,10 @@ int vehl_dynamics_response(vehl_workspace *ws, double Omega, double complex Z[4]
    GMRES's estimate is below rtol and the true residual below 10 rtol (or at the round-off floor,
    below). The coefficients' error from the solve: Z within about 1 rtol of max |Z|, C within
    1.5 rtol of max |C| (C(0) 4 rtol) (measured over HS, SH, SS, N = 256, 512, rtol 1e-3 .. 1e-6,
-   Omega = 0 .. 10 omega_eff; below 4 omega_eff, where the damping is a small share of Z, each
-   solve is held to rtol |Omega| / (4 omega_eff), at least 1e-12, for that); the dense LU
+   Omega = 0.002 .. 10 omega_eff; below 4 omega_eff, where the damping is a small share of Z,
+   each solve is held to rtol |Omega| / (4 omega_eff), at least 1e-12, for that; in the
+   increment's range far below, C's error reached 7-14 rtol, SH-like, Omega = 1e-8 .. 1e-6
+   rad/s, rtol 1e-4 .. 1e-3; at the default rtol up to 2e-9 of max |C| there); the dense LU
    (N < 128) is exact and ignores it. Returns
    VEHL_EINVAL (and changes nothing) outside that range. */
 #define VEHL_DYNAMICS_RTOL 1e-11

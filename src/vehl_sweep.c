@@ -249,10 +249,14 @@ static int advance(vehl_workspace *ws, tracker *T, const vehl_params *pa, const 
     /* the finest step still departs from the predictor. A jump to another branch is a change
        concentrated in this step: its difference quotient is many times the previous step's (a
        smooth but strongly curved path, or a kink where the cavitated set changes, keeps the
-       ratio near 1), or a backward solve that finds another state. Otherwise the step is
-       accepted as it is (its departure is recorded). */
-    if (slope_ratio(T, tb) > VEHL_SWEEP_JUMP || reverse_check(ws, T, save, pa, opt) == 1)
-      *jump = 1;
+       ratio near 1), or a backward solve that finds another state. The backward solve decides
+       when it converges: a step of the discrete problem itself (the supply angle crossing an
+       arc boundary moves the supply arc: a theta_supply sweep reported 10 "jumps" in 25 points
+       with one state at every point; audit, session 9) has a large slope ratio but returns to
+       the state it started from. Otherwise the step is accepted as it is (its departure is
+       recorded). */
+    const int rv = reverse_check(ws, T, save, pa, opt);
+    if (rv == 1 || (rv < 0 && slope_ratio(T, tb) > VEHL_SWEEP_JUMP)) *jump = 1;
     free(save);
     return st;
   }

@@ -115,6 +115,26 @@ void test_arclength(void)
                s3->jumps, wf[kj]);
     vehl_sweep_free(s3);
   }
+  /* a supply-angle sweep (HS at the Fig. 3 point, N = 128, 95 .. 100 deg, 25 points): one state
+     at every point, but the discrete state steps where the supply arc moves to the next arc,
+     which the slope ratio took for a jump (2 here, 10 at N = 1024; audit, session 9); the
+     backward solve returns to the state each step started from: no jump */
+  {
+    vehl_params sb = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    double th[25];
+    vehl_params pt[25];
+    for (int k = 0; k < 25; k++) {
+      th[k] = 95 + 5.0 * k / 24;
+      pt[k] = sb;
+      pt[k].theta_supply = th[k] * M_PI / 180;
+    }
+    vehl_sweep *s4 = vehl_sweep_alloc(25);
+    s4->quiet = 1;
+    int nf = vehl_sweep_run_points(w, pt, th, 25, &opt, s4, NULL, NULL);
+    check_true("theta_supply sweep 95 .. 100 deg (the supply arc moves twice): no jump reported",
+               nf == 0 && s4->jumps == 0, "%d stopped, %zu jumps", nf, s4->jumps);
+    vehl_sweep_free(s4);
+  }
   /* the cold solve that stalled at a fold */
   vehl_params hard = vehl_params_paper(VEHL_PAIR_HS, 4e-3, 0.2, -0.25, N);
   st = vehl_solve(w, &hard, &opt, r);
