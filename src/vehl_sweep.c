@@ -301,9 +301,14 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
     VEHL_ERROR("sweep: out of memory", VEHL_ENOMEM);
   }
   out->jumps = out->refined = 0;
+  /* the last converged point's state: a point solved cold after stopped ones is checked back
+     to it (its branch relation was not checked: a w_J sweep at F = 3.22e-3, N = 512 landed on
+     another branch after a stop unmarked; audit, session 9) */
+  double *xlast = malloc(T.n1 * sizeof(double));
+  size_t ilast = SIZE_MAX;
   for (size_t i = 0; i < n; i++) {
     const vehl_params *p = &pts[i];
-    int jump = 0;
+    int jump = 0, unverified = 0;
     double dep = 0;
     int st;
     if (warm && T.have == 1) {
@@ -324,6 +329,11 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
       st = vehl_solve(ws, p, opt, r);
       T.have = 0;
       if (st == 0) state_y(&T, ws, T.y);
+      if (st == 0 && xlast && ilast != SIZE_MAX) { /* across the stopped point(s) */
+        const int rv = reverse_check(ws, &T, xlast, &pts[ilast], opt);
+        jump = rv != 0;
+        unverified = rv < 0;
+      }
     }
     /* after a jump the secant through the previous points spans two branches: the predictor
        starts afresh on the new one */
@@ -334,23 +344,33 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
       branch++;
       out->jumps++;
       if (!out->quiet)
-        fprintf(stderr, "sweep: point %zu/%zu (x = %g): the branch followed so far ends (a "
-                "turning point between x = %g and %g); the solution jumped to another branch "
-                "(branch %d; h_min %.4g -> %.4g m)\n", i + 1, n, x[i], i ? x[i - 1] : x[i], x[i],
-                branch,
-                i ? out->q[VEHL_Q_H_MIN][i - 1] : NAN, st == 0 ? r->h_min : NAN);
+      {
+        if (unverified)
+          fprintf(stderr, "sweep: point %zu/%zu (x = %g), solved afresh after a stop: its "
+                  "continuity with the last solved point (x = %g) not verified (a warm solve back "
+                  "there did not converge): counted as a jump (branch %d)\n", i + 1, n, x[i],
+                  x[ilast], branch);
+        else
+          fprintf(stderr, "sweep: point %zu/%zu (x = %g): the branch followed so far ends (a "
+                  "turning point between x = %g and %g); the solution jumped to another branch "
+                  "(branch %d; h_min %.4g -> %.4g m)\n", i + 1, n, x[i],
+                  ilast != SIZE_MAX ? x[ilast] : x[i], x[i], branch,
+                  ilast != SIZE_MAX ? out->q[VEHL_Q_H_MIN][ilast] : NAN,
+                  st == 0 ? r->h_min : NAN);
+      }
     }
     out->branch[i] = branch;
     out->jumped[i] = jump;
     out->departure[i] = dep;
     out->par[i] = *p;
     vehl_sweep_store(out, i, x[i], st, r);
+    if (st == 0 && xlast) { memcpy(xlast, ws->x, T.n1 * sizeof(double)); ilast = i; }
     /* after a stop the state is not a solution: the next point starts afresh */
     warm = st == 0;
     failed += st != 0;
     if (progress) progress(i, n, x[i], st, ctx);
   }
-  free(T.y0); free(T.y1); free(T.y);
+  free(T.y0); free(T.y1); free(T.y); free(xlast);
   vehl_result_free(r);
   return failed;
 }

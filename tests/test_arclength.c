@@ -115,6 +115,32 @@ void test_arclength(void)
                s3->jumps, wf[kj]);
     vehl_sweep_free(s3);
   }
+  /* a point solved afresh after a stopped one is checked back to the last solved point (HS,
+     F = 3.22e-3, N = 512, w_J = -0.1 .. -0.5: -0.22 stops, -0.26 was solved cold onto another
+     branch with jumped = 0; audit, session 9; the states coexist there: going down -0.26 ->
+     -0.22 jumps, h_min 4.65e-6 -> 2.14e-6 m). Now the point after the stop is counted as a
+     jump unless the backward solve returns to the last solved state */
+  {
+    const size_t N5 = 512;
+    vehl_params sb = vehl_params_paper(VEHL_PAIR_HS, 3.22e-3, 0.2, -0.4, N5);
+    const double tau = vehl_params_tau(&sb);
+    double wj[11];
+    vehl_params pt[11];
+    for (int k = 0; k < 11; k++) { wj[k] = -0.1 - 0.04 * k; pt[k] = sb; pt[k].omega_J = wj[k] / tau; }
+    vehl_workspace *w5 = vehl_workspace_alloc(N5);
+    vehl_sweep *s5 = vehl_sweep_alloc(11);
+    s5->quiet = 1;
+    vehl_sweep_run_points(w5, pt, wj, 11, &opt, s5, NULL, NULL);
+    int after = -1;
+    for (int k = 1; k < 11; k++)
+      if (s5->status[k - 1] != 0 && s5->status[k] == 0) { after = k; break; }
+    check_true("w_J sweep F = 3.22e-3, N = 512: a point stops, the next solved one is counted as "
+               "a jump (its continuity across the stop not verified)",
+               after > 0 && s5->jumped[after] == 1, "first point after a stop %d, jumped %d",
+               after, after > 0 ? s5->jumped[after] : -1);
+    vehl_sweep_free(s5);
+    vehl_workspace_free(w5);
+  }
   /* a supply-angle sweep (HS at the Fig. 3 point, N = 128, 95 .. 100 deg, 25 points): one state
      at every point, but the discrete state steps where the supply arc moves to the next arc,
      which the slope ratio took for a jump (2 here, 10 at N = 1024; audit, session 9); the
