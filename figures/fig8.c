@@ -64,32 +64,15 @@ int main(int argc, char **argv)
     vehl_result *r = vehl_result_alloc(par.N);
     st = w && r ? vehl_solve(w, &par, &run.opt, r) : VEHL_ENOMEM;
     if (!st) st = vehl_dynamics_coefficients(w, Om, n, c);
-    /* the grid error by halving (as vehl's [dynamics] error_estimate): the state and the
-       coefficients again on N/2 arcs; per frequency max_ab |Z_ab(N) - Z_ab(N/2)| / max_ab
-       |Z_ab(N)| for K and C, the largest over the frequencies (an estimate, not a bound: the
-       error is first order and oscillates with N, paper/MODEL.md s. 8) */
+    /* the grid error by halving (vehl_dynamics_halving, as vehl's [dynamics] error_estimate):
+       the largest over the frequencies, for K and C (an estimate, not a bound: the error is
+       first order and oscillates with N, paper/MODEL.md s. 8) */
     double eK = 0, eC = 0;
     if (!st) {
-      vehl_params ph = par;
-      ph.N = par.N / 2;
-      vehl_workspace *wh = vehl_workspace_alloc(ph.N);
-      vehl_result *rh = vehl_result_alloc(ph.N);
-      vehl_coefficients *ch = malloc(n * sizeof *ch);
-      st = ph.N < 32 ? VEHL_EINVAL : wh && rh && ch ? vehl_solve(wh, &ph, &run.opt, rh)
-                                                    : VEHL_ENOMEM;
-      if (!st) st = vehl_dynamics_coefficients(wh, Om, n, ch);
-      for (size_t i = 0; i < n && !st; i++) {
-        double mk = 0, mc = 0, dk = 0, dc = 0;
-        for (int j = 0; j < 4; j++) {
-          mk = fmax(mk, fabs(c[i].K[j])); dk = fmax(dk, fabs(c[i].K[j] - ch[i].K[j]));
-          mc = fmax(mc, fabs(c[i].C[j])); dc = fmax(dc, fabs(c[i].C[j] - ch[i].C[j]));
-        }
-        eK = fmax(eK, mk > 0 ? dk / mk : dk);
-        eC = fmax(eC, mc > 0 ? dc / mc : dc);
-      }
-      free(ch);
-      vehl_result_free(rh);
-      vehl_workspace_free(wh);
+      double *ek = malloc(n * sizeof *ek), *ec = malloc(n * sizeof *ec);
+      st = ek && ec ? vehl_dynamics_halving(&par, &run.opt, 0, Om, n, c, ek, ec) : VEHL_ENOMEM;
+      for (size_t i = 0; i < n && !st; i++) { eK = fmax(eK, ek[i]); eC = fmax(eC, ec[i]); }
+      free(ek); free(ec);
     }
     char g[40];
     snprintf(g, sizeof g, "/%.2s", pname[k]);

@@ -934,3 +934,47 @@ int vehl_dynamics_threshold_speed(const vehl_workspace *ws, const vehl_params *p
   vehl_result_free(t.r);
   return st;
 }
+
+/* the largest |a_j - b_j| over the largest |a_j| (j < 4) */
+static double rel4(const double *a, const double *b)
+{
+  double m = 0, dm = 0;
+  for (int j = 0; j < 4; j++) { m = fmax(m, fabs(a[j])); dm = fmax(dm, fabs(a[j] - b[j])); }
+  return m > 0 ? dm / m : dm;
+}
+
+int vehl_dynamics_halving(const vehl_params *par, const vehl_solver_opts *opt, double rtol,
+                          const double *Omega, size_t n, const vehl_coefficients *c,
+                          double *errK, double *errC)
+{
+  if (!par || (n && (!Omega || !c || !errK || !errC)))
+    VEHL_ERROR("dynamics halving: NULL argument", VEHL_EINVAL);
+  const size_t N2 = par->N / 2;
+  if (N2 < 32) VEHL_ERRORF(VEHL_EINVAL, "N = %zu: halving needs N >= 64", par->N);
+  vehl_params p = *par;
+  p.N = N2;
+  vehl_solver_opts o = opt ? *opt : vehl_solver_opts_default();
+  o.verbose = 0;
+  vehl_workspace *w = vehl_workspace_alloc(N2);
+  vehl_result *r = vehl_result_alloc(N2);
+  vehl_coefficients *ch = malloc((n ? n : 1) * sizeof *ch);
+  int st = w && r && ch ? VEHL_SUCCESS : VEHL_ENOMEM;
+  const char *what = "the steady solve";
+  if (!st) st = vehl_solve(w, &p, &o, r);
+  if (!st) { what = "the coefficients"; if (rtol > 0) st = vehl_dynamics_set_tolerance(w, rtol); }
+  if (!st) st = vehl_dynamics_coefficients(w, Omega, n, ch);
+  for (size_t k = 0; k < n && !st; k++) {
+    errK[k] = rel4(c[k].K, ch[k].K);
+    errC[k] = rel4(c[k].C, ch[k].C);
+  }
+  if (st) {
+    char inner[512];
+    snprintf(inner, sizeof inner, "%s", vehl_last_error());
+    vehl_errorf(__FILE__, __LINE__, st, "%s on N/2 = %zu arcs stopped: %s (status %d)%s%s", what,
+                N2, vehl_strerror(st), st, inner[0] ? ": " : "", inner);
+  }
+  free(ch);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+  return st;
+}

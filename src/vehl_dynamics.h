@@ -77,6 +77,17 @@ int vehl_dynamics_set_tolerance(vehl_workspace *ws, double rtol);
    error from the solve is at most about 1 of it relative to max |Z| (above). */
 double vehl_dynamics_residual(const vehl_workspace *ws);
 
+/* The coefficients' grid error by halving: the steady state of `par` and the coefficients at
+   the n frequencies Omega[] solved again on par->N / 2 arcs (a workspace of its own, cold;
+   GMRES tolerance rtol, 0: the default), and per frequency errK[k] = max_ab |K_ab - K'_ab| /
+   max_ab |K_ab|, errC likewise, against the coefficients c[] on par->N. The coefficients converge
+   at first order and oscillate with N: an estimate of the error on N, not a bound (against
+   N = 8192: 0.80-2.4 times it at N = 512; paper/MODEL.md s. 8). Returns a status: VEHL_EINVAL
+   if N / 2 < 32, else that of the solve on N / 2 (the message says which stopped). */
+int vehl_dynamics_halving(const vehl_params *par, const vehl_solver_opts *opt, double rtol,
+                          const double *Omega, size_t n, const vehl_coefficients *c,
+                          double *errK, double *errC);
+
 /* Lund's stability analysis of a rigid rotor of mass m per unit length [kg/m] on this bearing's
    coefficients (one set, taken at one frequency): the equivalent stiffness K_eq [N/m^2], the whirl
    frequency ratio gamma [-] (whirl frequency at the threshold / omega_ref) and the threshold speed

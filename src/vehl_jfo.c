@@ -143,9 +143,7 @@ int vehl_ws_jfo_direction(vehl_workspace *w)
     VEHL_ERRORF(VEHL_ESING, "JFO Newton system singular (LAPACK dgesv info = %d, %zu unknown "
                 "arcs of which %zu cavitated)", (int)info, n, ncav);
   for (size_t i = 0; i < N; i++) w->dx[i] = w->act[i] ? pg - x[i] : 0.0;
-  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
-  w->dx[N] = pe ? 0.0 : b[n];
-  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+  vehl_ws_scatter_step(w, n, b, pe);
   return VEHL_SUCCESS;
 }
 

@@ -121,9 +121,7 @@ static int tri_direction(vehl_workspace *w, size_t n, int pe)
   w->tri_last = 1;
   if (!pe) tri_border(w, n, b);
   for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
-  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
-  w->dx[N] = pe ? 0.0 : b[n];
-  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+  vehl_ws_scatter_step(w, n, b, pe);
   return VEHL_SUCCESS;
 }
 
@@ -265,9 +263,7 @@ solve:;
     VEHL_ERRORF(VEHL_ESING, "Newton system singular (LAPACK dgesv info = %d, %zu pressurised arcs)",
                 (int)info, n);
   for (size_t i = 0; i < N; i++) w->dx[i] = dA[i];
-  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
-  w->dx[N] = pe ? 0.0 : b[n];
-  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+  vehl_ws_scatter_step(w, n, b, pe);
   return VEHL_SUCCESS;
 }
 

@@ -124,6 +124,16 @@ void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
 #define VEHL_STEP_ITER 12
 
 /* the coarse arc holding the centre of fine arc i (sequencing levels need not nest) */
+/* the Newton step's solution b (the n pressurised arcs w->idx, then the two eccentricity rows
+   unless the eccentricity is prescribed, pe) into w->dx, whose other arcs the caller has set */
+static inline void vehl_ws_scatter_step(vehl_workspace *w, size_t n, const double *b, int pe)
+{
+  const size_t N = w->N;
+  for (size_t ii = 0; ii < n; ii++) w->dx[w->idx[ii]] = b[ii];
+  w->dx[N] = pe ? 0.0 : b[n];
+  w->dx[N + 1] = pe ? 0.0 : b[n + 1];
+}
+
 static inline size_t vehl_coarse_arc(size_t i, size_t N, size_t Nc)
 {
   return ((2 * i + 1) * Nc) / (2 * N);

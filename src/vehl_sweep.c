@@ -314,13 +314,11 @@ int vehl_sweep_run_points(vehl_workspace *ws, const vehl_params *pts, const doub
     if (warm && T.have == 1) {
       /* a first step: a sub-point halfway gives the secant predictor */
       vehl_params pm;
-      double *xa = malloc(T.n1 * sizeof(double));
-      if (xa) memcpy(xa, ws->x, T.n1 * sizeof(double));
-      st = xa && interpolate(&pts[i - 1], p, 0.5, &pm) ? vehl_solve_warm(ws, &pm, opt, r) : 1;
+      st = xlast && interpolate(&pts[i - 1], p, 0.5, &pm) ? vehl_solve_warm(ws, &pm, opt, r) : 1;
       if (st == 0) { state_y(&T, ws, T.y); push(&T, 0.5 * (x[i - 1] + x[i])); out->refined++; }
-      /* the half step's continuity too (the advance below checks the other half) */
-      if (st == 0 && reverse_check(ws, &T, xa, &pts[i - 1], opt) == 1) jump = 1;
-      free(xa);
+      /* the half step's continuity too, back to point i - 1 (xlast: warm, so it was solved);
+         the advance below checks the other half */
+      if (st == 0 && reverse_check(ws, &T, xlast, &pts[i - 1], opt) == 1) jump = 1;
       st = advance(ws, &T, st == 0 ? &pm : &pts[i - 1], p, st == 0 ? 0.5 * (x[i - 1] + x[i]) : x[i - 1],
                    x[i], 0, opt, r, out, &jump, &dep);
     } else if (warm) {

@@ -16,62 +16,27 @@ physics: it formats and writes.
 #include <string.h>
 #include <unistd.h>
 
-/* the largest |a_j - b_j| over the largest |a_j| (j < 4) */
-static double rel4(const double *a, const double *b)
-{
-  double m = 0, dm = 0;
-  for (int j = 0; j < 4; j++) { m = fmax(m, fabs(a[j])); dm = fmax(dm, fabs(a[j] - b[j])); }
-  return m > 0 ? dm / m : dm;
-}
-
-/* The discretisation error of the coefficients by halving: the steady state and the
-   coefficients solved again on N/2 arcs (a workspace of its own, cold), their change per
-   frequency. The coefficients' grid error is first order in the arc (the rupture arc moves by
-   whole arcs, paper/MODEL.md s. 8) and oscillates with N, so the change from N/2 is an estimate
+/* The discretisation error of the coefficients by halving (vehl_dynamics_halving): an estimate
    of the error at N of the right size, not a bound. */
 static void estimate(const vehl_run *run, vehl_dyncli *d)
 {
   d->est_status = -1;
   if (!run->dyn_estimate) return;
-  const size_t N2 = run->par.N / 2;
-  d->est_N = N2;
-  if (N2 < 32) {
-    d->est_status = 1;
-    snprintf(d->est_msg, sizeof d->est_msg, "N = %zu: halving needs N >= 64", run->par.N);
-    return;
-  }
-  vehl_params p = run->par;
-  p.N = N2;
-  vehl_workspace *w = vehl_workspace_alloc(N2);
-  vehl_result *r = vehl_result_alloc(N2);
-  vehl_coefficients *c = malloc(d->n * sizeof *c);
-  d->errK = malloc(d->n * sizeof *d->errK);
-  d->errC = malloc(d->n * sizeof *d->errC);
-  int st = w && r && c && d->errK && d->errC ? VEHL_SUCCESS : VEHL_ENOMEM;
-  vehl_solver_opts o = run->opt;
-  o.verbose = 0;
-  const char *what = "the steady solve";
+  d->est_N = run->par.N / 2;
+  d->errK = malloc((d->n ? d->n : 1) * sizeof *d->errK);
+  d->errC = malloc((d->n ? d->n : 1) * sizeof *d->errC);
   vehl_clear_error();
-  if (!st) st = vehl_solve(w, &p, &o, r);
-  if (!st) { what = "the coefficients"; st = vehl_dynamics_set_tolerance(w, d->rtol); }
-  if (!st) st = vehl_dynamics_coefficients(w, run->freq, d->n, c);
-  if (!st)
-    for (size_t k = 0; k < d->n; k++) {
-      d->errK[k] = rel4(d->c[k].K, c[k].K);
-      d->errC[k] = rel4(d->c[k].C, c[k].C);
-    }
-  else {
-    snprintf(d->est_msg, sizeof d->est_msg, "%s on N/2 = %zu arcs stopped: %s (status %d)%s%s",
-             what, N2, vehl_strerror(st), st, vehl_last_error()[0] ? ": " : "",
-             vehl_last_error());
+  int st = d->errK && d->errC ? vehl_dynamics_halving(&run->par, &run->opt, d->rtol, run->freq,
+                                                      d->n, d->c, d->errK, d->errC)
+                              : VEHL_ENOMEM;
+  if (st) {
+    snprintf(d->est_msg, sizeof d->est_msg, "%s", st == VEHL_ENOMEM && !vehl_last_error()[0]
+             ? "out of memory" : vehl_last_error());
     free(d->errK); free(d->errC);
     d->errK = d->errC = NULL;
   }
   d->est_status = st ? 1 : 0;
   vehl_clear_error();
-  free(c);
-  vehl_result_free(r);
-  vehl_workspace_free(w);
 }
 
 /* the largest estimate over the frequencies (K, C), or -1 */
