@@ -265,7 +265,8 @@ void test_jfo(void)
       check_true("HS, JFO, groove at 990, 1000, 1010 Pa (the continuation stalls there): solved",
                  sj == 0, "status %d", sj);
       check_close("HS, JFO at 1000 Pa: eps vs the mean of 990 and 1010 Pa", eps[1],
-                  0.5 * (eps[0] + eps[2]), 0, 1e-5, "smooth in the supply pressure (measured: "
+                  0.5 * (eps[0] + eps[2]), 0, 1e-5, "smooth in the supply pressure (measured 7e-7 "
+                  "here; the eps step per 10 Pa is 3.2e-3, a jump of state would be larger: "
                   "1.7766, 1.7798, 1.7830 at N = 1024)");
       vehl_result_free(rj);
       vehl_workspace_free(wj);
