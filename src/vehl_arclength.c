@@ -83,7 +83,8 @@ static int arc_init(arc *A, vehl_workspace *w, const vehl_params *base, vehl_swe
   double **v[] = {&A->y, &A->yk, &A->tk, &A->tn, &A->a, &A->z, &A->G0, &A->G1, &A->xs, &A->hs,
                   &A->cy, &A->yp, &A->ys, &A->dv};
   for (size_t k = 0; k < sizeof v / sizeof *v; k++)
-    if (!(*v[k] = calloc(A->n1, sizeof(double)))) return VEHL_ENOMEM;
+    if (!(*v[k] = calloc(v[k] == &A->hs ? 2 * A->N : A->n1, sizeof(double)))) /* hs: a film */
+      return VEHL_ENOMEM;
   return VEHL_SUCCESS;
 }
 
@@ -139,7 +140,7 @@ static void arc_smooth(arc *A, const double *y, double *G)
   vehl_ws_film(w, A->xs, A->hs);
   double Lx = 0, Ly = 0, d;
   for (size_t i = 0; i < N; i++) {
-    vehl_reynolds_arc(&w->rey, A->hs, A->xs, i, &G[i], &d);
+    vehl_reynolds_arc_lo(&w->rey, A->hs, A->hs + N, A->xs, i, &G[i], &d);
     Lx += A->xs[i] * w->cs[i];
     Ly += A->xs[i] * w->sn[i];
   }

@@ -409,7 +409,7 @@ double vehl_solver_jacobian_defect(vehl_workspace *w, double t)
   if (vehl_ws_newton_direction(w)) return NAN;
   w->lcp_predict = 1;
   double *G0 = malloc((N + 2) * sizeof(double)), *G1 = malloc((N + 2) * sizeof(double));
-  double *x1 = malloc((N + 2) * sizeof(double)), *h1 = malloc(N * sizeof(double));
+  double *x1 = malloc((N + 2) * sizeof(double)), *h1 = malloc(2 * N * sizeof(double));
   double *phi = malloc((N + 2) * sizeof(double));
   double *rs = malloc(N * sizeof(double)), *dsave = malloc(N * sizeof(double));
   memcpy(rs, w->r, N * sizeof(double));

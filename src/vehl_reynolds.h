@@ -66,6 +66,22 @@ static inline void vehl_reynolds_arc(const vehl_reynolds *R, const double *h, co
   *d = fabs(K) * (hp * hp * hp + hm * hm * hm) / dth;
 }
 
+/* The same with the film's rounding errors lo (vehl_ws_film: h_j = 1 + delta_j rounded, lo_j =
+   delta_j - (h_j - 1)): the Couette part, hp - hm = (h_{i+1} - h_{i-1}) / 2, taken apart from the
+   Poiseuille fluxes and with lo, so that r_i is exact to the rounding of delta rather than of h
+   (the difference of the rounded h is exact, Sterbenz); the same r_i up to 1e-16 otherwise. */
+static inline void vehl_reynolds_arc_lo(const vehl_reynolds *R, const double *h, const double *lo,
+                                        const double *p, size_t i, double *r, double *d)
+{
+  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
+  const double K = R->K, dth = R->dth;
+  const double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
+  const double qp = -K * hp * hp * hp * (p[ip] - p[i]) / dth;
+  const double qm = -K * hm * hm * hm * (p[i] - p[im]) / dth;
+  *r = R->sg * ((qp - qm) + 0.5 * ((h[ip] - h[im]) + (lo[ip] - lo[im])));
+  *d = fabs(K) * (hp * hp * hp + hm * hm * hm) / dth;
+}
+
 /* The complementarity residual of arc i (a pressure): pt on the supply arc, else
    min(pt, r/d) (Reynolds) or r/d (no cavitation). */
 static inline double vehl_reynolds_phi(const vehl_reynolds *R, size_t i, double p, double r,

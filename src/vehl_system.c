@@ -20,14 +20,24 @@ zero). Every refusal is a status with a message, never a result.
 #include <stdlib.h>
 #include <string.h>
 
-/* film ht of the state x (into hout) */
+/* film ht of the state x (into hout[0, N)), and in hout[N, 2N) the rounding error of each
+   ht_i = 1 + delta_i: delta_i - (ht_i - 1), exact (Fast2Sum, |delta_i| < 1). The Reynolds
+   residual's Couette difference ht_{i+1} - ht_{i-1} is otherwise rounded against ht ~ 1: an
+   error of 1e-16 in r_i, 1e-16 dth / (|K| ht^2) in the residual r/d, and K ~ W, so at light loads
+   that floor passed the tolerance (HS, F = 3e-13: stalled at 2.16e-10 against tol 1e-10, eps = 2e-9;
+   F = 1e-13 converged by chance). With the error kept the difference is exact to the rounding of
+   delta itself (vehl_reynolds_arc_lo). */
 void vehl_ws_film(vehl_workspace *w, const double *x, double *hout)
 {
   const size_t N = w->N;
   vehl_operator_apply(w->opM, vehl_ws_pressure(w, x), hout); /* Mt without the p_s/c factor */
   const double f = w->ps / w->par.c;
-  for (size_t i = 0; i < N; i++)
-    hout[i] = 1.0 - x[N] * w->cs[i] - x[N + 1] * w->sn[i] + f * hout[i];
+  for (size_t i = 0; i < N; i++) {
+    const double delta = -x[N] * w->cs[i] - x[N + 1] * w->sn[i] + f * hout[i];
+    const double h = 1.0 + delta;
+    hout[i] = h;
+    hout[N + i] = fabs(delta) < 1 ? delta - (h - 1.0) : 0.0;
+  }
 }
 
 double vehl_ws_hmin(const double *h, size_t N)
@@ -53,7 +63,7 @@ double vehl_ws_residual(vehl_workspace *w, const double *x, const double *hf, do
   } else if (w->par.mode == VEHL_MODE_EHL) {
     for (size_t i = 0; i < N; i++) {
       double ri, di;
-      vehl_reynolds_arc(&w->rey, hf, x, i, &ri, &di);
+      vehl_reynolds_arc_lo(&w->rey, hf, hf + N, x, i, &ri, &di);
       if (store) { w->r[i] = ri; w->d[i] = di; }
       phi[i] = vehl_reynolds_phi(&w->rey, i, x[i], ri, di);
     }

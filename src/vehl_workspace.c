@@ -46,8 +46,9 @@ vehl_workspace *vehl_workspace_alloc(size_t N)
   w->xt = calloc(N + 2, sizeof(double));
   w->dx = calloc(N + 2, sizeof(double));
   w->xbest = calloc(N + 2, sizeof(double));
-  w->h = malloc(N * sizeof(double));
-  w->ht = malloc(N * sizeof(double));
+  /* films carry the rounding error of 1 + delta in [N, 2N) (vehl_ws_film) */
+  w->h = malloc(2 * N * sizeof(double));
+  w->ht = malloc(2 * N * sizeof(double));
   w->r = malloc(N * sizeof(double));
   w->d = malloc(N * sizeof(double));
   w->phi = malloc((N + 2) * sizeof(double));

@@ -189,8 +189,39 @@ static void test_io_atomic(void)
   rmdir(dir);
 }
 
+/* Light loads: the journal nearly concentric, the film's deviation from c of order eps. The arc
+   residual's Couette difference was rounded against ht ~ 1, a floor of 1e-16 dth / |K| in the
+   residual with K ~ W: HS, N = 1024, F = 3e-13 (eps = 2e-9) stalled at 2.16e-10 against tol 1e-10,
+   F = 3e-14 and 1e-15 ran out of iterations, F = 1e-13 converged by chance. Now each converges, and
+   eps / F is the light-load limit (the deformation's share falls like F) */
+static void test_light_load(void)
+{
+  const size_t N = 1024;
+  const double F[] = {1e-12, 3e-13, 1e-13, 3e-14, 1e-15, 1e-18};
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  double ref = NAN;
+  for (size_t k = 0; k < sizeof F / sizeof *F; k++) {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, F[k], 0.2, -0.4, N);
+    int st = vehl_solve(w, &p, &o, r);
+    char name[96];
+    snprintf(name, sizeof name, "light load HS F = %g: converged", F[k]);
+    check_true(name, st == 0, "status %d, residual %.2e: %s", st, r->stats.residual,
+               st ? vehl_last_error() : "");
+    if (st) continue;
+    if (k == 0) { ref = r->eps / F[k]; continue; }
+    snprintf(name, sizeof name, "light load HS F = %g: eps / F", F[k]);
+    check_close(name, r->eps / F[k], ref, 1e-8, 0, "the linear light-load limit (eps / F at F = "
+                "1e-12; the deformation's share ~ F)");
+  }
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+}
+
 void test_ehl(void)
 {
+  test_light_load();
   test_fig2_properties();
   test_equivariance();
   test_jacobian();
