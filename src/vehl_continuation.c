@@ -126,6 +126,7 @@ int vehl_ws_validity(vehl_workspace *w, int report)
 static void report_stop(vehl_workspace *w, int st, const char *where)
 {
   if (st == VEHL_ENOFILM || st == VEHL_EOUTOFMODEL || st < 0) return; /* already reported */
+  if (w->stop_said) return; /* the supply path's, with the cold solve's */
   if (w->stats.load_fraction > 0 && w->stats.load_fraction < 1) return; /* the stall, above */
   vehl_errorf(__FILE__, __LINE__, st,
               "%s: %s after %zu Newton iterations, %zu continuation steps, residual %.3e "
@@ -313,6 +314,7 @@ int vehl_ws_finish(vehl_workspace *w, int st, vehl_result *res, const char *wher
 {
   if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 1);
   if (st != VEHL_SUCCESS) report_stop(w, st, where);
+  w->stop_said = 0;
   w->stats.status = st;
   w->stats.residual = w->resid;
   if (res) {
@@ -426,6 +428,99 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
   return st ? st : VEHL_ESTALL;
 }
 
+/* The supply-angle path: when the load continuation at a supply angle fails, the same load
+   with the supply opposite the load (the default), then warm steps in theta_supply to the angle
+   asked (the shorter way round; VEHL_SUPPLY_STEP at first, halved where a warm solve does not
+   converge, down to VEHL_SUPPLY_STEP_MIN, at most VEHL_SUPPLY_STEPS). Found by an audit (session
+   9, measured session 10): HS at the Fig. 3 point, N = 1024, theta_supply = 230 deg ran the whole
+   cold machinery for 6 min 14 s (7553 Newton iterations, the load continuation stalled at 18.6 %
+   of the load with 7 folds) and stopped, while a warm sweep from 90 deg reached it in 10-degree
+   steps, and 240 deg in 1-degree ones. The steady state so found is a solution of the problem
+   asked (the same residual test), on the branch connected to the default supply's; which branch
+   a failed cold solve would have found is not known. 0 with w at the solution of par. */
+#define VEHL_SUPPLY_STEP (5 * M_PI / 180)
+#define VEHL_SUPPLY_STEP_MAX (10 * M_PI / 180)
+#define VEHL_SUPPLY_STEP_MIN (0.01 * M_PI / 180)
+#define VEHL_SUPPLY_STEPS 400
+static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+{
+  if (w->supply_inner || w->seq_inner || par->mode != VEHL_MODE_EHL || par->prescribe_e ||
+      par->cavitation == VEHL_CAV_JFO || !isfinite(par->theta_supply))
+    return VEHL_ESTALL;
+  const size_t N = w->N;
+  const double t0 = par->load_angle + M_PI; /* the default supply */
+  const double d = remainder(par->theta_supply - t0, 2 * M_PI);
+  if (!(fabs(d) >= 0.5 * 2 * M_PI / (double)N)) return VEHL_ESTALL; /* the default's own arc */
+  char why[1024];
+  snprintf(why, sizeof why, "%s", vehl_last_error());
+  const vehl_stats keep = w->stats; /* the cold solve's, reported if this fails too */
+  double *x0 = malloc((N + 2) * sizeof(double)); /* and its last state */
+  if (!x0) return VEHL_ENOMEM;
+  memcpy(x0, w->x, (N + 2) * sizeof(double));
+  const double W0 = w->par.W; /* the load it is at (a stalled continuation's) */
+  vehl_params q = *par;
+  q.theta_supply = NAN;
+  w->supply_inner = 1;
+  int st = vehl_solve(w, &q, opt, NULL);
+  size_t its = w->stats.iterations, steps = 0, lin = w->stats.linear_solves;
+  double *save = st ? NULL : malloc((N + 2) * sizeof(double));
+  if (!st && !save) st = VEHL_ENOMEM;
+  if (w->opt.verbose)
+    fprintf(stderr, " supply path: the load at the supply opposite it (%.6g deg): status %d\n",
+                t0 * 180 / M_PI, st);
+  q.theta_supply = t0;
+  double done = 0, step = copysign(fmin(fabs(d), VEHL_SUPPLY_STEP), d);
+  while (!st && done != d) {
+    if (++steps > VEHL_SUPPLY_STEPS) { st = VEHL_EMAXITER; break; }
+    const double next = fabs(done + step) >= fabs(d) ? d : done + step;
+    vehl_params qn = q;
+    qn.theta_supply = next == d ? par->theta_supply : t0 + next; /* the angle asked, exactly */
+    memcpy(save, w->x, (N + 2) * sizeof(double));
+    w->warm_only = 1;
+    int sw = vehl_solve_warm(w, &qn, opt, NULL);
+    w->warm_only = 0;
+    if (sw < 0) { st = sw; break; }
+    if (sw == VEHL_SUCCESS) {
+      its += w->stats.iterations;
+      lin += w->stats.linear_solves;
+      done = next;
+      q = qn;
+      step = copysign(fmin(1.5 * fabs(step), VEHL_SUPPLY_STEP_MAX), d);
+      continue;
+    }
+    its += w->stats.iterations;
+    if ((st = vehl_ws_warm_reset(w, save, &q, opt))) break;
+    step *= 0.5;
+    if (fabs(step) < VEHL_SUPPLY_STEP_MIN) st = VEHL_ESTALL;
+  }
+  if (w->opt.verbose)
+    fprintf(stderr, " supply path: %zu warm steps to %.6g deg: status %d\n", steps,
+            (t0 + done) * 180 / M_PI, st);
+  free(save);
+  w->supply_inner = 0;
+  if (st == VEHL_SUCCESS) {
+    free(x0);
+    w->stats.iterations = its;
+    w->stats.linear_solves = lin;
+    w->stats.supply_steps = steps;
+    w->stats.load_fraction = 1;
+    return VEHL_SUCCESS;
+  }
+  /* back to the plan of par (the caller's later fallbacks start from it); the cold solve's
+     reason stands, with this attempt's */
+  if (vehl_ws_plan(w, par, opt) < 0) { free(x0); return VEHL_ENOMEM; }
+  memcpy(w->x, x0, (N + 2) * sizeof(double));
+  free(x0);
+  vehl_ws_set_load(w, W0, par->load_angle);
+  vehl_ws_refresh(w);
+  w->stats = keep;
+  w->stop_said = 1;
+  vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL, "%s; a continuation in theta_supply from the "
+              "supply opposite the load (%.6g deg) stopped at %.6g deg (status %d after %zu warm "
+              "steps)", why, t0 * 180 / M_PI, (t0 + done) * 180 / M_PI, st, steps);
+  return VEHL_ESTALL;
+}
+
 int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                vehl_result *res)
 {
@@ -482,6 +577,11 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
        coarse grid's dense steps, not the top grid's (measured: Fig. 6, F = 4e-3, |w_J| = 0.25,
        N = 1024) */
     if (w->seq_inner && w->N > VEHL_SEQ_CONT_MAX) return VEHL_ESTALL;
+    /* before the target grid's own continuation (minutes at N = 1024 when it meets folds): the
+       load at the default supply, then warm steps to the supply angle asked */
+    if (supply_path(w, par, opt) == VEHL_SUCCESS)
+      return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
+    w->stop_said = 0; /* the fallbacks below say why they stop */
     /* the continuation on the target grid itself takes dense Newton steps, O(N^3) each:
        measured 96 s at N = 4096 (HS, theta_supply = 250 deg, 174 iterations; an --accuracy run
        went on past 11 minutes towards N = 16384, found by an audit, session 9): above
@@ -567,5 +667,6 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
                   "converge either)", why, 2 * w->N);
     }
   }
+  if (st > 0 && !w->seq_inner && supply_path(w, par, opt) == VEHL_SUCCESS) st = VEHL_SUCCESS;
   return vehl_ws_finish(w, st, res, "EHL solve");
 }

@@ -61,6 +61,9 @@ typedef struct {
                               (vehl_arclength.h); 0: the load increased along the whole path */
   double load_fraction;    /* fraction of the target load at which the last converged state
                               of the continuation sits (1: the target) */
+  size_t supply_steps;     /* warm steps in theta_supply from the supply opposite the load by
+                              which a cold solve reached its supply angle when the load
+                              continuation at that angle failed (vehl_continuation.c); 0: none */
 } vehl_stats;
 
 typedef struct {

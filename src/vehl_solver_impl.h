@@ -59,6 +59,8 @@ struct vehl_workspace {
   int no_sequence;         /* 1: no grid sequencing in vehl_solve (tests, benchmarks) */
   int no_krylov;           /* 1: dense Newton on every grid */
   int seq_inner;           /* 1: a coarse level of grid sequencing */
+  int supply_inner;        /* 1: inside the supply-angle continuation (no second one) */
+  int stop_said;           /* 1: the stop message is set and complete (vehl_ws_finish keeps it) */
   int warm_only;           /* 1: vehl_solve_warm stops (status > 0) where it would solve cold
                               (a sweep sub-divides the step first, vehl_sweep.c) */
   /* Newton-Krylov (large N): FFT matrix-vector products, preconditioned by a V-cycle over the

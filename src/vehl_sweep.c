@@ -133,11 +133,17 @@ static int interpolate(const vehl_params *a, const vehl_params *b, double u, veh
 {
   vehl_params q = *b;
   q.W = a->W; q.omega_B = a->omega_B; q.omega_J = a->omega_J;
+  /* the supply angle too (a step of a theta_supply sweep went straight to a cold solve: HS, N =
+     1024, 90 .. 240 deg in 10-degree steps stopped at 240 after 1498 iterations, while 1-degree
+     steps reach it; session 10) */
+  const int ts = isfinite(a->theta_supply) && isfinite(b->theta_supply);
+  if (ts) q.theta_supply = a->theta_supply;
   if (memcmp(&q, a, sizeof q) != 0) return 0;
   *out = *a;
   out->W = a->W + u * (b->W - a->W);
   out->omega_B = a->omega_B + u * (b->omega_B - a->omega_B);
   out->omega_J = a->omega_J + u * (b->omega_J - a->omega_J);
+  if (ts) out->theta_supply = a->theta_supply + u * (b->theta_supply - a->theta_supply);
   return 1;
 }
 

@@ -106,8 +106,9 @@ static const row rows[] = {
   {"tolerance", NULL, HS " --tol=1e-300", 1, "(tol 1.0e-300)"},
   /* a cold solve whose grid sequencing fails on a fine grid: its own continuation would take
      dense O(N^3) steps (96 s at 4096, an --accuracy run past 11 minutes): above 4096 refused
-     (found by an audit, session 9; about 1 s) */
-  {"solve cost", NULL, "examples/hs.ini --theta_supply=250 --N=8192", 1,
+     (found by an audit, session 9; about 1 s). 250 deg, this row until session 10, now solves by
+     the supply-angle continuation (eps = 2.4106, 7.8 s); 280 deg fails that too (4.4 s) */
+  {"solve cost", NULL, "examples/hs.ini --theta_supply=280 --N=8192", 1,
    "the continuation on the 8192 arcs themselves (dense Newton steps, about 100 s at 4096 and 8x that per doubling) is limited to N <= 4096"},
   {"tolerance", NULL, HS " --tol=1e-6", 0, ""},
   /* angles: reduced in degrees, absurd magnitudes refused */

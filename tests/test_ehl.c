@@ -219,8 +219,53 @@ static void test_light_load(void)
   vehl_workspace_free(w);
 }
 
+/* A supply angle whose cold load continuation fails: HS at the Fig. 3 point, supply 230 and 240
+   deg (the load at 270). Before session 10 these stopped after the whole cold machinery (N = 1024,
+   230 deg: 6 min, 7553 Newton iterations, stalled at 18.6 % of the load with 7 folds); a warm sweep
+   from the default supply reached them. The cold solve now continues in theta_supply from the
+   default supply when the load continuation fails: the same state as a sweep in 1-degree steps */
+static void test_supply_path(void)
+{
+  const size_t N = 256;
+  vehl_workspace *w = vehl_workspace_alloc(N);
+  vehl_result *r = vehl_result_alloc(N);
+  vehl_solver_opts o = vehl_solver_opts_default();
+  const double target[2] = {230, 240};
+  double eps_cold[2] = {NAN, NAN};
+  for (int k = 0; k < 2; k++) {
+    vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+    p.theta_supply = target[k] * M_PI / 180;
+    int st = vehl_solve(w, &p, &o, r);
+    char name[96];
+    snprintf(name, sizeof name, "supply %g deg: the cold solve converges", target[k]);
+    check_true(name, st == 0 && r->stats.supply_steps > 0, "status %d, %zu steps in theta_supply "
+               "(needed: the load continuation at %g deg fails); %s", st, r->stats.supply_steps,
+               target[k], st ? vehl_last_error() : "");
+    eps_cold[k] = r->eps;
+  }
+  /* the reference: warm solves in 1-degree steps from the default supply */
+  vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, N);
+  int st = vehl_solve(w, &p, &o, r);
+  for (int deg = 91; deg <= 240 && !st; deg++) {
+    p.theta_supply = deg * M_PI / 180;
+    st = vehl_solve_warm(w, &p, &o, r);
+    for (int k = 0; k < 2; k++)
+      if (deg == (int)target[k] && !st) {
+        char name[96];
+        snprintf(name, sizeof name, "supply %g deg: eps against the 1-degree warm sweep",
+                 target[k]);
+        check_close(name, eps_cold[k], r->eps, 1e-8, 0, "independent path: warm solves from "
+                    "90 deg in 1-degree steps (Newton tolerance 1e-10)");
+      }
+  }
+  check_true("supply 90 .. 240 deg: the 1-degree warm sweep converges", st == 0, "status %d", st);
+  vehl_result_free(r);
+  vehl_workspace_free(w);
+}
+
 void test_ehl(void)
 {
+  test_supply_path();
   test_light_load();
   test_fig2_properties();
   test_equivariance();
