@@ -375,23 +375,29 @@ static size_t param_items(const vehl_params *P, item *it)
 {
   size_t n = 0;
   const int soft_b = P->bearing.kind != VEHL_RIGID;
-  const double E0 = soft_b ? vehl_material_E0(&P->bearing) : vehl_material_E0(&P->journal);
+  const double E0 = isfinite(P->E_ref) ? P->E_ref
+                    : soft_b ? vehl_material_E0(&P->bearing) : vehl_material_E0(&P->journal);
   if (isfinite(E0)) {
     num(it, &n, "F", P->W / (E0 * P->R_B), "1");
-    str(it, &n, "F_convention", soft_b ? "F = W/(E_0 R_B), E_0 = rubbery modulus of the bearing"
-                                       : "F = W/(E_0 R_B), E_0 = rubbery modulus of the journal");
+    num(it, &n, "E_ref", E0, "Pa");
+    str(it, &n, "F_convention", isfinite(P->E_ref)
+        ? "F = W/(E_ref R_B), E_ref as given (case.E_ref; by default E_0 of the softer body)"
+        : soft_b ? "F = W/(E_ref R_B), E_ref = E_0, the rubbery modulus of the bearing"
+                 : "F = W/(E_ref R_B), E_ref = E_0, the rubbery modulus of the journal");
   }
   num(it, &n, "R_B", P->R_B, "m");
   num(it, &n, "c", P->c, "m");
   num(it, &n, "eta", P->eta, "Pa s");
   num(it, &n, "omega_B", P->omega_B, "rad/s");
   num(it, &n, "omega_J", P->omega_J, "rad/s");
-  const double tau = vehl_params_tau(P);
+  const double tau = isfinite(P->tau_ref) ? P->tau_ref : vehl_params_tau(P);
   if (isfinite(tau)) {
     num(it, &n, "tau", tau, "s");
     num(it, &n, "w_B", P->omega_B * tau, "1");
     num(it, &n, "w_J", P->omega_J * tau, "1");
-    str(it, &n, "w_convention", P->bearing.kind == VEHL_VISCOELASTIC
+    str(it, &n, "w_convention", isfinite(P->tau_ref)
+        ? "w = omega tau, tau as given (case.tau; by default 1 s)"
+        : P->bearing.kind == VEHL_VISCOELASTIC
         ? "w = omega tau, tau = first Prony retardation time of the bearing"
         : "w = omega tau, tau = first Prony retardation time of the journal");
   } else {
@@ -421,8 +427,14 @@ static size_t param_items(const vehl_params *P, item *it)
   num(it, &n, "supply_pressure", P->supply_pressure, "Pa");
   num(it, &n, "N", (double)P->N, "1");
   str(it, &n, "mode", P->mode == VEHL_MODE_EHL ? "ehl" : "dry");
-  str(it, &n, "bearing_kernel", P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
-  str(it, &n, "n1", P->n1 == VEHL_N1_PAPER ? "paper" : "physical");
+  /* a liner (issue 15) has its own kernel and a physical n = 1 mode: n1 is the journal's */
+  const int liner = P->liner_thickness > 0;
+  str(it, &n, "bearing_kernel", liner ? "liner (bonded in a rigid housing; liner_thickness)"
+                                : P->bearing_kernel == VEHL_KERNEL_HALFPLANE ? "half-plane" : "ring");
+  str(it, &n, "n1", P->n1 == VEHL_N1_PAPER ? (liner ? "paper (the journal's; the liner's n = 1 "
+                                                       "mode is physical)" : "paper")
+                                           : (liner ? "physical (the journal's; the liner's n = 1 "
+                                                       "mode is physical)" : "physical"));
   if (P->n1 == VEHL_N1_PHYSICAL) num(it, &n, "housing_radius", P->housing_radius, "m");
   num(it, &n, "liner_thickness", P->liner_thickness, "m"); /* 0: holed space (issue 15) */
   str(it, &n, "couette", P->couette_full ? "360" : "film");
@@ -476,6 +488,9 @@ int vehl_io_write_solution(vehl_file *f, const char *g, const vehl_params *P,
   st |= vehl_io_attr_double(f, g, "continuation_steps", (double)r->stats.steps, "1");
   st |= vehl_io_attr_double(f, g, "linear_solves", (double)r->stats.linear_solves, "1");
   st |= vehl_io_attr_double(f, g, "residual", r->stats.residual, "1");
+  /* the path: 0, the load continuation at the supply angle; k > 0, the load at the supply
+     opposite the load, then k warm steps in theta_supply (vehl_continuation.c) */
+  st |= vehl_io_attr_double(f, g, "supply_steps", (double)r->stats.supply_steps, "1");
   st |= vehl_io_attr_string(f, g, "revision", vehl_revision());
   /* the reported quantities (vehl_quantity.h) */
   for (int q = 0; q < VEHL_NQ && !st; q++) {

@@ -30,6 +30,8 @@ vehl_params vehl_params_default(void)
   p.couette_full = 1;
   p.mode = VEHL_MODE_EHL;
   p.N = 1024;
+  p.E_ref = NAN;
+  p.tau_ref = NAN;
   return p;
 }
 
@@ -120,6 +122,12 @@ int vehl_params_check(const vehl_params *par)
     VEHL_ERROR("cavitation = gumbel: only for rigid bodies with a prescribed eccentricity",
                VEHL_EINVAL);
   /* ---- liner of finite thickness (issue 15, phase 2; branch linerint) ---- */
+  if (!isnan(par->E_ref) && !(isfinite(par->E_ref) && par->E_ref > 0))
+    VEHL_ERRORF(VEHL_EINVAL, "E_ref = %g Pa: the reference modulus of F must be finite and > 0 "
+                "(or NAN: E_0 of the deformable body)", par->E_ref);
+  if (!isnan(par->tau_ref) && !(isfinite(par->tau_ref) && par->tau_ref > 0))
+    VEHL_ERRORF(VEHL_EINVAL, "tau_ref = %g s: the time scale of w must be finite and > 0 (or "
+                "NAN: the first retardation time)", par->tau_ref);
   if (!isfinite(par->liner_thickness) || par->liner_thickness < 0 ||
       (par->liner_thickness > 0 &&
        (par->liner_thickness < 1e-3 * par->R_B || par->liner_thickness > 100 * par->R_B)))

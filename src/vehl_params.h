@@ -55,6 +55,15 @@ typedef struct {
      accepts only these defaults. */
   double supply_width;  /* angular width of the groove [rad], >= 0 (0: one arc) */
   double supply_pressure; /* groove pressure (gauge, above the cavity pressure 0) [Pa], >= 0 */
+  /* ---- how the dimensionless groups are recorded (no effect on the solve) ----
+     The output files give F = W/(E_ref R_B) and w = omega tau_ref. NAN (the default): E_ref is
+     E_0 of the bearing if it deforms, else of the journal, and tau_ref vehl_params_tau (the
+     bearing's first retardation time, else the journal's). The command line sets both to its own
+     case.E_ref (default E_0 of the softer body) and case.tau (default 1 s), so that the file's F
+     and w are the ones given (before session 10 a file recorded F = 0.0011 for a run at F =
+     2.2e-3 with E_ref = 5e5 Pa, and w_B = 2 for w_B = 0.2 with a bearing tau of 10 s; audit). */
+  double E_ref;         /* [Pa], > 0 or NAN */
+  double tau_ref;       /* [s], > 0 or NAN */
 } vehl_params;
 
 /* largest accepted tolerance on the scaled residual [-] and largest |angle| [rad] */

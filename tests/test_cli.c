@@ -183,9 +183,31 @@ static void compare_case(const char *name, const char *ini, vehl_pairing pair, d
   vehl_result_free(r);
 }
 
+/* The file's F and w are the ones given: before session 10 the file computed them with E_0 of the
+   bearing and its first retardation time, so --E_ref=5e5 recorded F = 0.0011 for a run at F =
+   2.2e-3, and a bearing tau of 10 s recorded w_B = 2 for w_B = 0.2 (audit) */
+static void test_groups_recorded(void)
+{
+  static const struct { const char *extra, *key; double ref; } c[] = {
+    {"--E_ref=5e5", "F", 2.2e-3}, {"--E_ref=5e5", "E_ref", 5e5}, {"--E_ref=5e5", "W", 110},
+    {"--bearing.tau=10", "w_B", 0.2}, {"--bearing.tau=10", "tau", 1},
+    {"--tau=2 --w_J=-0.8", "w_J", -0.8}, {"--tau=2 --w_J=-0.8", "omega_J", -0.4}};
+  for (size_t k = 0; k < sizeof c / sizeof *c; k++) {
+    char args[512], h5[300], lab[160];
+    snprintf(h5, sizeof h5, "%s/groups%zu.h5", tmp, k);
+    snprintf(args, sizeof args, "examples/hs.ini --N=128 -q %s -o %s", c[k].extra, h5);
+    int rc = vehl(args);
+    snprintf(lab, sizeof lab, "cli file records %s as given (%s)", c[k].key, c[k].extra);
+    if (rc) { check_true(lab, 0, "exit %d: %s", rc, oneline(err, 200)); continue; }
+    check_close(lab, h5_attr(h5, "/solution", c[k].key), c[k].ref, 1e-14, 0,
+                "the command line's value (case.E_ref, case.tau)");
+  }
+}
+
 static void test_good(void)
 {
   char lab[128], args[4096];
+  test_groups_recorded();
   /* --help: every key with unit, default and range; --version */
   int rc = vehl("--help");
   static const char *keys[] = {"R_B", "c", "eta", "tau", "omega_B", "omega_J", "w_B", "w_J", "W",

@@ -208,8 +208,19 @@ static void summary(const vehl_params *p, const vehl_result *r)
     printf("q_groove_net = %.3g m^2/s (no side leakage: zero in a steady state; mass balance)\n",
            r->q_groove);
   }
+  if (r->stats.supply_steps)
+    printf("path = the load at the supply opposite it, then %zu warm steps in theta_supply (the "
+           "load continuation at this supply angle failed)\n", r->stats.supply_steps);
   printf("iterations = %zu\n", r->stats.iterations);
   printf("residual = %.3g\n", r->stats.residual);
+  /* the paper's n = 1 term, g_1 = -(3/4) ln R_B at nu = 1/2 with R_B in metres, changes sign at
+     R_B = 1 m: there its hysteresis is negative (MODEL.md s. 7; audit, session 10) */
+  if (p->n1 == VEHL_N1_PAPER && (r->chi_vB < r->chi_vB_no_n1 || r->chi_vJ < r->chi_vJ_no_n1))
+    fprintf(stderr, "vehl: warning: n1 = paper: the n = 1 term's hysteresis is negative here "
+            "(chi_vB - chi_vB_no_n1 = %.3g, chi_vJ - chi_vJ_no_n1 = %.3g): the paper's term uses "
+            "lengths in metres and changes sign at a radius of 1 m (R_B = %g m); n1 = physical "
+            "refers it to the housing and the journal's own radius\n",
+            r->chi_vB - r->chi_vB_no_n1, r->chi_vJ - r->chi_vJ_no_n1, p->R_B);
 }
 
 /* [case] accuracy: vehl_solve_accuracy picks N, the tolerance, the Prony terms and the rigid

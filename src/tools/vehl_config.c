@@ -760,6 +760,8 @@ static int resolve_point(const vehl_config *c, vehl_params *P, vehl_solver_opts 
   *O = o;
   *tau_out = tau;
   *Eref_out = Eref;
+  P->E_ref = Eref; /* the file's F and w are the ones given (vehl_params.h) */
+  P->tau_ref = tau;
   return 0;
 }
 
