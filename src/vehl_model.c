@@ -337,7 +337,7 @@ static double richardson(const grid *g0, const grid *g1, const grid *g2, double 
       const double noise = 3 * (g0->alg[j] + 2 * g1->alg[j] + g2->alg[j]);
       const double s21 = g2->q[j] - g1->q[j], s10 = g1->q[j] - g0->q[j];
       if (d21[j] > noise && d10[j] > noise) {
-        if (s21 * s10 > 0) p = fmin(fmax(log2(d10[j] / d21[j]), 1.0), 3.0);
+        if (s21 * s10 > 0) p = fmin(fmax(log2(d10[j] / d21[j]), 1.0), 2.0);
         else p = 1.0;
       }
     }
@@ -348,6 +348,36 @@ static double richardson(const grid *g0, const grid *g1, const grid *g2, double 
     pmin = fmin(pmin, p);
   }
   return pmin;
+}
+
+/* couette = film: the Couette shear acts on the film's arcs only, so its torque steps by a whole
+   arc's share each time a film end moves to the next arc, and chi_B, chi_J converge in steps the
+   three grids need not see (audit, session 10: SS, --accuracy=1e-4 took N = 2048 with chi_B
+   estimated 2.7e-5 off, while N = 512, 1024, 2048, 4096 gave 2.54116, 2.54059, 2.54046, 2.54258
+   e-3 against the limit 2.543914e-3: 9.8e-4 off). Their error is bounded below by one arc's
+   Couette torque at each end of the film (the film ends are known only to an arc): that share,
+   relative to the torque scale of vehl_model_rel_error, into e[3], e[4]; 0 with couette = 360 */
+static void film_end_error(const vehl_params *P, const vehl_result *r, double e[NQ])
+{
+  for (int j = 0; j < NQ; j++) e[j] = 0;
+  if (P->couette_full || P->mode != VEHL_MODE_EHL || !r) return;
+  const size_t N = r->N;
+  const double dth = 2 * M_PI / (double)N, RB = P->R_B, RJ = P->R_B - P->c;
+  const double dv = fabs(P->omega_B * RB - P->omega_J * RJ);
+  /* the supply arc (p = 0) is film */
+  const double ths = isnan(P->theta_supply) ? P->load_angle + M_PI : P->theta_supply;
+  const size_t sup = (size_t)floor(vehl_wrap_angle(ths) / dth) % N;
+  double s = 0;
+  for (size_t i = 0; i < N; i++) {
+    const size_t ip = (i + 1) % N;
+    const double mi = P->cavitation == VEHL_CAV_JFO ? r->film[i] : (r->p[i] > 0 || i == sup);
+    const double mp = P->cavitation == VEHL_CAV_JFO ? r->film[ip] : (r->p[ip] > 0 || ip == sup);
+    s += fabs(mp - mi) * P->eta * dv / fmin(r->h[i], r->h[ip]) * RB * dth;
+  }
+  const double torque = fmax(fabs(r->chi_B), fabs(r->chi_J)) * P->W * RB;
+  if (!(torque > 0)) return;
+  e[3] = s * RB / torque;
+  e[4] = s * RJ / torque;
 }
 
 int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
@@ -470,7 +500,7 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
   /* (4) the grid: doubling from the chosen model's N0 solve */
   g[2] = cur;
   int done = 0, chosen = 2;
-  double ef[NQ], fac[NQ];
+  double ef[NQ], fac[NQ], dc[NQ], df[NQ];
   for (size_t N = 2 * a.N0; N <= a.Nmax && !done; N *= 2) {
     grid nx;
     st = solve_grid(&pr, &opt, N, &g[2], alg_t, &nx, &card);
@@ -480,17 +510,21 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
     card.order = richardson(g[0].r ? &g[0] : NULL, &g[1], &g[2], ef, fac);
     if (!g[0].r) continue; /* the order is observed, not assumed: three grids first */
     int ok_c = 1, ok_f = 1;
-    double ec[NQ];
+    double ec[NQ], fe1[NQ], fe2[NQ];
+    film_end_error(&pr, g[1].r, fe1);
+    film_end_error(&pr, g[2].r, fe2);
     for (int j = 0; j < NQ; j++) {
-      ec[j] = fac[j] * ef[j] + g[1].alg[j] + merr[j];
-      double e2 = ef[j] + g[2].alg[j] + merr[j];
+      dc[j] = fmax(fac[j] * ef[j], fe1[j]); /* the coarser grid's error, the finer's */
+      df[j] = fmax(ef[j], fe2[j]);
+      ec[j] = dc[j] + g[1].alg[j] + merr[j];
+      double e2 = df[j] + g[2].alg[j] + merr[j];
       if (!(ec[j] <= t[j])) ok_c = 0;
       if (!(e2 <= t[j])) ok_f = 0;
     }
     chosen = ok_c ? 1 : 2;
     done = ok_c || ok_f;
     for (int j = 0; j < NQ; j++) {
-      card.err_disc[j] = chosen == 1 ? fac[j] * ef[j] : ef[j];
+      card.err_disc[j] = chosen == 1 ? dc[j] : df[j];
       card.err_alg[j] = g[chosen].alg[j];
     }
   }

@@ -21,11 +21,17 @@ of the model from it and justifies each choice with an estimate it checks:
   against that deformable solve;
 - the grid N: doubling from N0 (warm starts up to 2048, the sequenced Newton-Krylov solve above);
   no choice before three grids. The Richardson estimate per quantity uses its observed order
-  (clamped to [1, 3]; 1 when the two differences alternate in sign; 1.2, the smallest order the
+  (clamped to [1, 2], the scheme's order: observed orders of 2.4-3.4 on the first grids are
+  pre-asymptotic, and with the clamp at 3 a p_max target of 1e-4 was "met" 3.4x over, audit
+  session 10; 1 when the two differences alternate in sign; 1.2, the smallest order the
   convergence study measured, when they are at the algebraic noise), is at least the previous
   pair's difference extrapolated one halving further (a crossing of the limit), and is
-  multiplied by 1.25 (measured underestimates before the asymptotic range, bench-accuracy). The
-  middle grid is chosen when its estimate meets the target, else the finest;
+  multiplied by RICHARDSON_SAFETY = 2 (measured underestimates before the asymptotic range,
+  bench-accuracy). The
+  middle grid is chosen when its estimate meets the target, else the finest. With couette =
+  film, chi_B and chi_J are also at least one arc's Couette torque at each end of the film (the
+  film ends are known to an arc: their convergence steps, which three grids need not see; SS at
+  1e-4 was "met" at N = 2048 10x over);
 - the algebraic tolerance: each grid's Newton iterations stop when the estimated algebraic
   error of every quantity (its change over the last iteration times rho/(1 - rho), rho the
   contraction of the residual over that iteration, or the change itself when rho > 1/2) is

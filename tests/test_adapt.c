@@ -46,6 +46,7 @@ static int solve_fixed(vehl_params p, size_t N, double tol, double q[VEHL_MODEL_
 }
 
 /* every quantity within its target against ref; returns the largest error / target */
+static int ref_N = NREF; /* the reference grid within_target names */
 static double within_target(const char *name, const double q[VEHL_MODEL_NQ],
                             const double ref[VEHL_MODEL_NQ], const vehl_model_card *c)
 {
@@ -56,7 +57,7 @@ static double within_target(const char *name, const double q[VEHL_MODEL_NQ],
     snprintf(nm, sizeof nm, "%s: %s measured error / target", name, vehl_model_qname[j]);
     check_true(nm, e[j] <= c->target[j], "%.3g / %.3g = %.3f (estimate %.3g; reference: full "
                "model N = %d, tol 1e-12)", e[j], c->target[j], e[j] / c->target[j], c->err[j],
-               NREF);
+               ref_N);
     worst = fmax(worst, e[j] / c->target[j]);
   }
   return worst;
@@ -285,8 +286,61 @@ static void test_input_and_cli(void)
              strstr(buf, "case.N and case.accuracy"), "exit %d", WEXITSTATUS(rc));
 }
 
+/* Two estimator failures found by an audit (session 10), each "met" with the true error above the
+   target: (1) couette = film, SS at the Fig. 3 point, 1e-4: N = 2048 with chi_B estimated 2.7e-5
+   off, true 9.8e-4 (the film ends move by whole arcs; now bounded by one arc's Couette torque at
+   each end); (2) a discrete maximum converging irregularly, HS F = 4e-3, p_max to 1e-4: N = 1024,
+   estimated 8.8e-5, true 3.4e-4 (an observed order of 2.35 from the coarse grids; now capped at the
+   scheme's order 2). References: fixed grids N = 32768 (SS: the limit 2.543914e-3 from 32768 and
+   65536, the audit) and 16384 (HS p_max: 5456.914 Pa at 32768, 5456.92 at 16384) */
+static void test_estimator_audit(void)
+{
+  vehl_params p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.2, -0.4, 128);
+  p.couette_full = 0;
+  double ref[VEHL_MODEL_NQ];
+  int sr = solve_fixed(p, 32768, 1e-12, ref);
+  const double tgt[2] = {1e-4, 1e-3};
+  for (int k = 0; k < 2; k++) {
+    vehl_accuracy a = vehl_accuracy_default();
+    a.rtol = tgt[k];
+    vehl_result *r = NULL;
+    vehl_model_card c;
+    int st = vehl_solve_accuracy(&p, NULL, &a, &r, &c);
+    char name[96];
+    snprintf(name, sizeof name, "couette = film, SS, %g: met within target, or refused", tgt[k]);
+    if (st == 0 && r && !sr) {
+      double q[VEHL_MODEL_NQ];
+      vehl_model_quantities(r, q);
+      ref_N = 32768;
+      within_target(name, q, ref, &c);
+      ref_N = NREF;
+    } else
+      check_true(name, st > 0 && !c.met, "status %d, met %d (N = %zu, chi_B error %.2g)", st,
+                 c.met, c.N, c.err[VEHL_MQ_CHI_B]);
+    vehl_result_free(r);
+  }
+  p = vehl_params_paper(VEHL_PAIR_HS, 4e-3, 0.2, -0.4, 128);
+  sr = solve_fixed(p, 16384, 1e-12, ref);
+  vehl_accuracy a = vehl_accuracy_default();
+  a.rtol = 0.5;
+  a.q_rtol[VEHL_MQ_P_MAX] = 1e-4;
+  vehl_result *r = NULL;
+  vehl_model_card c;
+  int st = vehl_solve_accuracy(&p, NULL, &a, &r, &c);
+  if (st == 0 && r && !sr) {
+    double q[VEHL_MODEL_NQ], e[VEHL_MODEL_NQ];
+    vehl_model_quantities(r, q);
+    vehl_model_rel_error(q, ref, e);
+    check_close("HS F = 4e-3, p_max to 1e-4: the true error", e[VEHL_MQ_P_MAX], 0, 0, 1e-4,
+                "N = 16384 solve (5456.92 Pa; limit 5456.914)");
+  } else
+    check_true("HS F = 4e-3, p_max to 1e-4: solved", 0, "status %d", st);
+  vehl_result_free(r);
+}
+
 void test_adapt(void)
 {
+  test_estimator_audit();
   test_reduction();
   test_paper_points();
   test_rigid_and_keep();
