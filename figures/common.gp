@@ -36,8 +36,7 @@ conv_supply(g) = (attr(g, "cavitation") eq "jfo") ? conv_groove(g) : \
 # the JFO groove (issue 14): flooded, at theta_supply, width and pressure from the file
 conv_groove(g) = sprintf("flooded groove at {/Symbol q} = %.1f deg (width %.0f deg, %.0f Pa), JFO mass-conserving cavitation", \
   real(attr(g, "theta_supply"))*180/pi, real(attr(g, "supply_width"))*180/pi, real(attr(g, "supply_pressure")))
-conv_n1(g) = (strstrt(attr(g, "n1"), "liner") > 0) ? "liner's n = 1 mode physical, journal's n1 = " . word(attr(g, "n1"), 1) : \
-  (attr(g, "n1") eq "physical") ? "n = 1 term physical (bonded liner)" : \
+conv_n1(g) = (attr(g, "n1") eq "physical") ? "n = 1 term physical (bonded liner)" : \
   "n = 1 log term with lengths in metres (paper's convention)"
 conv_chiJ = "{/Symbol c}_J: journal torque about the journal centre O'"
 sde = system("echo ${SOURCE_DATE_EPOCH:-0}")

@@ -442,7 +442,8 @@ static int sequenced(vehl_workspace *w, const vehl_params *par, size_t Nc, int h
 #define VEHL_SUPPLY_STEP_MAX (10 * M_PI / 180)
 #define VEHL_SUPPLY_STEP_MIN (0.01 * M_PI / 180)
 #define VEHL_SUPPLY_STEPS 400
-static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)
+static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
+                       char *said, size_t nsaid)
 {
   if (w->supply_inner || w->seq_inner || par->mode != VEHL_MODE_EHL || par->prescribe_e ||
       par->cavitation == VEHL_CAV_JFO || !isfinite(par->theta_supply))
@@ -450,7 +451,9 @@ static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_sol
   const size_t N = w->N;
   const double t0 = par->load_angle + M_PI; /* the default supply */
   const double d = remainder(par->theta_supply - t0, 2 * M_PI);
-  if (!(fabs(d) >= 0.5 * 2 * M_PI / (double)N)) return VEHL_ESTALL; /* the default's own arc */
+  vehl_params q = *par;
+  q.theta_supply = NAN;
+  if (vehl_supply_arc(par, N) == vehl_supply_arc(&q, N)) return VEHL_ESTALL; /* the same problem */
   char why[1024];
   snprintf(why, sizeof why, "%s", vehl_last_error());
   const vehl_stats keep = w->stats; /* the cold solve's, reported if this fails too */
@@ -458,8 +461,6 @@ static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_sol
   if (!x0) return VEHL_ENOMEM;
   memcpy(x0, w->x, (N + 2) * sizeof(double));
   const double W0 = w->par.W; /* the load it is at (a stalled continuation's) */
-  vehl_params q = *par;
-  q.theta_supply = NAN;
   w->supply_inner = 1;
   int st = vehl_solve(w, &q, opt, NULL);
   size_t its = w->stats.iterations, steps = 0, lin = w->stats.linear_solves;
@@ -515,9 +516,10 @@ static int supply_path(vehl_workspace *w, const vehl_params *par, const vehl_sol
   vehl_ws_refresh(w);
   w->stats = keep;
   w->stop_said = 1;
-  vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL, "%s; a continuation in theta_supply from the "
-              "supply opposite the load (%.6g deg) stopped at %.6g deg (status %d after %zu warm "
-              "steps)", why, t0 * 180 / M_PI, (t0 + done) * 180 / M_PI, st, steps);
+  snprintf(said, nsaid, "a continuation in theta_supply from the supply opposite the load (%.6g "
+           "deg) stopped at %.6g deg (status %d after %zu warm steps)", t0 * 180 / M_PI,
+           (t0 + done) * 180 / M_PI, st, steps);
+  vehl_errorf(__FILE__, __LINE__, VEHL_ESTALL, "%s; %s", why, said);
   return VEHL_ESTALL;
 }
 
@@ -556,6 +558,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
      If the fine Newton from the coarsest level fails, the chain of halvings is tried (its levels
      on the sides of a fold resolve it on the coarsest grid that sees it); if that fails too, the
      continuation below. */
+  int supply_tried = 0; /* the supply-angle path, once a solve; why it stopped */
+  char supply_said[256] = "";
   if (w->N > VEHL_SEQ_MIN + VEHL_SEQ_MIN / 8 && !w->no_sequence) {
     const size_t N = w->N;
     size_t Nc = (N + 1) / 2; /* any N: the levels need not nest */
@@ -579,7 +583,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
     if (w->seq_inner && w->N > VEHL_SEQ_CONT_MAX) return VEHL_ESTALL;
     /* before the target grid's own continuation (minutes at N = 1024 when it meets folds): the
        load at the default supply, then warm steps to the supply angle asked */
-    if (supply_path(w, par, opt) == VEHL_SUCCESS)
+    supply_tried = 1;
+    if (supply_path(w, par, opt, supply_said, sizeof supply_said) == VEHL_SUCCESS)
       return vehl_ws_finish(w, VEHL_SUCCESS, res, "EHL solve");
     w->stop_said = 0; /* the fallbacks below say why they stop */
     /* the continuation on the target grid itself takes dense Newton steps, O(N^3) each:
@@ -592,7 +597,8 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
                   "solutions did not converge), and the continuation on the %zu arcs themselves "
                   "(dense Newton steps, about 100 s at 4096 and 8x that per doubling) is limited "
                   "to N <= %d: solve on a coarser grid, or reach this point by a sweep from a "
-                  "nearby solved state (a warm start)", w->N, w->N, VEHL_FINE_CONT_MAX);
+                  "nearby solved state (a warm start)%s%s", w->N, w->N, VEHL_FINE_CONT_MAX,
+                  supply_said[0] ? "; " : "", supply_said);
       w->stats.status = VEHL_ESTALL; /* the message above stands (not vehl_ws_finish's) */
       w->stats.residual = w->resid;
       if (res) res->stats = w->stats;
@@ -667,6 +673,15 @@ int vehl_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts
                   "converge either)", why, 2 * w->N);
     }
   }
-  if (st > 0 && !w->seq_inner && supply_path(w, par, opt) == VEHL_SUCCESS) st = VEHL_SUCCESS;
-  return vehl_ws_finish(w, st, res, "EHL solve");
+  /* grids without sequencing: the supply path last (sequenced grids tried it above) */
+  if (st > 0 && !supply_tried &&
+      supply_path(w, par, opt, supply_said, sizeof supply_said) == VEHL_SUCCESS)
+    st = VEHL_SUCCESS;
+  st = vehl_ws_finish(w, st, res, "EHL solve");
+  if (st > 0 && supply_said[0] && !strstr(vehl_last_error(), supply_said)) {
+    char why[1024]; /* the supply path's stop, tried above, said with the final one */
+    snprintf(why, sizeof why, "%s", vehl_last_error());
+    vehl_errorf(__FILE__, __LINE__, st, "%s; %s", why, supply_said);
+  }
+  return st;
 }

@@ -364,9 +364,7 @@ static void film_end_error(const vehl_params *P, const vehl_result *r, double e[
   const size_t N = r->N;
   const double dth = 2 * M_PI / (double)N, RB = P->R_B, RJ = P->R_B - P->c;
   const double dv = fabs(P->omega_B * RB - P->omega_J * RJ);
-  /* the supply arc (p = 0) is film */
-  const double ths = isnan(P->theta_supply) ? P->load_angle + M_PI : P->theta_supply;
-  const size_t sup = (size_t)floor(vehl_wrap_angle(ths) / dth) % N;
+  const size_t sup = vehl_supply_arc(P, N); /* p = 0 there, yet film */
   double s = 0;
   for (size_t i = 0; i < N; i++) {
     const size_t ip = (i + 1) % N;

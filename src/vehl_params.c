@@ -121,13 +121,14 @@ int vehl_params_check(const vehl_params *par)
       (!par->prescribe_e || par->bearing.kind != VEHL_RIGID || par->journal.kind != VEHL_RIGID))
     VEHL_ERROR("cavitation = gumbel: only for rigid bodies with a prescribed eccentricity",
                VEHL_EINVAL);
-  /* ---- liner of finite thickness (issue 15, phase 2; branch linerint) ---- */
+  /* ---- the recorded groups' references (vehl_params.h; no effect on the solve) ---- */
   if (!isnan(par->E_ref) && !(isfinite(par->E_ref) && par->E_ref > 0))
     VEHL_ERRORF(VEHL_EINVAL, "E_ref = %g Pa: the reference modulus of F must be finite and > 0 "
                 "(or NAN: E_0 of the deformable body)", par->E_ref);
   if (!isnan(par->tau_ref) && !(isfinite(par->tau_ref) && par->tau_ref > 0))
     VEHL_ERRORF(VEHL_EINVAL, "tau_ref = %g s: the time scale of w must be finite and > 0 (or "
                 "NAN: the first retardation time)", par->tau_ref);
+  /* ---- liner of finite thickness (issue 15, phase 2; branch linerint) ---- */
   if (!isfinite(par->liner_thickness) || par->liner_thickness < 0 ||
       (par->liner_thickness > 0 &&
        (par->liner_thickness < 1e-3 * par->R_B || par->liner_thickness > 100 * par->R_B)))

@@ -53,23 +53,11 @@ typedef struct {
 vehl_reynolds vehl_reynolds_make(size_t N, double c, double R_B, double eta, double u_bar,
                                  double p_s, size_t supply, vehl_cavitation cav);
 
-/* Arc residual r_i and its scale d_i (above) for film h and pressure p (scaled, length N). */
-static inline void vehl_reynolds_arc(const vehl_reynolds *R, const double *h, const double *p,
-                                     size_t i, double *r, double *d)
-{
-  const size_t N = R->N, ip = i + 1 == N ? 0 : i + 1, im = i == 0 ? N - 1 : i - 1;
-  const double K = R->K, dth = R->dth;
-  double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
-  double qp = -K * hp * hp * hp * (p[ip] - p[i]) / dth + hp;
-  double qm = -K * hm * hm * hm * (p[i] - p[im]) / dth + hm;
-  *r = R->sg * (qp - qm);
-  *d = fabs(K) * (hp * hp * hp + hm * hm * hm) / dth;
-}
-
-/* The same with the film's rounding errors lo (vehl_ws_film: h_j = 1 + delta_j rounded, lo_j =
-   delta_j - (h_j - 1)): the Couette part, hp - hm = (h_{i+1} - h_{i-1}) / 2, taken apart from the
-   Poiseuille fluxes and with lo, so that r_i is exact to the rounding of delta rather than of h
-   (the difference of the rounded h is exact, Sterbenz); the same r_i up to 1e-16 otherwise. */
+/* Arc residual r_i and its scale d_i (above) for film h and pressure p (scaled, length N), with
+   the film's rounding errors lo (vehl_ws_film: h_j = 1 + delta_j rounded, lo_j = delta_j - (h_j -
+   1)), or NULL (a film given as it is). The Couette part hp - hm = (h_{i+1} - h_{i-1}) / 2 is taken
+   apart from the Poiseuille fluxes (the difference of the rounded h is exact, Sterbenz), and with
+   lo r_i is exact to the rounding of delta rather than of h ~ 1 (light loads, vehl_system.c). */
 static inline void vehl_reynolds_arc_lo(const vehl_reynolds *R, const double *h, const double *lo,
                                         const double *p, size_t i, double *r, double *d)
 {
@@ -78,8 +66,15 @@ static inline void vehl_reynolds_arc_lo(const vehl_reynolds *R, const double *h,
   const double hp = 0.5 * (h[i] + h[ip]), hm = 0.5 * (h[i] + h[im]);
   const double qp = -K * hp * hp * hp * (p[ip] - p[i]) / dth;
   const double qm = -K * hm * hm * hm * (p[i] - p[im]) / dth;
-  *r = R->sg * ((qp - qm) + 0.5 * ((h[ip] - h[im]) + (lo[ip] - lo[im])));
+  const double dh = (h[ip] - h[im]) + (lo ? lo[ip] - lo[im] : 0.0);
+  *r = R->sg * ((qp - qm) + 0.5 * dh);
   *d = fabs(K) * (hp * hp * hp + hm * hm * hm) / dth;
+}
+
+static inline void vehl_reynolds_arc(const vehl_reynolds *R, const double *h, const double *p,
+                                     size_t i, double *r, double *d)
+{
+  vehl_reynolds_arc_lo(R, h, NULL, p, i, r, d);
 }
 
 /* The complementarity residual of arc i (a pressure): pt on the supply arc, else

@@ -143,6 +143,9 @@ static inline size_t vehl_coarse_arc(size_t i, size_t N, size_t Nc)
 
 /* angle reduced to [0, 2 pi) */
 double vehl_wrap_angle(double a);
+/* the supply arc of p on N arcs: the arc containing theta_supply, or by default the one opposite
+   the load (a prescribed eccentricity: opposite the line of centres) */
+size_t vehl_supply_arc(const vehl_params *p, size_t N);
 
 /* vehl_system.c: the coupled equations */
 void vehl_ws_film(vehl_workspace *w, const double *x, double *hout);

@@ -220,10 +220,7 @@ int vehl_ws_plan_levels(vehl_workspace *w, const vehl_params *par, const vehl_so
   w->ubar = 0.5 * (par->omega_B * par->R_B + par->omega_J * RJ);
   w->rey.sg = w->ubar >= 0 ? 1.0 : -1.0;
   w->rey.cavitation = par->cavitation;
-  double ths = par->theta_supply;
-  if (isnan(ths))
-    ths = par->prescribe_e ? atan2(par->ey, par->ex) + M_PI : par->load_angle + M_PI;
-  w->rey.supply = (size_t)floor(vehl_wrap_angle(ths) / w->dth) % w->N;
+  w->rey.supply = vehl_supply_arc(par, w->N);
   w->rey.ngroove = 1;
   w->rey.p_groove = 0;
   vehl_ws_set_load(w, par->W, par->load_angle);
@@ -239,6 +236,13 @@ int vehl_ws_plan_levels(vehl_workspace *w, const vehl_params *par, const vehl_so
   }
   memset(&w->stats, 0, sizeof w->stats);
   return VEHL_SUCCESS;
+}
+
+size_t vehl_supply_arc(const vehl_params *p, size_t N)
+{
+  double ths = p->theta_supply;
+  if (isnan(ths)) ths = p->prescribe_e ? atan2(p->ey, p->ex) + M_PI : p->load_angle + M_PI;
+  return (size_t)floor(vehl_wrap_angle(ths) / (2 * M_PI / (double)N)) % N;
 }
 
 int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)

@@ -212,8 +212,8 @@ static void test_light_load(void)
     if (st) continue;
     if (k == 0) { ref = r->eps / F[k]; continue; }
     snprintf(name, sizeof name, "light load HS F = %g: eps / F", F[k]);
-    check_close(name, r->eps / F[k], ref, 1e-8, 0, "the linear light-load limit (eps / F at F = "
-                "1e-12; the deformation's share ~ F)");
+    check_close(name, r->eps / F[k], ref, 1e-9, 0, "the linear light-load limit (eps / F at F = "
+                "1e-12; the deformation's share ~ F; measured 2.9e-10)");
   }
   vehl_result_free(r);
   vehl_workspace_free(w);
@@ -254,8 +254,8 @@ static void test_supply_path(void)
         char name[96];
         snprintf(name, sizeof name, "supply %g deg: eps against the 1-degree warm sweep",
                  target[k]);
-        check_close(name, eps_cold[k], r->eps, 1e-8, 0, "independent path: warm solves from "
-                    "90 deg in 1-degree steps (Newton tolerance 1e-10)");
+        check_close(name, eps_cold[k], r->eps, 1e-9, 0, "independent path: warm solves from "
+                    "90 deg in 1-degree steps (Newton tolerance 1e-10; measured 4e-11)");
       }
   }
   check_true("supply 90 .. 240 deg: the 1-degree warm sweep converges", st == 0, "status %d", st);
