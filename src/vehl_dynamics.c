@@ -276,7 +276,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
     VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
   }
   /* GMRES needs the eigenvalues only (col + N), the dense solve the column */
-  st = kry ? vehl_dyn_film_eigenvalues(P, N, Omega, col + N, col)
+  st = kry ? vehl_dyn_film_eigenvalues_kept(&w->dyneig, P, N, Omega, col + N, col)
            : film_column(P, N, Omega, col, col + N);
   const double complex s = I * Omega * P->R_B * w->dth / fabs(w->ubar);
   const double dOm = 1e-6 * fmax(fmax(fabs(P->omega_B), fabs(P->omega_J)), 1e-3);
@@ -288,7 +288,7 @@ static int respond(vehl_workspace *w, double Omega, double complex Z[4], double 
       dlam = col + 2 * N;
       double complex *lp = col + 4 * N;
       int done = 0;
-      sk = vehl_dyn_film_deigenvalues(P, N, Omega, dlam, col + 3 * N, &done);
+      sk = vehl_dyn_film_deigenvalues_kept(&w->dyneig, P, N, Omega, dlam, col + 3 * N, &done);
       if (!sk && !done) sk = vehl_dyn_film_eigenvalues(P, N, Omega + dOm, lp, col + 3 * N);
       if (!sk && !done) sk = vehl_dyn_film_eigenvalues(P, N, Omega - dOm, dlam, col + 3 * N);
       if (!sk && !done) for (size_t m = 0; m < N; m++) dlam[m] = (lp[m] - dlam[m]) / (2 * dOm);

@@ -320,45 +320,130 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
   return VEHL_SUCCESS;
 }
 
-static int film_eigenvalues(const vehl_params *P, size_t N, double Omega, double complex *lam,
-                            double complex *tmp, int deriv)
+/* What a workspace keeps between frequencies (vehl_dyn_film_eigenvalues_kept): the tables of
+   the modes, and for a body that does not rotate (omega_b = 0: every mode sees Omega itself,
+   gt(n) = g_n Jhat(Omega), so each alias sum is Jhat(Omega) times that of g_n alone) its
+   eigenvalues for a unit compliance, keyed by what they depend on (kernel, nu, R, Lref, N).
+   Such a body's eigenvalues at Omega are then Jhat(Omega) (its derivative for the damping at
+   0) times the kept ones: N products instead of the interpolant's sums (HS at the Fig. 3 point,
+   N = 1024: 33 -> 3 us a frequency; SS 52 -> 28; the same values to 1e-15 relative, test
+   dynamics 9) */
+struct vehl_dyn_eigc {
+  size_t N;
+  double *sn; /* sin(m pi/N), sinc for m = 0 .. N/2, the modes j (j <= N/2), j - N: 2 N + 2 */
+  double complex *g;
+  struct { int have; vehl_kernel kernel; double nu, R, Lref; double complex *unit; } b[2];
+};
+
+void vehl_dyn_eigc_free(struct vehl_dyn_eigc *c)
 {
-  const double RJ = P->R_B - P->c;
-  const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
-  const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
-  /* sin(m pi/N) and sinc for m = 0 .. N/2 (odd and even in m: the negative modes mirror) */
-  double *sn = malloc((2 * N + 2) * sizeof *sn), *sc = sn ? sn + N / 2 + 1 : NULL;
-  double *mv = sn ? sn + N + 2 : NULL; /* the modes j (j <= N/2), j - N */
-  double complex *g = malloc(N * sizeof *g); /* the central terms gt(m) */
-  if (!sn || !g) { free(sn); free(g); VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM); }
+  if (!c) return;
+  free(c->sn); free(c->g); free(c->b[0].unit); free(c->b[1].unit);
+  free(c);
+}
+
+/* the tables for N in *cp (allocated or rebuilt as needed); NULL when out of memory */
+static struct vehl_dyn_eigc *eigc_get(struct vehl_dyn_eigc **cp, size_t N)
+{
+  struct vehl_dyn_eigc *c = *cp;
+  if (c && c->N == N) return c;
+  vehl_dyn_eigc_free(c);
+  *cp = c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  c->N = N;
+  c->sn = malloc((2 * N + 2) * sizeof *c->sn);
+  c->g = malloc(N * sizeof *c->g);
+  c->b[0].unit = malloc(N * sizeof *c->b[0].unit);
+  c->b[1].unit = malloc(N * sizeof *c->b[1].unit);
+  if (!c->sn || !c->g || !c->b[0].unit || !c->b[1].unit) {
+    vehl_dyn_eigc_free(c);
+    return *cp = NULL;
+  }
+  double *sn = c->sn, *sc = sn + N / 2 + 1, *mv = sn + N + 2;
   for (size_t j = 0; j <= N / 2; j++) {
     const double x = M_PI * (double)j / (double)N;
     sn[j] = sin(x);
     sc[j] = j ? sn[j] / x : 1.0;
   }
   for (size_t j = 0; j < N; j++) mv[j] = j <= N / 2 ? (double)j : (double)j - (double)N;
-  int st = body_eigenvalues(P->liner_thickness > 0 ? VEHL_KERNEL_LINER : P->bearing_kernel,
-                            &P->bearing, P->R_B, P->R_B + P->liner_thickness, P->omega_B, Omega,
-                            LrefB, N, sn, sc, mv, g, lam, deriv);
-  if (!st) st = body_eigenvalues(VEHL_KERNEL_JOURNAL, &P->journal, RJ, 0.0, P->omega_J, Omega,
-                                 LrefJ, N, sn, sc, mv, g, tmp, deriv);
-  free(sn);
-  free(g);
+  return c;
+}
+
+/* one body through the kept tables; a body that does not rotate by its kept unit eigenvalues */
+static int body_kept(struct vehl_dyn_eigc *c, int keep, int bi, vehl_kernel kernel,
+                     const vehl_material *m, double R, double Ro, double omega, double Omega,
+                     double Lref, double complex *lam, int deriv)
+{
+  const size_t N = c->N;
+  const double *sn = c->sn, *sc = sn + N / 2 + 1, *mv = sn + N + 2;
+  eig_ctx e;
+  if (!keep || omega != 0 || kernel == VEHL_KERNEL_LINER || N < DYN_EIG_MIN || !isfinite(Omega) ||
+      (m->kind != VEHL_ELASTIC && m->kind != VEHL_VISCOELASTIC) ||
+      vehl_material_check(m, "material") || !eig_setup(&e, kernel, m, R, omega, Omega, Lref, N))
+    return body_eigenvalues(kernel, m, R, Ro, omega, Omega, Lref, N, sn, sc, mv, c->g, lam, deriv);
+  if (deriv && m->kind == VEHL_ELASTIC) {
+    memset(lam, 0, N * sizeof *lam);
+    return VEHL_SUCCESS;
+  }
+  if (!(c->b[bi].have && c->b[bi].kernel == kernel && c->b[bi].nu == m->nu && c->b[bi].R == R &&
+        c->b[bi].Lref == Lref)) {
+    const vehl_material unit = vehl_material_elastic(1.0, m->nu); /* Jhat = 1 */
+    c->b[bi].have = 0;
+    const int st = body_eigenvalues(kernel, &unit, R, Ro, 0.0, 0.0, Lref, N, sn, sc, mv, c->g,
+                                    c->b[bi].unit, 0);
+    if (st) return st;
+    c->b[bi].have = 1; c->b[bi].kernel = kernel; c->b[bi].nu = m->nu; c->b[bi].R = R;
+    c->b[bi].Lref = Lref;
+  }
+  const double complex J = deriv ? compliance_dshift(m, 0, 0.0, Omega)
+                                 : vehl_material_compliance_shift(m, 0, 0.0, Omega);
+  for (size_t j = 0; j < N; j++) lam[j] = J * c->b[bi].unit[j];
+  return VEHL_SUCCESS;
+}
+
+static int film_eigenvalues(struct vehl_dyn_eigc **kept, const vehl_params *P, size_t N,
+                            double Omega, double complex *lam, double complex *tmp, int deriv)
+{
+  const double RJ = P->R_B - P->c;
+  const double LrefB = P->n1 == VEHL_N1_PAPER ? 1.0 : P->housing_radius;
+  const double LrefJ = P->n1 == VEHL_N1_PAPER ? 1.0 : RJ;
+  struct vehl_dyn_eigc *own = NULL, *c = eigc_get(kept ? kept : &own, N);
+  if (!c) VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
+  const int keep = kept != NULL; /* without a kept cache: the interpolant for every body */
+  int st = body_kept(c, keep, 0, P->liner_thickness > 0 ? VEHL_KERNEL_LINER : P->bearing_kernel,
+                     &P->bearing, P->R_B, P->R_B + P->liner_thickness, P->omega_B, Omega, LrefB,
+                     lam, deriv);
+  if (!st) st = body_kept(c, keep, 1, VEHL_KERNEL_JOURNAL, &P->journal, RJ, 0.0, P->omega_J, Omega,
+                          LrefJ, tmp, deriv);
+  vehl_dyn_eigc_free(own);
   if (st) return st;
   for (size_t j = 0; j < N; j++) lam[j] -= tmp[j];
   return VEHL_SUCCESS;
 }
 
+int vehl_dyn_film_eigenvalues_kept(struct vehl_dyn_eigc **kept, const vehl_params *P, size_t N,
+                                   double Omega, double complex *lam, double complex *tmp)
+{
+  return film_eigenvalues(kept, P, N, Omega, lam, tmp, 0);
+}
+
+int vehl_dyn_film_deigenvalues_kept(struct vehl_dyn_eigc **kept, const vehl_params *P, size_t N,
+                                    double Omega, double complex *dlam, double complex *tmp,
+                                    int *done)
+{
+  const int st = film_eigenvalues(kept, P, N, Omega, dlam, tmp, 1);
+  *done = st == VEHL_SUCCESS;
+  return st == DYN_EIG_NONE ? VEHL_SUCCESS : st;
+}
+
 int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, double complex *lam,
                               double complex *tmp)
 {
-  return film_eigenvalues(P, N, Omega, lam, tmp, 0);
+  return film_eigenvalues(NULL, P, N, Omega, lam, tmp, 0);
 }
 
 int vehl_dyn_film_deigenvalues(const vehl_params *P, size_t N, double Omega, double complex *dlam,
                                double complex *tmp, int *done)
 {
-  const int st = film_eigenvalues(P, N, Omega, dlam, tmp, 1);
-  *done = st == VEHL_SUCCESS;
-  return st == DYN_EIG_NONE ? VEHL_SUCCESS : st;
+  return vehl_dyn_film_deigenvalues_kept(NULL, P, N, Omega, dlam, tmp, done);
 }

@@ -30,6 +30,15 @@ int vehl_dyn_film_eigenvalues(const vehl_params *P, size_t N, double Omega, doub
 int vehl_dyn_film_deigenvalues(const vehl_params *P, size_t N, double Omega, double complex *dlam,
                                double complex *tmp, int *done);
 
+/* the same through what a workspace keeps between frequencies (w->dyneig: the modes' tables, the
+   unit eigenvalues of a body that does not rotate; vehl_dynamics_eig.c) */
+struct vehl_dyn_eigc;
+int vehl_dyn_film_eigenvalues_kept(struct vehl_dyn_eigc **kept, const vehl_params *P, size_t N,
+                                   double Omega, double complex *lam, double complex *tmp);
+int vehl_dyn_film_deigenvalues_kept(struct vehl_dyn_eigc **kept, const vehl_params *P, size_t N,
+                                    double Omega, double complex *dlam, double complex *tmp,
+                                    int *done);
+
 /* the GMRES tolerance in force on w (vehl_dynamics_set_tolerance; 0: the default) */
 static inline double vehl_dyn_rtol(const vehl_workspace *w)
 {

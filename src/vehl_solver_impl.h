@@ -107,6 +107,8 @@ struct vehl_workspace {
   int seq_halve;           /* 1: sequencing halves N level by level (no jump to the coarsest) */
   struct vehl_workspace *spare; /* the coarse level of the last solve, reused by the next (owned) */
   struct vehl_dyn_cache *dyn; /* vehl_dynamics_krylov.c: the GMRES setup of this steady state */
+  struct vehl_dyn_eigc *dyneig; /* vehl_dynamics_eig.c: the eigenvalues' tables and the unit
+                                   eigenvalues of a body that does not rotate */
   double dyn_rtol; /* GMRES tolerance of the dynamics (0: VEHL_DYNAMICS_RTOL) */
   double newton_rtol; /* a fixed relative tolerance for the Newton-Krylov step's GMRES instead of
                          the forcing term (0; bench_dynamics: the step at the dynamics' stopping
@@ -115,6 +117,7 @@ struct vehl_workspace {
                       solves (0: dense LU only) */
 };
 void vehl_dyn_cache_free(struct vehl_dyn_cache *c); /* vehl_dynamics_krylov.c */
+void vehl_dyn_eigc_free(struct vehl_dyn_eigc *c);   /* vehl_dynamics_eig.c */
 
 /* an intermediate state (a continuation step short of the target load, a coarse sequencing level)
    only starts the next one: it stops at this residual (the largest a state may have to count as

@@ -98,6 +98,7 @@ void vehl_workspace_free(vehl_workspace *w)
   vehl_workspace_free(w->keep);
   vehl_workspace_free(w->spare);
   vehl_dyn_cache_free(w->dyn);
+  vehl_dyn_eigc_free(w->dyneig);
   free(w);
 }
 

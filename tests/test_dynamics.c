@@ -555,6 +555,58 @@ void test_dynamics(void)
     free(l);
   }
 
+  /* 9b. a body that does not rotate: its eigenvalues at Omega are Jhat(Omega) times those of a
+     unit compliance, kept by the workspace (vehl_dyn_film_eigenvalues_kept), against the
+     interpolant of every body (vehl_dyn_film_eigenvalues): HS and SS with the bearing at rest,
+     N = 512, Omega = 0, omega_J, 3 omega_J, both history laws, values and Omega-derivatives; then
+     the bearing's nu and radius changed under the same cache (the kept values must follow) */
+  {
+    const size_t N = 512;
+    double worst = 0;
+    int st = 0, unit_used = 0;
+    double complex *l = malloc(3 * N * sizeof *l), *t = l + 2 * N;
+    struct vehl_dyn_eigc *kc = NULL;
+    for (int q = 0; q < 2; q++)
+      for (int hist = 0; hist < 2; hist++)
+        for (int chg = 0; chg < 3; chg++)
+          for (int k = 0; k < 3; k++)
+            for (int der = 0; der < 2; der++) {
+              vehl_params p = vehl_params_paper(q ? VEHL_PAIR_SS : VEHL_PAIR_HS, 2.2e-3, 0.2,
+                                                -0.4, N);
+              p.omega_B = 0;
+              p.bearing.history = p.journal.history = hist ? VEHL_HISTORY_TRUNCATED
+                                                           : VEHL_HISTORY_EXACT;
+              if (chg >= 1) p.bearing.nu = 0.3;
+              if (chg == 2) p.R_B *= 1.1, p.c *= 1.1;
+              const double Om = k * fabs(p.omega_J) * (k == 2 ? 1.5 : 1.0);
+              int d1 = 1, d2 = 1;
+              if (der) {
+                st |= vehl_dyn_film_deigenvalues(&p, N, Om, l, t, &d1);
+                st |= vehl_dyn_film_deigenvalues_kept(&kc, &p, N, Om, l + N, t, &d2);
+              } else {
+                st |= vehl_dyn_film_eigenvalues(&p, N, Om, l, t);
+                st |= vehl_dyn_film_eigenvalues_kept(&kc, &p, N, Om, l + N, t);
+              }
+              st |= !d1 || !d2;
+              double mx = 0, e = 0;
+              for (size_t m = 0; m < N; m++) {
+                mx = fmax(mx, cabs(l[m]));
+                e = fmax(e, cabs(l[m] - l[N + m]));
+              }
+              unit_used |= e > 0; /* the two paths round differently */
+              worst = fmax(worst, mx > 0 ? e / mx : INFINITY);
+            }
+    vehl_dyn_eigc_free(kc);
+    free(l);
+    check_true("dynamics eigenvalues of a body at rest: kept unit eigenvalues used (HS, SS)",
+               st == 0 && unit_used, "status %d, paths differ %d", st, unit_used);
+    /* measured 2.4e-16 */
+    check_close("dynamics eigenvalues of a body at rest: Jhat(Omega) x unit vs the interpolant "
+                "(rel. to max |lambda|)", worst, 0, 0, 1e-14,
+                "the interpolant of each body at every frequency; nu and R_B changed under one "
+                "cache; round-off");
+  }
+
   /* 10. small frequencies: the damping C = Im Z / Omega is a part Omega / omega_eff of Z, so a
      solve to a relative residual leaves it an error of rtol omega_eff / Omega; solved as the
      increment from Omega = 0 it keeps rtol. SS at the Fig. 3 point, GMRES (N = 1024) and the
