@@ -22,6 +22,7 @@ from the chosen model's N0 solve, each grid solved only as far as the target nee
                            the sequenced cold solve (Newton-Krylov, vehl_continuation.c) is faster */
 #define TOL_START 1e-6  /* scaled residual at which the algebraic control takes over (the
                            largest tolerance the solver accepts, vehl_solver_opts_check) */
+#define FIRST_TRIES 3    /* grids N0, 2 N0, 4 N0 tried for the first solve (see (1) below) */
 #define ALG_ITER_MAX 30 /* Newton iterations of the algebraic control per grid */
 /* the Richardson estimate is multiplied by this. With 1.25 (Roache's three-grid factor) the
    estimate of the quantity that decides N was measured to be up to 1.34x below its error against
@@ -323,9 +324,10 @@ static int within(const double e[NQ], const double t[NQ], double share)
 
 /* Richardson: the errors of the finer (ef) grid from the last two or three grids; per quantity,
    its observed order when the two differences are above the algebraic noise and of one sign
-   (clamped to [1, 3]), order 1 when they alternate, else 1.2 (convergence study) */
+   (clamped to [1, 2]), order 1 when they alternate, else 1.2 (convergence study); each order
+   into ord, the smallest returned */
 static double richardson(const grid *g0, const grid *g1, const grid *g2, double ef[NQ],
-                         double fac[NQ])
+                         double fac[NQ], double ord[NQ])
 {
   double d21[NQ], d10[NQ];
   vehl_model_rel_error(g2->q, g1->q, d21);
@@ -345,6 +347,7 @@ static double richardson(const grid *g0, const grid *g1, const grid *g2, double 
     ef[j] = RICHARDSON_SAFETY * d21[j] / (f - 1);
     if (g0) ef[j] = fmax(ef[j], RICHARDSON_SAFETY * d10[j] / (f * (f - 1))); /* a crossing */
     fac[j] = f;
+    ord[j] = p;
     pmin = fmin(pmin, p);
   }
   return pmin;
@@ -412,8 +415,19 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
   grid full, cur, g[3];
   memset(g, 0, sizeof g);
   double merr[NQ] = {0};
-  /* (1) the full model on N0 */
-  st = solve_grid(&p, &opt, a.N0, NULL, alg_t, &full, &card);
+  /* (1) the full model on the first grid that solves. A coarse grid can stop where the problem
+     does not (audit, session 10: SS at the Fig. 3 point with w_B = 0.4, u_bar = 1e-4 m/s: N = 128
+     collapses the film, h_min/c = 3.3e-4 below the validity limit 1e-3, where N = 256 .. 2048
+     give 1.19e-3 .. 1.23e-3, and the choice refused it): a stop on N0 (not an error of the input)
+     is tried again on 2 N0 and 4 N0 within Nmax; the last grid's stop is the refusal */
+  for (int k = 0;; k++) {
+    st = solve_grid(&p, &opt, a.N0, NULL, alg_t, &full, &card);
+    if (st <= 0 || k + 1 >= FIRST_TRIES || 2 * a.N0 > a.Nmax) break;
+    vehl_clear_error();
+    a.N0 *= 2;
+    p.N = a.N0;
+  }
+  card.N_first = a.N0;
   if (st) goto out;
   cur = full;
   int cur_is_full = 1;
@@ -505,7 +519,9 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
     if (st) break;
     grid_free(&g[0]);
     g[0] = g[1]; g[1] = g[2]; g[2] = nx;
-    card.order = richardson(g[0].r ? &g[0] : NULL, &g[1], &g[2], ef, fac);
+    double ord[NQ];
+    card.order = richardson(g[0].r ? &g[0] : NULL, &g[1], &g[2], ef, fac, ord);
+    memcpy(card.order_q, ord, sizeof ord);
     if (!g[0].r) continue; /* the order is observed, not assumed: three grids first */
     int ok_c = 1, ok_f = 1;
     double ec[NQ], fe1[NQ], fe2[NQ];

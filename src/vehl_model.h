@@ -87,7 +87,12 @@ typedef struct {
   /* what was chosen */
   size_t N;                  /* grid */
   double tol;                /* scaled residual reached on it (the final check's tolerance) */
-  double order;              /* convergence order of the Richardson estimate */
+  double order;              /* the smallest of order_q (0 before three grids) */
+  double order_q[VEHL_MODEL_NQ]; /* the order each quantity's Richardson estimate used: observed,
+                                    clamped to [1, 2]; 1 where the differences alternate; 1.2
+                                    where they are at the algebraic noise (0: no estimate) */
+  size_t N_first;            /* the first grid that solved: N0, or 2 N0, 4 N0 when a coarser one
+                                stopped (a coarse grid can stop where the problem does not) */
   vehl_material bearing, journal; /* the materials solved (reduced) */
   size_t nterms_full[2];     /* Prony terms given, bearing [0] and journal [1] */
   size_t merged[2], dropped[2]; /* terms merged (into E_inf or a neighbour) and dropped */

@@ -50,9 +50,19 @@ void vehl_model_card_print(FILE *out, const char *prefix, const vehl_model_card 
 {
   const char *P = prefix ? prefix : "";
   char s[320];
-  fprintf(out, "%sN = %zu\n", P, c->N);
+  if (!c->N) { /* no grid solved: what was asked and what it cost */
+    fprintf(out, "%sN = none (every first grid up to N = %zu stopped)\n", P, c->N_first);
+    for (int q = 0; q < VEHL_MODEL_NQ; q++)
+      fprintf(out, "%starget.%s = %.2g\n", P, vehl_model_qname[q], c->target[q]);
+    fprintf(out, "%smet = no (no grid solved)\n", P);
+    fprintf(out, "%scost = %zu solves, %zu Newton iterations, %.3g s\n", P, c->solves,
+            c->iterations, c->seconds);
+    return;
+  }
+  fprintf(out, "%sN = %zu (first grid %zu)\n", P, c->N, c->N_first);
   fprintf(out, "%stol = %.3g (scaled residual reached; the algebraic control)\n", P, c->tol);
-  fprintf(out, "%sorder = %.3g\n", P, c->order);
+  fprintf(out, "%sorder = %.3g (the smallest of the quantities' Richardson orders below)\n", P,
+          c->order);
   for (int b = 0; b < 2; b++) {
     describe(c, b, s, sizeof s);
     fprintf(out, "%s%s = %s\n", P, body_name[b], s);
@@ -61,10 +71,10 @@ void vehl_model_card_print(FILE *out, const char *prefix, const vehl_model_card 
           c->kernel == VEHL_KERNEL_HALFPLANE ? "half-plane"
           : c->kernel == VEHL_KERNEL_LINER ? "liner" : "ring");
   for (int q = 0; q < VEHL_MODEL_NQ; q++)
-    fprintf(out, "%serror.%s = %.2g of target %.2g (discretisation %.2g, algebraic %.2g, "
-            "model %.2g)\n", P, vehl_model_qname[q], c->err[q], c->target[q], c->err_disc[q],
-            c->err_alg[q], c->err_model[q]);
-  fprintf(out, "%smet = %s\n", P, c->met ? "yes" : "no");
+    fprintf(out, "%serror.%s = %.2g of target %.2g (discretisation %.2g at order %.2g, "
+            "algebraic %.2g, model %.2g)\n", P, vehl_model_qname[q], c->err[q], c->target[q],
+            c->err_disc[q], c->order_q[q], c->err_alg[q], c->err_model[q]);
+  fprintf(out, "%smet = %s\n", P, c->met ? "yes" : "no (an estimate above its target at Nmax)");
   fprintf(out, "%scost = %zu solves (%zu model checks), %zu Newton iterations, %zu linear "
           "solves, work N x iterations = %.3g, %.3g s\n", P, c->solves, c->model_checks,
           c->iterations, c->linear_solves, c->work, c->seconds);
@@ -78,6 +88,7 @@ int vehl_model_card_write(vehl_file *f, const char *group, const vehl_model_card
   e |= vehl_io_attr_double(f, group, "model_N", (double)c->N, "1");
   e |= vehl_io_attr_double(f, group, "model_tol", c->tol, "1");
   e |= vehl_io_attr_double(f, group, "model_order", c->order, "1");
+  e |= vehl_io_attr_double(f, group, "model_N_first", (double)c->N_first, "1");
   e |= vehl_io_attr_string(f, group, "model_kernel",
                            c->kernel == VEHL_KERNEL_HALFPLANE ? "half-plane"
                            : c->kernel == VEHL_KERNEL_LINER ? "liner" : "ring");
@@ -102,9 +113,10 @@ int vehl_model_card_write(vehl_file *f, const char *group, const vehl_model_card
     }
   }
   for (int q = 0; q < VEHL_MODEL_NQ; q++) {
-    const char *part[5] = {"target", "error", "error_disc", "error_alg", "error_model"};
-    const double v[5] = {c->target[q], c->err[q], c->err_disc[q], c->err_alg[q], c->err_model[q]};
-    for (int k = 0; k < 5; k++) {
+    const char *part[6] = {"target", "error", "error_disc", "error_alg", "error_model", "order"};
+    const double v[6] = {c->target[q], c->err[q], c->err_disc[q], c->err_alg[q], c->err_model[q],
+                         c->order_q[q]};
+    for (int k = 0; k < 6; k++) {
       snprintf(name, sizeof name, "model_%s_%s", part[k], vehl_model_qname[q]);
       e |= vehl_io_attr_double(f, group, name, v[k], "1");
     }

@@ -336,6 +336,35 @@ static void test_estimator_audit(void)
   } else
     check_true("HS F = 4e-3, p_max to 1e-4: solved", 0, "status %d", st);
   vehl_result_free(r);
+  /* a first grid that stops where the problem does not (audit, session 10): SS at the Fig. 3
+     point with w_B = 0.4 (u_bar = 1e-4 m/s) collapses the film on N = 128 (h_min/c 3.3e-4,
+     below 1e-3) and solves from N = 256 on (1.19e-3 .. 1.23e-3); the choice refused it as a film
+     collapse. Now it is met from N = 256, checked against N = 8192; a film that collapses on
+     every first grid (F = 1) is refused with the grids tried */
+  p = vehl_params_paper(VEHL_PAIR_SS, 2.2e-3, 0.4, -0.4, 128);
+  sr = solve_fixed(p, 8192, 1e-12, ref);
+  a = vehl_accuracy_default();
+  a.rtol = 1e-2;
+  r = NULL;
+  st = vehl_solve_accuracy(&p, NULL, &a, &r, &c);
+  check_true("SS w_B = 0.4, 1e-2: solved from a finer first grid", st == 0 && r && !sr &&
+             c.N_first == 256 && c.met, "status %d (reference %d), first grid %zu, met %d", st,
+             sr, c.N_first, c.met);
+  if (st == 0 && r && !sr) {
+    double q[VEHL_MODEL_NQ];
+    vehl_model_quantities(r, q);
+    ref_N = 8192;
+    within_target("SS w_B = 0.4, 1e-2", q, ref, &c);
+    ref_N = NREF;
+  }
+  vehl_result_free(r);
+  p.W *= 1 / 2.2e-3; /* F = 1 */
+  r = NULL;
+  st = vehl_solve_accuracy(&p, NULL, &a, &r, &c);
+  check_true("SS w_B = 0.4, F = 1: refused as a film collapse after N = 128, 256, 512",
+             st == VEHL_ENOFILM && !r && c.N == 0 && c.N_first == 512 && !c.met,
+             "status %d, N %zu, last first grid %zu", st, c.N, c.N_first);
+  vehl_result_free(r);
 }
 
 void test_adapt(void)

@@ -236,10 +236,15 @@ static int accuracy_solve(const vehl_run *run, vehl_file *f, int *io)
   vehl_clear_error();
   int st = vehl_solve_accuracy(&run->par, &run->opt, &a, &r, &card);
   if (st) {
-    fprintf(stderr, "vehl: solve stopped: %s (status %d)%s%s\n", vehl_strerror(st), st,
+    /* a result whose estimate stays above its target at Nmax is refused as that, not as an
+       iteration limit (vehl_solve_accuracy returns VEHL_EMAXITER with its best grid) */
+    const char *why = r && st == VEHL_EMAXITER && !card.met
+                          ? "accuracy target not met (an estimated error above its target at Nmax)"
+                          : vehl_strerror(st);
+    fprintf(stderr, "vehl: solve stopped: %s (status %d)%s%s\n", why, st,
             vehl_last_error()[0] ? ": " : "", vehl_last_error());
-    printf("status = %d (%s)\n", st, vehl_strerror(st));
-    if (r) vehl_model_card_print(stdout, "model.", &card);
+    printf("status = %d (%s)\n", st, why);
+    if (st > 0) vehl_model_card_print(stdout, "model.", &card); /* what was tried, refused */
     vehl_result_free(r);
     return 1;
   }
