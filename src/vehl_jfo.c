@@ -15,6 +15,10 @@ film's compliance Mt; its film fraction's on cavitated arcs, only the 3-point st
 two eccentricities; the load rows see the pressure columns only. No Newton-Krylov path: JFO is
 solved densely (N <= VEHL_JFO_N_MAX, vehl_params.h).
 
+The start (vehl_ws_jfo_solve): the Reynolds solution (supply arc at the groove's centre), then
+this Newton from it; with a supply pressure, if that fails, JFO at 0 Pa from it and warm steps
+in the supply pressure (pressure_path); last, the load continuation with JFO throughout.
+
 Post-processing: the film fraction, the rupture and reformation angles (arc ends where the film
 leaves / regains the full state, walking with the flow from the groove), the cavitated fraction of
 the circumference, the flux through the film and its spread (the mass balance: constant on every
@@ -215,6 +219,59 @@ int vehl_ws_jfo_post(vehl_workspace *w, vehl_result *res)
    cavity, and its solver has the robust start and continuation); JFO's Newton starts from it
    (cavitated arcs at theta = 1, the first step finds their film fraction). If that Newton fails,
    the JFO problem is solved by the driver's own continuation from the rigid start. */
+/* The supply pressure's path (audit, session 10: rigid bodies, W = 50 N/m, a one-arc groove at
+   2000 Pa, N = 512: the Newton from the Reynolds solution crawled, one arc changing state an
+   iteration at steps of 1/1024, since the Reynolds film is cavitated on 212 arcs and this one on
+   about 48; the load continuation then stalled at 95 % of the load on the coarse levels, where
+   the film starts to rupture, and the solve stopped although a sweep in W reaches the point).
+   From the Reynolds solution xr (on the JFO plan): JFO at supply pressure 0, whose cavitated set
+   is the Reynolds one's but for the reformation, then warm steps in the supply pressure to P1
+   (the whole way first, halved on a failed step down to P1/4096, doubled after a success; at
+   most PATH_STEPS); each step's Newton at most PATH_ITER iterations. The state of the last
+   pressure reached is left in w on failure; why it stopped into said. */
+#define PATH_STEPS 200
+#define PATH_ITER 30
+static int pressure_path(vehl_workspace *w, const double *xr, double P1, char *said, size_t ns)
+{
+  const size_t N = w->N;
+  double *xs = malloc((N + 2) * sizeof *xs);
+  if (!xs) VEHL_ERROR("JFO solve: out of memory", VEHL_ENOMEM);
+  const size_t cap = w->opt.max_iter < PATH_ITER ? w->opt.max_iter : PATH_ITER;
+  double Pc = 0, dP = P1;
+  size_t k = 0;
+  int st = VEHL_EMAXITER;
+  memcpy(xs, xr, (N + 2) * sizeof *xs);
+  for (int first = 1; k < PATH_STEPS; k++, first = 0) {
+    const double Pn = first ? 0 : fmin(P1, Pc + dP);
+    w->par.supply_pressure = Pn;
+    vehl_ws_jfo_groove(w);
+    memcpy(w->x, xs, (N + 2) * sizeof *xs);
+    for (size_t i = 0; i < N; i++)
+      if (vehl_reynolds_in_groove(&w->rey, i)) w->x[i] = w->rey.p_groove;
+    vehl_ws_refresh(w);
+    st = vehl_ws_newton(w, first ? w->opt.max_iter : cap);
+    if (st == VEHL_SUCCESS) st = vehl_ws_validity(w, 0);
+    if (st < 0) break;
+    if (st == VEHL_SUCCESS) {
+      memcpy(xs, w->x, (N + 2) * sizeof *xs);
+      if (!first) { Pc = Pn; dP *= 2; }
+      if (Pc >= P1) break;
+    } else if (first || (dP *= 0.5) < P1 / 4096) break;
+  }
+  if (w->opt.verbose)
+    fprintf(stderr, " JFO supply pressure's path: status %d at %g of %g Pa after %zu steps\n", st,
+            Pc, P1, k + 1);
+  if (st != VEHL_SUCCESS) {
+    snprintf(said, ns, "the supply pressure's path from the Reynolds solution stopped at %g of "
+             "%g Pa (status %d after %zu steps)", Pc, P1, st, k + 1);
+    w->par.supply_pressure = P1; /* the plan as asked, for the fallback */
+    vehl_ws_jfo_groove(w);
+    if (st > 0) st = VEHL_ESTALL;
+  }
+  free(xs);
+  return st;
+}
+
 int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                       vehl_result *res)
 {
@@ -224,6 +281,7 @@ int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solv
   const size_t N = w->N;
   if (par->N != N)
     VEHL_ERRORF(VEHL_EINVAL, "N = %zu: the workspace was allocated for N = %zu", par->N, N);
+  char said[256] = "";
   vehl_params pr = *par;
   pr.cavitation = VEHL_CAV_REYNOLDS;
   pr.supply_width = 0;
@@ -246,17 +304,32 @@ int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solv
     w->stats.iterations = rs.iterations;
     w->stats.linear_solves = rs.linear_solves;
     w->stats.steps = rs.steps;
+    double *xr = malloc((N + 2) * sizeof *xr);
+    if (!xr) VEHL_ERROR("JFO solve: out of memory", VEHL_ENOMEM);
+    memcpy(xr, w->x, (N + 2) * sizeof *xr);
     vehl_ws_refresh(w);
     st = vehl_ws_newton(w, w->opt.max_iter);
-    if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS)
+    if (st == VEHL_SUCCESS && vehl_ws_validity(w, 0) == VEHL_SUCCESS) {
+      free(xr);
       return vehl_ws_finish(w, st, res, "JFO solve (from the Reynolds solution)");
+    }
     if (w->opt.verbose)
-      fprintf(stderr, " JFO from the Reynolds solution: status %d, residual %.3e; continuation\n",
-              st, w->resid);
+      fprintf(stderr, " JFO from the Reynolds solution: status %d, residual %.3e\n", st, w->resid);
+    if (par->supply_pressure > 0) {
+      st = pressure_path(w, xr, par->supply_pressure, said, sizeof said);
+      if (st == VEHL_SUCCESS) {
+        free(xr);
+        return vehl_ws_finish(w, st, res, "JFO solve (from the Reynolds solution, then the "
+                              "supply pressure's path)");
+      }
+    }
+    free(xr);
   }
   w->jfo_inner = 1;
   st = vehl_solve(w, par, opt, res);
   w->jfo_inner = 0;
+  if (st > 0 && said[0]) /* the path's stop with the continuation's */
+    vehl_errorf(__FILE__, __LINE__, st, "%s; %s", vehl_last_error(), said);
   return st;
 }
 

@@ -19,6 +19,10 @@ of the model from it and justifies each choice with an estimate it checks:
 - rigid bodies: a deformable body whose largest radial displacement on the first (full-model)
   grid stays below `share_model` x target x h_min is treated as rigid, checked the same way
   against that deformable solve;
+- the first grid: N0, or 2 N0 and then 4 N0 (within Nmax) when the solve on the coarser one stops:
+  a coarse grid can stop where the problem does not (SS, w_B = 0.4, u_bar = 1e-4 m/s: N = 128
+  collapses the film below h_min_valid, N >= 256 does not); the card's N_first says which, and
+  a stop on all three is the refusal (the card then has no grid: N = 0);
 - the grid N: doubling from N0 (warm starts up to 2048, the sequenced Newton-Krylov solve above);
   no choice before three grids. The Richardson estimate per quantity uses its observed order
   (clamped to [1, 2], the scheme's order: observed orders of 2.4-3.4 on the first grids are

@@ -16,6 +16,7 @@
 #include "check.h"
 #include "vehl.h"
 #include "vehl_arclength.h"
+#include "vehl_solver_impl.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -286,5 +287,49 @@ void test_jfo(void)
     vehl_set_error_handler(old);
     vehl_result_free(a); vehl_result_free(b);
     vehl_workspace_free(ws);
+  }
+
+  /* 6. the supply pressure's path (audit, session 10): rigid bodies, W = 50 N/m, a one-arc
+     groove at 2000 Pa, N = 256. The Newton from the Reynolds solution crawls (one arc changing
+     state an iteration: the Reynolds film is cavitated on far more arcs than this one) and the
+     load continuation stalls at 95 % of the load where the film starts to rupture: the solve
+     stopped (status 2; at N = 512 too). Now it goes from the Reynolds solution through JFO at
+     supply pressure 0 and steps in the supply pressure; against an independent path, warm steps
+     in the load from a full film at 40 N/m to 50 N/m at 2000 Pa (0.25 N/m each, warm only: no
+     cold fallback; steps of 1 N/m fail near 50, where the cavitated set alternates between 3 and
+     4 arcs from one load to the next; from above, 60 -> 50 N/m, the same state) */
+  {
+    const size_t N = 256;
+    vehl_params q = vehl_params_default();
+    q.N = N;
+    q.bearing = vehl_material_rigid();
+    q.journal = vehl_material_rigid();
+    q.cavitation = VEHL_CAV_JFO;
+    q.supply_pressure = 2000;
+    q.W = 50;
+    vehl_workspace *wc = vehl_workspace_alloc(N), *wsw = vehl_workspace_alloc(N);
+    vehl_result *rc = vehl_result_alloc(N), *rs = vehl_result_alloc(N);
+    const vehl_solver_opts o = vehl_solver_opts_default();
+    int sc = vehl_solve(wc, &q, &o, rc);
+    int ss = 0;
+    double Wstop = 40;
+    for (int k = 0; k <= 40 && !ss; k++) {
+      q.W = 40 + 0.25 * k;
+      ss = k ? vehl_solve_warm(wsw, &q, &o, rs) : vehl_solve(wsw, &q, &o, rs);
+      if (!k) wsw->warm_only = 1; /* from here warm steps only */
+      if (!ss) Wstop = q.W;
+    }
+    check_true("JFO, rigid, W = 50 N/m, groove at 2000 Pa: the cold solve and the warm load steps "
+               "converge", sc == 0 && ss == 0, "cold %d, steps %d (last W reached %g N/m)", sc, ss,
+               Wstop);
+    if (sc == 0 && ss == 0) {
+      const double de = hypot(rc->ex - rs->ex, rc->ey - rs->ey) / hypot(rs->ex, rs->ey);
+      /* measured 7.3e-12 */
+      check_close("JFO, rigid, W = 50 N/m, 2000 Pa: cold solve vs warm load steps, |de| / e", de,
+                  0, 0, 1e-9, "warm steps in W from a full film at 40 N/m (their own path); the "
+                  "film ruptures near 46 N/m (attitude -77.4 deg at 50)");
+    }
+    vehl_result_free(rc); vehl_result_free(rs);
+    vehl_workspace_free(wc); vehl_workspace_free(wsw);
   }
 }
