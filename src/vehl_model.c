@@ -390,6 +390,11 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
   int st = vehl_accuracy_check(&a);
   if (st) return st;
   vehl_params p = *par;
+  /* JFO is solved densely up to VEHL_JFO_N_MAX arcs: the grids stop there (a target not met by
+     then is refused at that grid; before, the doubling to 4096 returned "invalid argument") */
+  const int jfo_cap = p.mode == VEHL_MODE_EHL && p.cavitation == VEHL_CAV_JFO &&
+                      a.Nmax > VEHL_JFO_N_MAX;
+  if (jfo_cap) a.Nmax = a.N0 <= VEHL_JFO_N_MAX ? VEHL_JFO_N_MAX : a.N0;
   p.N = a.N0;
   if ((st = vehl_params_check(&p))) return st;
   vehl_solver_opts opt = opt0 ? *opt0 : vehl_solver_opts_default();
@@ -562,8 +567,9 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
       int jw = 0;
       for (int j = 0; j < NQ; j++) if (card.err[j] / t[j] > worst) { worst = card.err[j] / t[j]; jw = j; }
       vehl_errorf(__FILE__, __LINE__, VEHL_EMAXITER,
-                  "accuracy: estimated error of %s %.2g above its target %.2g at Nmax = %zu",
-                  vehl_model_qname[jw], card.err[jw], t[jw], a.Nmax);
+                  "accuracy: estimated error of %s %.2g above its target %.2g at Nmax = %zu%s",
+                  vehl_model_qname[jw], card.err[jw], t[jw], a.Nmax,
+                  jfo_cap ? " (the largest grid of cavitation = jfo, which is solved densely)" : "");
       st = VEHL_EMAXITER;
     }
   }

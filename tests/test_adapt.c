@@ -251,6 +251,24 @@ static void test_rigid_and_keep(void)
 
 static void test_input_and_cli(void)
 {
+  { /* JFO is solved densely up to VEHL_JFO_N_MAX arcs: the grids stop there, and a target not
+       met by then is refused as that (audit, session 10: the doubling to N = 4096 returned
+       "invalid argument", with no card); HS at the Fig. 3 point, h_min to 1e-4 needs more */
+    vehl_params q = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 128);
+    q.cavitation = VEHL_CAV_JFO;
+    vehl_accuracy a = vehl_accuracy_default();
+    a.rtol = 1e-4;
+    vehl_result *r = NULL;
+    vehl_model_card c;
+    int st = vehl_solve_accuracy(&q, NULL, &a, &r, &c);
+    check_true("JFO, 1e-4: refused at N = 2048, the largest JFO grid, with its card",
+               st == VEHL_EMAXITER && r && c.N == VEHL_JFO_N_MAX && !c.met &&
+                   strstr(vehl_last_error(), "cavitation = jfo"),
+               "status %d, N %zu, met %d: %s", st, c.N, c.met, vehl_last_error());
+    vehl_result_free(r);
+    vehl_clear_error();
+  }
+
   vehl_params p = vehl_params_paper(VEHL_PAIR_HS, 2.2e-3, 0.2, -0.4, 128);
   vehl_accuracy a = vehl_accuracy_default();
   a.rtol = 0;
