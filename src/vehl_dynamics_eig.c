@@ -325,9 +325,9 @@ static int body_eigenvalues(vehl_kernel kernel, const vehl_material *m, double R
    gt(n) = g_n Jhat(Omega), so each alias sum is Jhat(Omega) times that of g_n alone) its
    eigenvalues for a unit compliance, keyed by what they depend on (kernel, nu, R, Lref, N).
    Such a body's eigenvalues at Omega are then Jhat(Omega) (its derivative for the damping at
-   0) times the kept ones: N products instead of the interpolant's sums (HS at the Fig. 3 point,
-   N = 1024: 33 -> 3 us a frequency; SS 52 -> 28; the same values to 1e-15 relative, test
-   dynamics 9) */
+   0) times the kept ones: N products instead of the interpolant's sums (HS and SS with the
+   bearing at rest, N = 1024: a frequency 431 -> 409 us and 489 -> 466; the same values to
+   3.8e-16 of max |lambda|, test dynamics 9b). The unit arrays are allocated when first kept. */
 struct vehl_dyn_eigc {
   size_t N;
   double *sn; /* sin(m pi/N), sinc for m = 0 .. N/2, the modes j (j <= N/2), j - N: 2 N + 2 */
@@ -353,9 +353,7 @@ static struct vehl_dyn_eigc *eigc_get(struct vehl_dyn_eigc **cp, size_t N)
   c->N = N;
   c->sn = malloc((2 * N + 2) * sizeof *c->sn);
   c->g = malloc(N * sizeof *c->g);
-  c->b[0].unit = malloc(N * sizeof *c->b[0].unit);
-  c->b[1].unit = malloc(N * sizeof *c->b[1].unit);
-  if (!c->sn || !c->g || !c->b[0].unit || !c->b[1].unit) {
+  if (!c->sn || !c->g) {
     vehl_dyn_eigc_free(c);
     return *cp = NULL;
   }
@@ -389,6 +387,8 @@ static int body_kept(struct vehl_dyn_eigc *c, int keep, int bi, vehl_kernel kern
         c->b[bi].Lref == Lref)) {
     const vehl_material unit = vehl_material_elastic(1.0, m->nu); /* Jhat = 1 */
     c->b[bi].have = 0;
+    if (!c->b[bi].unit && !(c->b[bi].unit = malloc(N * sizeof *c->b[bi].unit)))
+      VEHL_ERROR("dynamics: out of memory", VEHL_ENOMEM);
     const int st = body_eigenvalues(kernel, &unit, R, Ro, 0.0, 0.0, Lref, N, sn, sc, mv, c->g,
                                     c->b[bi].unit, 0);
     if (st) return st;

@@ -405,10 +405,9 @@ static size_t param_items(const vehl_params *P, item *it)
   }
   num(it, &n, "W", P->W, "N/m");
   num(it, &n, "load_angle", P->load_angle, "rad");
-  double ths = P->theta_supply;
+  const double ths = vehl_supply_angle(P);
   const char *sc = "p = 0 on the arc containing theta_supply (given)";
-  if (isnan(ths)) {
-    ths = P->prescribe_e ? atan2(P->ey, P->ex) + M_PI : P->load_angle + M_PI;
+  if (isnan(P->theta_supply)) {
     sc = P->prescribe_e ? "p = 0 on the arc containing theta_supply = opposite the line of centres"
                         : "p = 0 on the arc containing theta_supply = load_angle + pi (opposite "
                           "the load line)";

@@ -50,9 +50,7 @@ void vehl_ws_jfo_groove(vehl_workspace *w)
 {
   const size_t N = w->N;
   const vehl_params *P = &w->par;
-  double ths = P->theta_supply;
-  if (isnan(ths)) ths = P->prescribe_e ? atan2(P->ey, P->ex) + M_PI : P->load_angle + M_PI;
-  const size_t centre = (size_t)floor(vehl_wrap_angle(ths) / w->dth) % N;
+  const size_t centre = vehl_supply_arc(P, N);
   size_t ng = (size_t)lround(P->supply_width / w->dth);
   if (ng < 1) ng = 1;
   if (ng > N - 4) ng = N - 4; /* vehl_params_check refuses wider grooves */
@@ -214,11 +212,6 @@ int vehl_ws_jfo_post(vehl_workspace *w, vehl_result *res)
   return VEHL_SUCCESS;
 }
 
-/* The JFO driver (called by vehl_solve): the Reynolds problem with the supply at the groove's
-   centre is solved first (its full-film zone is JFO's wherever the film diverges over the whole
-   cavity, and its solver has the robust start and continuation); JFO's Newton starts from it
-   (cavitated arcs at theta = 1, the first step finds their film fraction). If that Newton fails,
-   the JFO problem is solved by the driver's own continuation from the rigid start. */
 /* The supply pressure's path (audit, session 10: rigid bodies, W = 50 N/m, a one-arc groove at
    2000 Pa, N = 512: the Newton from the Reynolds solution crawled, one arc changing state an
    iteration at steps of 1/1024, since the Reynolds film is cavitated on 212 arcs and this one on
@@ -272,6 +265,12 @@ static int pressure_path(vehl_workspace *w, const double *xr, double P1, char *s
   return st;
 }
 
+/* The JFO driver (called by vehl_solve): the Reynolds problem with the supply at the groove's
+   centre is solved first (its full-film zone is JFO's wherever the film diverges over the whole
+   cavity, and its solver has the robust start and continuation); JFO's Newton starts from it
+   (cavitated arcs at theta = 1, the first step finds their film fraction). If that Newton fails,
+   with a supply pressure the pressure's path above; last, the JFO problem is solved by the
+   driver's own continuation from the rigid start. */
 int vehl_ws_jfo_solve(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt,
                       vehl_result *res)
 {

@@ -427,6 +427,7 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
      is tried again on 2 N0 and 4 N0 within Nmax; the last grid's stop is the refusal */
   for (int k = 0;; k++) {
     st = solve_grid(&p, &opt, a.N0, NULL, alg_t, &full, &card);
+    if (st) card.N_stopped = a.N0;
     if (st <= 0 || k + 1 >= FIRST_TRIES || 2 * a.N0 > a.Nmax) break;
     vehl_clear_error();
     a.N0 *= 2;
@@ -521,12 +522,10 @@ int vehl_solve_accuracy(const vehl_params *par, const vehl_solver_opts *opt0,
   for (size_t N = 2 * a.N0; N <= a.Nmax && !done; N *= 2) {
     grid nx;
     st = solve_grid(&pr, &opt, N, &g[2], alg_t, &nx, &card);
-    if (st) break;
+    if (st) { card.N_stopped = N; break; }
     grid_free(&g[0]);
     g[0] = g[1]; g[1] = g[2]; g[2] = nx;
-    double ord[NQ];
-    card.order = richardson(g[0].r ? &g[0] : NULL, &g[1], &g[2], ef, fac, ord);
-    memcpy(card.order_q, ord, sizeof ord);
+    card.order = richardson(g[0].r ? &g[0] : NULL, &g[1], &g[2], ef, fac, card.order_q);
     if (!g[0].r) continue; /* the order is observed, not assumed: three grids first */
     int ok_c = 1, ok_f = 1;
     double ec[NQ], fe1[NQ], fe2[NQ];

@@ -97,6 +97,7 @@ typedef struct {
                                     where they are at the algebraic noise (0: no estimate) */
   size_t N_first;            /* the first grid that solved: N0, or 2 N0, 4 N0 when a coarser one
                                 stopped (a coarse grid can stop where the problem does not) */
+  size_t N_stopped;          /* the last grid whose solve stopped (0: none) */
   vehl_material bearing, journal; /* the materials solved (reduced) */
   size_t nterms_full[2];     /* Prony terms given, bearing [0] and journal [1] */
   size_t merged[2], dropped[2]; /* terms merged (into E_inf or a neighbour) and dropped */

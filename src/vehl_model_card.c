@@ -51,7 +51,11 @@ void vehl_model_card_print(FILE *out, const char *prefix, const vehl_model_card 
   const char *P = prefix ? prefix : "";
   char s[320];
   if (!c->N) { /* no grid solved: what was asked and what it cost */
-    fprintf(out, "%sN = none (every first grid up to N = %zu stopped)\n", P, c->N_first);
+    if (c->N_stopped > c->N_first) /* the first grid solved, a finer one stopped */
+      fprintf(out, "%sN = none (the first grid N = %zu solved, N = %zu stopped)\n", P,
+              c->N_first, c->N_stopped);
+    else
+      fprintf(out, "%sN = none (every first grid up to N = %zu stopped)\n", P, c->N_first);
     for (int q = 0; q < VEHL_MODEL_NQ; q++)
       fprintf(out, "%starget.%s = %.2g\n", P, vehl_model_qname[q], c->target[q]);
     fprintf(out, "%smet = no (no grid solved)\n", P);

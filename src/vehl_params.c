@@ -205,3 +205,9 @@ int vehl_solver_opts_check(const vehl_solver_opts *opt)
     VEHL_ERRORF(VEHL_EINVAL, "e_max_valid = %g: must lie in (0, 1)", opt->e_max_valid);
   return VEHL_SUCCESS;
 }
+
+double vehl_supply_angle(const vehl_params *p)
+{
+  if (!isnan(p->theta_supply)) return p->theta_supply;
+  return p->prescribe_e ? atan2(p->ey, p->ex) + M_PI : p->load_angle + M_PI;
+}

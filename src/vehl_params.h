@@ -102,6 +102,9 @@ vehl_params vehl_params_paper(vehl_pairing pairing, double F, double wB, double 
 vehl_solver_opts vehl_solver_opts_default(void);
 /* Validate every parameter; the message names the parameter, its value and valid range. */
 int vehl_params_check(const vehl_params *par);
+/* The supply angle in force [rad]: theta_supply as given, or by default opposite the load (a
+   prescribed eccentricity: opposite the line of centres). */
+double vehl_supply_angle(const vehl_params *p);
 /* Validate the solver options (same style). */
 int vehl_solver_opts_check(const vehl_solver_opts *opt);
 

@@ -241,9 +241,7 @@ int vehl_ws_plan_levels(vehl_workspace *w, const vehl_params *par, const vehl_so
 
 size_t vehl_supply_arc(const vehl_params *p, size_t N)
 {
-  double ths = p->theta_supply;
-  if (isnan(ths)) ths = p->prescribe_e ? atan2(p->ey, p->ex) + M_PI : p->load_angle + M_PI;
-  return (size_t)floor(vehl_wrap_angle(ths) / (2 * M_PI / (double)N)) % N;
+  return (size_t)floor(vehl_wrap_angle(vehl_supply_angle(p)) / (2 * M_PI / (double)N)) % N;
 }
 
 int vehl_ws_plan(vehl_workspace *w, const vehl_params *par, const vehl_solver_opts *opt)

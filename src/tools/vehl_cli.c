@@ -446,7 +446,7 @@ static int same_target(const char *a, const char *b)
   if (!strcmp(a, b)) return 1;
   struct stat sa, sb;
   const int ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
-  if (ea && eb) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (ea && eb) return same_file(a, b);
   if (ea != eb) return 0;
   char ra[8192], rb[8192];
   return resolved_name(a, ra, sizeof ra) && resolved_name(b, rb, sizeof rb) && !strcmp(ra, rb);

@@ -218,10 +218,10 @@ void vehl_dyncli_print(FILE *out, const vehl_dyncli *d)
   for (int j = 0; j < 4; j++) kmax = fmax(kmax, fabs(r->c.K[j]));
   /* the solve leaves K an error of about 1 rtol of max |Z|: a K_eq below 1e-8 of max |K| has no
      sign (the full-Sommerfeld bearing's is 0 exactly, MODEL.md s. 8) */
-  fprintf(out, "K_eq = %.10g N/m^2%s\n", d->K_eq, fabs(d->K_eq) <= 1e-8 * kmax ?
+  const int keq0 = fabs(d->K_eq) <= 1e-8 * kmax;
+  fprintf(out, "K_eq = %.10g N/m^2%s\n", d->K_eq, keq0 ?
           " (0 within the solve's error, below 1e-8 of max |K|: unstable at any practical mass, "
           "as the full-Sommerfeld bearing)" : "");
-  const int keq0 = fabs(d->K_eq) <= 1e-8 * kmax;
   fprintf(out, "threshold_mass = %.10g kg/m%s\n", r->m_th,
           keq0 ? " (from a K_eq that is 0 within the solve's error: no threshold)"
                : r->m_th > 0 ? "" : " (K_eq <= 0: unstable at any mass)");
